@@ -1,0 +1,58 @@
+cmake_minimum_required(VERSION 3.25)
+project(vsgrasp LANGUAGES CXX)
+
+# One library target per folder (DESIGN.md section 2); unit tests sit beside the code in <folder>/test,
+# cross-module tests and benchmarks in tests/.
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+add_compile_options(-Wall -Wextra)
+
+find_package(PkgConfig REQUIRED)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(GTest REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(CLI11 REQUIRED)
+pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
+pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom)
+pkg_check_modules(FUZZYLITE REQUIRED IMPORTED_TARGET fuzzylite)
+pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)
+find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
+
+# Debian's libopencv-*-dev module packages ship no CMake config (that is in the full libopencv-dev): link
+# the three modules we use directly.
+find_path(OPENCV_INCLUDE_DIR opencv2/core.hpp PATH_SUFFIXES opencv4 REQUIRED)
+foreach(module core imgproc imgcodecs)
+  find_library(OPENCV_${module}_LIBRARY opencv_${module} REQUIRED)
+endforeach()
+add_library(vsgrasp_opencv INTERFACE)
+target_include_directories(vsgrasp_opencv SYSTEM INTERFACE ${OPENCV_INCLUDE_DIR})
+target_link_libraries(vsgrasp_opencv INTERFACE ${OPENCV_core_LIBRARY} ${OPENCV_imgproc_LIBRARY}
+                                               ${OPENCV_imgcodecs_LIBRARY})
+
+# Where the assets live, for tests and the CLI's defaults.
+set(VSGRASP_ASSETS_DIR "${CMAKE_SOURCE_DIR}/assets")
+add_compile_definitions(VSGRASP_ASSETS_DIR="${VSGRASP_ASSETS_DIR}")
+
+enable_testing()
+include(GoogleTest)
+
+# vsgrasp_add_unit_tests(NAME LIBS... SOURCES...) — one gtest executable per folder.
+function(vsgrasp_add_unit_tests name)
+  cmake_parse_arguments(ARG "" "" "LIBS;SOURCES" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
+  gtest_discover_tests(${name} WORKING_DIRECTORY ${CMAKE_BINARY_DIR} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+add_subdirectory(learning)
+add_subdirectory(sim)
+add_subdirectory(perception)
+add_subdirectory(control)
+add_subdirectory(runs)
+add_subdirectory(tests)

@@ -1,0 +1,1 @@
+# learning: filled in by its module

@@ -1,0 +1,1 @@
+# perception: filled in by its module

@@ -1,0 +1,1 @@
+# runs: filled in by its module

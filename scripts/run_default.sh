@@ -1,0 +1,6 @@
+#!/usr/bin/env bash
+# Set up (packages, configure, build) and run the default job. Extra arguments go to `vsgrasp run`.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/setup.sh
+exec "${VSGRASP_BUILD_DIR:-build}/runs/vsgrasp" run --controller oracle --episodes 20 --seed 1 --out out/default "$@"

@@ -1,0 +1,1 @@
+# Benchmarks: separate programs that print their measurements; run them by hand (see README).
