@@ -1,0 +1,1 @@
+# render: EGL offscreen renderer. Filled in by its module.
