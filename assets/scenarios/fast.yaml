@@ -1,0 +1,6 @@
+# Five times the paper's speed: 50 mm/s straight line in XY.
+name: fast
+motion:
+  type: line
+  speed_mps: 0.050
+  direction_deg: {min: 0, max: 360}

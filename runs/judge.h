@@ -1,0 +1,55 @@
+// Grasp success judged from contacts (DESIGN.md section 10). Pure logic over per-step samples, so it is
+// tested without a simulator; the episode runner fills the samples from the world's contacts.
+#pragma once
+
+#include <Eigen/Core>
+#include <optional>
+#include <string>
+
+#include "runs/outcome.h"
+#include "runs/scenario.h"
+
+namespace vsgrasp::runs {
+
+/// What the judge needs from one physics step (ground truth: judging only, never the controller's).
+struct JudgeSample {
+  double time_s = 0;
+  double left_force_n = 0;  // summed normal force between the left finger and the cube
+  double right_force_n = 0;
+  Eigen::Vector3d left_normal = Eigen::Vector3d::Zero();   // force-weighted contact normal on the cube
+  Eigen::Vector3d right_normal = Eigen::Vector3d::Zero();  // (world frame, pointing into the cube)
+  bool cube_touches_support = false;                       // any contact with tray or table
+  double cube_rise_m = 0;  // cube centre height minus its height before the lift
+  Eigen::Vector3d cube_in_tcp_m = Eigen::Vector3d::Zero();  // cube centre in the TCP frame
+};
+
+/// Result of judging one sample: empty while all holds, else the failure and a reason.
+struct JudgeFailure {
+  EpisodeOutcome outcome = EpisodeOutcome::kDropped;
+  std::string reason;
+};
+
+/// Judges the hold phase: every sample from hold start to hold end must show both fingers touching
+/// with opposing normals, no support contact, the cube risen by lift_m (within tolerance), and the
+/// cube within max_slip_m of where it sat in the hand at hold start.
+class HoldJudge {
+ public:
+  HoldJudge(const JudgeSpec& spec, double lift_m);
+
+  /// Feeds one sample; returns the first failure seen (and keeps returning it).
+  std::optional<JudgeFailure> observe(const JudgeSample& sample);
+
+  /// Worst cube-vs-hand displacement seen so far, m.
+  double max_slip_m() const { return max_slip_m_; }
+  int samples() const { return samples_; }
+
+ private:
+  JudgeSpec spec_;
+  double lift_m_;
+  int samples_ = 0;
+  Eigen::Vector3d cube_in_tcp_at_start_ = Eigen::Vector3d::Zero();
+  double max_slip_m_ = 0;
+  std::optional<JudgeFailure> failure_;
+};
+
+}  // namespace vsgrasp::runs

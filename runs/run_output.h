@@ -1,0 +1,37 @@
+// The output folder of a run, written so that nothing half-written is left under the final name:
+// everything goes to DIR.partial/ and is renamed to DIR/ when the run completes.
+#pragma once
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+namespace vsgrasp::runs {
+
+class RunOutput {
+ public:
+  /// Checks that `final_dir` can be written: if it exists and `overwrite` is false, throws
+  /// ScenarioError naming it and the --overwrite flag. Creates nothing yet.
+  RunOutput(std::filesystem::path final_dir, bool overwrite);
+
+  /// Creates the staging folder DIR.partial (a stale one from an interrupted run is removed).
+  void begin();
+  /// The folder to write into while the run is in progress.
+  const std::filesystem::path& staging_dir() const { return staging_; }
+  /// A per-episode sub-folder, e.g. episode_0003/, created on demand.
+  std::filesystem::path episode_dir(int episode) const;
+  /// Replaces DIR by the staging folder (atomic rename on one file system).
+  void commit();
+
+  const std::filesystem::path& final_dir() const { return final_; }
+
+ private:
+  std::filesystem::path final_;
+  std::filesystem::path staging_;
+  bool overwrite_;
+};
+
+/// Writes `text` to `path` through a temporary file and a rename.
+void write_file_atomically(const std::filesystem::path& path, const std::string& text);
+
+}  // namespace vsgrasp::runs

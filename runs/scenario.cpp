@@ -1,0 +1,114 @@
+#include "runs/scenario.h"
+
+#include <cmath>
+
+namespace vsgrasp::runs {
+namespace {
+
+MotionType motion_type_from(const std::string& name) {
+  if (name == "accel") return MotionType::kAccel;
+  if (name == "circle") return MotionType::kCircle;
+  return MotionType::kLine;
+}
+
+void read_cube(YamlMap m, CubeSpec& c) {
+  c.size_m = m.numbers("size_m", c.size_m, 0.01, 0.058);
+  c.mass_kg = m.number("mass_kg", c.mass_kg, 0.005, 2.0);
+  c.friction = m.number("friction", c.friction, 0.05, 3.0);
+  c.yaw_deg = m.interval("yaw_deg", c.yaw_deg, -180.0, 180.0);
+  m.finish();
+}
+
+void read_motion(YamlMap m, MotionSpec& s) {
+  s.type = motion_type_from(m.choice("type", to_string(s.type), {"line", "accel", "circle"}));
+  s.speed_mps = m.interval("speed_mps", s.speed_mps, 0.0, 0.2);
+  s.direction_deg = m.interval("direction_deg", s.direction_deg, -360.0, 360.0);
+  s.accel_mps2 = m.number("accel_mps2", s.accel_mps2, -0.1, 0.1);
+  s.circle_radius_m = m.number("circle_radius_m", s.circle_radius_m, 0.01, 0.2);
+  m.finish();
+}
+
+void read_workspace(YamlMap m, WorkspaceSpec& w) {
+  w.start_radius_m = m.interval("start_radius_m", w.start_radius_m, 0.3, 0.6);
+  w.start_azimuth_deg = m.interval("start_azimuth_deg", w.start_azimuth_deg, -140.0, 140.0);
+  w.reach_radius_m = m.interval("reach_radius_m", w.reach_radius_m, 0.3, 0.6);
+  w.reach_azimuth_deg = m.number("reach_azimuth_deg", w.reach_azimuth_deg, 0.0, 140.0);
+  w.path_check_s = m.number("path_check_s", w.path_check_s, 0.0, 600.0);
+  m.finish();
+}
+
+void read_camera(YamlMap m, CameraSpec& c) {
+  c.width = m.integer("width", c.width, 64, 4096);
+  c.height = m.integer("height", c.height, 48, 4096);
+  c.fov_y_deg = m.number("fov_y_deg", c.fov_y_deg, 10.0, 120.0);
+  c.rate_hz = m.number("rate_hz", c.rate_hz, 1.0, 240.0);
+  c.pixel_noise_std = m.number("pixel_noise_std", c.pixel_noise_std, 0.0, 50.0);
+  m.finish();
+}
+
+void read_grasp(YamlMap m, GraspSpec& g) {
+  g.approach_height_m = m.number("approach_height_m", g.approach_height_m, 0.02, 0.3);
+  g.descend_speed_mps = m.number("descend_speed_mps", g.descend_speed_mps, 0.005, 0.3);
+  g.lift_m = m.number("lift_m", g.lift_m, 0.01, 0.2);
+  g.hold_s = m.number("hold_s", g.hold_s, 0.0, 30.0);
+  g.close_force_n = m.number("close_force_n", g.close_force_n, 1.0, 40.0);
+  g.close_time_s = m.number("close_time_s", g.close_time_s, 0.1, 10.0);
+  m.finish();
+}
+
+void read_judge(YamlMap m, JudgeSpec& j) {
+  j.min_finger_force_n = m.number("min_finger_force_n", j.min_finger_force_n, 0.0, 50.0);
+  j.opposing_dot = m.number("opposing_dot", j.opposing_dot, -1.0, 0.0);
+  j.lift_tolerance_m = m.number("lift_tolerance_m", j.lift_tolerance_m, 0.0005, 0.05);
+  j.max_slip_m = m.number("max_slip_m", j.max_slip_m, 0.0005, 0.05);
+  m.finish();
+}
+
+}  // namespace
+
+std::string to_string(MotionType type) {
+  switch (type) {
+    case MotionType::kAccel:
+      return "accel";
+    case MotionType::kCircle:
+      return "circle";
+    case MotionType::kLine:
+      break;
+  }
+  return "line";
+}
+
+Scenario default_scenario() { return Scenario{}; }
+
+Scenario load_scenario(const std::string& path) {
+  YamlMap root = YamlMap::load_file(path);
+  Scenario s = default_scenario();
+  s.file = path;
+  s.name = root.text("name", s.name);
+  s.episode_timeout_s = root.number("episode_timeout_s", s.episode_timeout_s, 1.0, 600.0);
+  read_cube(root.map("cube"), s.cube);
+  read_motion(root.map("motion"), s.motion);
+  read_workspace(root.map("workspace"), s.workspace);
+  read_camera(root.map("camera"), s.camera);
+  read_grasp(root.map("grasp"), s.grasp);
+  read_judge(root.map("judge"), s.judge);
+  root.finish();
+  validate(s);
+  return s;
+}
+
+void validate(const Scenario& s) {
+  const std::string where = s.file.empty() ? "built-in scenario" : s.file;
+  const auto& w = s.workspace;
+  if (w.start_radius_m.min < w.reach_radius_m.min || w.start_radius_m.max > w.reach_radius_m.max) {
+    throw ScenarioError(where +
+                        ": key 'workspace.start_radius_m' must lie inside 'workspace.reach_radius_m'");
+  }
+  if (std::abs(w.start_azimuth_deg.min) > w.reach_azimuth_deg ||
+      std::abs(w.start_azimuth_deg.max) > w.reach_azimuth_deg) {
+    throw ScenarioError(
+        where + ": key 'workspace.start_azimuth_deg' must lie within +-'workspace.reach_azimuth_deg'");
+  }
+}
+
+}  // namespace vsgrasp::runs

@@ -1,0 +1,86 @@
+// A scenario: everything a user varies between runs, loaded from YAML (assets/scenarios/*.yaml).
+// Every key is optional; absent keys take the documented defaults below. Unknown keys, wrong types,
+// out-of-range values and NaN are errors (ScenarioError, exit code 2).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "runs/yaml_reader.h"
+
+namespace vsgrasp::runs {
+
+enum class MotionType { kLine, kAccel, kCircle };
+
+struct CubeSpec {
+  std::vector<double> size_m{0.05, 0.05, 0.03};  // x, y, z edge lengths (paper: 50x50x30 mm)
+  double mass_kg = 0.1;
+  double friction = 1.0;
+  Interval yaw_deg{-45.0, 45.0};  // initial yaw about z, drawn per episode
+};
+
+struct MotionSpec {
+  MotionType type = MotionType::kLine;
+  Interval speed_mps{0.010, 0.010};    // line/accel: initial speed; circle: speed along the circle
+  Interval direction_deg{0.0, 360.0};  // line/accel: heading in the world XY plane, drawn per episode
+  double accel_mps2 = 0.0;             // accel: along the heading (negative decelerates)
+  double circle_radius_m = 0.05;       // circle: radius; the circle passes through the start point
+};
+
+/// Where the cube may start and where it must stay: polar coordinates about the J1 axis.
+struct WorkspaceSpec {
+  Interval start_radius_m{0.44, 0.50};
+  Interval start_azimuth_deg{-35.0, 35.0};
+  Interval reach_radius_m{0.41, 0.53};  // the cube's path must stay in this band for path_check_s
+  double reach_azimuth_deg = 60.0;      // |azimuth| limit of that band
+  double path_check_s = 20.0;
+};
+
+struct CameraSpec {
+  int width = 640;
+  int height = 480;
+  double fov_y_deg = 60.0;
+  double rate_hz = 50.0;         // paper: Ts = 0.02 s
+  double pixel_noise_std = 0.0;  // Gaussian noise added to each channel, grey levels
+};
+
+struct GraspSpec {
+  double approach_height_m = 0.10;  // TCP above the cube top before descending
+  double descend_speed_mps = 0.05;
+  double lift_m = 0.05;
+  double hold_s = 2.0;
+  double close_force_n = 15.0;
+  double close_time_s = 1.0;  // time allowed for the jaws to close
+};
+
+struct JudgeSpec {
+  double min_finger_force_n = 0.2;  // a finger touches the cube with at least this normal force
+  double opposing_dot = -0.9;       // n_L . n_R below this
+  double lift_tolerance_m = 0.005;  // cube must rise by lift_m within this
+  double max_slip_m = 0.005;        // cube vs TCP motion during the hold
+};
+
+struct Scenario {
+  std::string name = "default";
+  std::string file;  // where it was loaded from ("" = built-in defaults)
+  double episode_timeout_s = 40.0;
+  CubeSpec cube;
+  MotionSpec motion;
+  WorkspaceSpec workspace;
+  CameraSpec camera;
+  GraspSpec grasp;
+  JudgeSpec judge;
+};
+
+/// The defaults (the paper's set-up: 10 mm/s straight line in XY, random start and heading).
+Scenario default_scenario();
+
+/// Loads and validates a scenario file. Throws ScenarioError naming the file, key and allowed range.
+Scenario load_scenario(const std::string& path);
+
+/// Checks cross-field constraints (e.g. the reach band contains the start band). Throws ScenarioError.
+void validate(const Scenario& scenario);
+
+std::string to_string(MotionType type);
+
+}  // namespace vsgrasp::runs

@@ -1,0 +1,176 @@
+#include "runs/yaml_reader.h"
+
+#include <cmath>
+#include <filesystem>
+#include <sstream>
+
+namespace vsgrasp::runs {
+namespace {
+
+std::string range_text(double lo, double hi) {
+  std::ostringstream s;
+  s << "[" << lo << ", " << hi << "]";
+  return s.str();
+}
+
+std::string describe(const YAML::Node& value) {
+  if (value.IsScalar()) return "'" + value.Scalar() + "'";
+  if (value.IsSequence()) return "a list";
+  if (value.IsMap()) return "a mapping";
+  return "nothing";
+}
+
+}  // namespace
+
+YamlMap::YamlMap(YAML::Node node, std::string key_path, std::shared_ptr<const std::string> file)
+    : node_(std::move(node)), key_path_(std::move(key_path)), file_(std::move(file)) {}
+
+YamlMap YamlMap::load_file(const std::string& path) {
+  auto file = std::make_shared<const std::string>(path);
+  if (!std::filesystem::is_regular_file(path)) {
+    throw ScenarioError(path +
+                        ": scenario file not found (give an existing .yaml file, e.g. "
+                        "assets/scenarios/paper.yaml)");
+  }
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path);
+  } catch (const YAML::Exception& e) {
+    throw ScenarioError(path + ":" + std::to_string(e.mark.line + 1) + ": not valid YAML: " + e.msg);
+  }
+  if (!root.IsMap()) {
+    throw ScenarioError(path + ": a scenario file must be a YAML mapping of sections (cube:, motion:, ...)");
+  }
+  return YamlMap(root, "", file);
+}
+
+std::string YamlMap::full_key(const std::string& key) const {
+  return key_path_.empty() ? key : key_path_ + "." + key;
+}
+
+void YamlMap::fail(const std::string& key, const YAML::Node& at, const std::string& what) const {
+  std::ostringstream s;
+  s << *file_;
+  if (at.IsDefined() && at.Mark().line >= 0) s << ":" << at.Mark().line + 1;
+  s << ": key '" << full_key(key) << "': " << what;
+  throw ScenarioError(s.str());
+}
+
+bool YamlMap::has(const std::string& key) const {
+  return node_.IsMap() && node_[key].IsDefined() && !node_[key].IsNull();
+}
+
+YAML::Node YamlMap::get(const std::string& key) {
+  read_.insert(key);
+  if (!node_.IsMap()) return YAML::Node(YAML::NodeType::Undefined);
+  return node_[key];
+}
+
+double YamlMap::parse_number(const std::string& key, const YAML::Node& value, double lo, double hi) const {
+  if (!value.IsScalar())
+    fail(key, value, "expected a number in " + range_text(lo, hi) + ", got " + describe(value));
+  double x = 0;
+  try {
+    x = value.as<double>();
+  } catch (const YAML::Exception&) {
+    fail(key, value, "expected a number in " + range_text(lo, hi) + ", got " + describe(value));
+  }
+  if (!std::isfinite(x))
+    fail(key, value, "expected a finite number in " + range_text(lo, hi) + ", got " + describe(value));
+  if (x < lo || x > hi)
+    fail(key, value, "out of range: allowed " + range_text(lo, hi) + ", got " + describe(value));
+  return x;
+}
+
+double YamlMap::number(const std::string& key, double fallback, double lo, double hi) {
+  const YAML::Node value = get(key);
+  if (!value.IsDefined() || value.IsNull()) return fallback;
+  return parse_number(key, value, lo, hi);
+}
+
+int YamlMap::integer(const std::string& key, int fallback, int lo, int hi) {
+  const YAML::Node value = get(key);
+  if (!value.IsDefined() || value.IsNull()) return fallback;
+  const double x = parse_number(key, value, lo, hi);
+  if (x != std::floor(x))
+    fail(key, value, "expected a whole number in " + range_text(lo, hi) + ", got " + describe(value));
+  return static_cast<int>(x);
+}
+
+bool YamlMap::boolean(const std::string& key, bool fallback) {
+  const YAML::Node value = get(key);
+  if (!value.IsDefined() || value.IsNull()) return fallback;
+  try {
+    if (value.IsScalar()) return value.as<bool>();
+  } catch (const YAML::Exception&) {
+  }
+  fail(key, value, "expected true or false, got " + describe(value));
+}
+
+std::string YamlMap::text(const std::string& key, const std::string& fallback) {
+  const YAML::Node value = get(key);
+  if (!value.IsDefined() || value.IsNull()) return fallback;
+  if (!value.IsScalar()) fail(key, value, "expected a text, got " + describe(value));
+  return value.Scalar();
+}
+
+std::string YamlMap::choice(const std::string& key, const std::string& fallback,
+                            const std::vector<std::string>& allowed) {
+  const YAML::Node value = get(key);
+  if (!value.IsDefined() || value.IsNull()) return fallback;
+  std::string allowed_text;
+  for (const auto& a : allowed) allowed_text += (allowed_text.empty() ? "" : ", ") + a;
+  if (!value.IsScalar()) fail(key, value, "expected one of {" + allowed_text + "}, got " + describe(value));
+  for (const auto& a : allowed)
+    if (value.Scalar() == a) return a;
+  fail(key, value, "expected one of {" + allowed_text + "}, got " + describe(value));
+}
+
+Interval YamlMap::interval(const std::string& key, Interval fallback, double lo, double hi) {
+  const YAML::Node value = get(key);
+  if (!value.IsDefined() || value.IsNull()) return fallback;
+  if (value.IsScalar()) {
+    const double x = parse_number(key, value, lo, hi);
+    return {x, x};
+  }
+  if (!value.IsMap()) fail(key, value, "expected a number or {min: a, max: b} within " + range_text(lo, hi));
+  YamlMap sub(value, full_key(key), file_);
+  Interval out{sub.number("min", fallback.min, lo, hi), sub.number("max", fallback.max, lo, hi)};
+  sub.finish();
+  if (out.min > out.max) fail(key, value, "min must not exceed max");
+  return out;
+}
+
+std::vector<double> YamlMap::numbers(const std::string& key, const std::vector<double>& fallback, double lo,
+                                     double hi) {
+  const YAML::Node value = get(key);
+  if (!value.IsDefined() || value.IsNull()) return fallback;
+  const std::string expect =
+      "expected a list of " + std::to_string(fallback.size()) + " numbers in " + range_text(lo, hi);
+  if (!value.IsSequence() || value.size() != fallback.size())
+    fail(key, value, expect + ", got " + describe(value));
+  std::vector<double> out;
+  for (const auto& item : value) out.push_back(parse_number(key, item, lo, hi));
+  return out;
+}
+
+YamlMap YamlMap::map(const std::string& key) {
+  const YAML::Node value = get(key);
+  if (value.IsDefined() && !value.IsNull() && !value.IsMap()) {
+    fail(key, value, "expected a mapping (a section of keys), got " + describe(value));
+  }
+  return YamlMap(value, full_key(key), file_);
+}
+
+void YamlMap::finish() const {
+  if (!node_.IsMap()) return;
+  for (const auto& item : node_) {
+    const std::string key = item.first.as<std::string>();
+    if (read_.count(key)) continue;
+    std::string allowed;
+    for (const auto& k : read_) allowed += (allowed.empty() ? "" : ", ") + k;
+    fail(key, item.first, "unknown key (allowed here: " + allowed + ")");
+  }
+}
+
+}  // namespace vsgrasp::runs
