@@ -1,7 +1,7 @@
 # runs: the episode runner and the vsgrasp CLI (sees every module). Parts owned by other modules add
 # their sources and libraries through their own .cmake file (critic.cmake: the learning library's CLI).
 set(RUNS_SOURCES
-  yaml_reader.cpp scenario.cpp outcome.cpp judge.cpp run_output.cpp)
+  yaml_reader.cpp scenario.cpp outcome.cpp judge.cpp run_output.cpp episode_setup.cpp)
 set(RUNS_LIBS "")
 include(${CMAKE_CURRENT_SOURCE_DIR}/critic.cmake OPTIONAL)
 
@@ -14,4 +14,4 @@ add_executable(vsgrasp main.cpp)
 target_link_libraries(vsgrasp PRIVATE vsgrasp_runs)
 
 vsgrasp_add_unit_tests(runs_tests LIBS vsgrasp_runs SOURCES
-  test/scenario_test.cpp test/judge_test.cpp test/seeding_test.cpp)
+  test/scenario_test.cpp test/judge_test.cpp test/seeding_test.cpp test/episode_setup_test.cpp)

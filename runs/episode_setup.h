@@ -1,0 +1,31 @@
+// Per-episode draws from the scenario: the cube's start, yaw and motion, from the episode seed only.
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+
+#include "runs/scenario.h"
+
+namespace vsgrasp::runs {
+
+/// One episode's initial conditions (world frame, SI units).
+struct EpisodeSetup {
+  std::uint64_t seed = 0;
+  Eigen::Vector2d cube_start_xy = Eigen::Vector2d::Zero();
+  double cube_yaw_rad = 0;
+  double heading_rad = 0;  // line/accel: direction of motion; circle: initial tangent
+  double speed_mps = 0;
+  double accel_mps2 = 0;
+  double circle_radius_m = 0;
+  int draws = 0;  // how many draws the reach check needed
+};
+
+/// Where the cube's centre is at time t for a setup (the tray's path; the cube rides on it).
+Eigen::Vector2d path_position(const EpisodeSetup& setup, MotionType type, double t_s);
+
+/// Draws the setup of an episode: start in the start band, heading/speed/yaw in their intervals,
+/// redrawn until the path stays in the reach band for workspace.path_check_s. Throws ScenarioError if
+/// no draw in 1000 fits (the scenario's bands cannot hold its motion).
+EpisodeSetup draw_episode_setup(const Scenario& scenario, std::uint64_t seed);
+
+}  // namespace vsgrasp::runs
