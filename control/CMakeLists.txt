@@ -1,1 +1,18 @@
-# control: filled in by its module
+# control: RV-M2 kinematics from the URDF (urdfdom, not Bullet), top-down IK, pre-grasp reference
+# features, the classical image-Jacobian servo (DESIGN.md section 9). Never includes Bullet or EGL.
+add_library(vsgrasp_control STATIC
+  arm_kinematics.cpp
+  command_math.cpp
+  ibvs_controller.cpp
+  image_features.cpp
+  pregrasp.cpp
+  top_down_ik.cpp)
+target_include_directories(vsgrasp_control PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(vsgrasp_control PUBLIC Eigen3::Eigen PkgConfig::URDFDOM vsgrasp_perception)
+
+vsgrasp_add_unit_tests(control_tests LIBS vsgrasp_control SOURCES
+  test/kinematics_test.cpp
+  test/top_down_ik_test.cpp
+  test/image_features_test.cpp
+  test/controller_input_test.cpp
+  test/ibvs_test.cpp)

@@ -1,1 +1,24 @@
-# learning: filled in by its module
+# learning: fuzzy critic (fuzzylite, FLL), DRNN with RTRL (Eigen), FIRL learner, checkpoints.
+# Depends on Eigen and fuzzylite only (DESIGN.md section 2): no simulator, no OpenCV.
+add_library(vsgrasp_learning STATIC
+  checkpoint.cpp
+  drnn.cpp
+  firl_learner.cpp
+  fuzzy_critic.cpp
+  image_error.cpp
+  sigma_schedule.cpp)
+target_include_directories(vsgrasp_learning PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(vsgrasp_learning PUBLIC Eigen3::Eigen PkgConfig::FUZZYLITE)
+
+# The critic command's tests compile runs/critic_command.cpp directly (the vsgrasp CLI target is the lead's).
+vsgrasp_add_unit_tests(learning_tests
+  LIBS vsgrasp_learning vsgrasp_opencv CLI11::CLI11
+  SOURCES
+    test/checkpoint_test.cpp
+    test/critic_command_test.cpp
+    test/drnn_rtrl_test.cpp
+    test/firl_update_test.cpp
+    test/fuzzy_critic_test.cpp
+    test/sigma_schedule_test.cpp
+    test/toy_learning_test.cpp
+    ${CMAKE_SOURCE_DIR}/runs/critic_command.cpp)

@@ -32,15 +32,8 @@ Eigen::Vector2d path_position(const EpisodeSetup& s, MotionType type, double t) 
   switch (type) {
     case MotionType::kLine:
       return s.cube_start_xy + heading * s.speed_mps * t;
-    case MotionType::kAccel: {
-      // speed may not reverse: a decelerating cube stops
-      double travel = s.speed_mps * t + 0.5 * s.accel_mps2 * t * t;
-      if (s.accel_mps2 < 0) {
-        const double t_stop = s.speed_mps / -s.accel_mps2;
-        if (t > t_stop) travel = s.speed_mps * t_stop + 0.5 * s.accel_mps2 * t_stop * t_stop;
-      }
-      return s.cube_start_xy + heading * travel;
-    }
+    case MotionType::kAccel:
+      return s.cube_start_xy + heading * (s.speed_mps * t + 0.5 * s.accel_mps2 * t * t);
     case MotionType::kCircle: {
       // centre to the left of the initial tangent; counter-clockwise
       const Eigen::Vector2d left(-heading.y(), heading.x());

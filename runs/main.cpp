@@ -4,6 +4,7 @@
 #include <exception>
 #include <iostream>
 
+#include "runs/run_command.h"
 #include "runs/scenario_error.h"
 
 #if __has_include("runs/critic_command.h")
@@ -14,6 +15,7 @@
 int main(int argc, char** argv) {
   CLI::App app{"vsgrasp: visual servoing and grasping of a moving cube with a simulated RV-M2"};
   app.require_subcommand(1);
+  vsgrasp::runs::add_run_command(app);
 #ifdef VSGRASP_HAS_CRITIC
   vsgrasp::runs::add_critic_command(app);
 #endif

@@ -23,7 +23,7 @@ void read_motion(YamlMap m, MotionSpec& s) {
   s.type = motion_type_from(m.choice("type", to_string(s.type), {"line", "accel", "circle"}));
   s.speed_mps = m.interval("speed_mps", s.speed_mps, 0.0, 0.2);
   s.direction_deg = m.interval("direction_deg", s.direction_deg, -360.0, 360.0);
-  s.accel_mps2 = m.number("accel_mps2", s.accel_mps2, -0.1, 0.1);
+  s.accel_mps2 = m.number("accel_mps2", s.accel_mps2, 0.0, 0.1);
   s.circle_radius_m = m.number("circle_radius_m", s.circle_radius_m, 0.01, 0.2);
   m.finish();
 }

@@ -9,7 +9,7 @@ packages=(
   libeigen3-dev libbullet-dev liburdfdom-dev liburdfdom-tools
   libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev
   libegl-dev libgl-dev libopengl-dev libegl-mesa0 libgl1-mesa-dri libglx-mesa0
-  libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libfuzzylite-dev
+  libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libfuzzylite-dev libtinyxml-dev
   libgtest-dev
 )
 missing=()

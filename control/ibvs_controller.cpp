@@ -1,0 +1,158 @@
+#include "control/ibvs_controller.h"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "control/command_math.h"
+
+namespace vsgrasp::control {
+
+std::string to_string(IbvsVariant v) {
+  switch (v) {
+    case IbvsVariant::kPlain:
+      return "plain";
+    case IbvsVariant::kKalmanPrediction:
+      return "kalman";
+    case IbvsVariant::kFeedForward:
+      return "feedforward";
+  }
+  return "?";
+}
+
+std::string to_string(ControlStatus s) { return s == ControlStatus::kOk ? "ok" : "target_lost"; }
+
+IbvsController::IbvsController(const ArmKinematics& arm, const render::Intrinsics& intrinsics,
+                               const CubeModel& cube, const ReferenceFeatures& reference,
+                               const IbvsConfig& config)
+    : arm_(arm), intrinsics_(intrinsics), cube_(cube), reference_(reference), config_(config) {
+  check_intrinsics(intrinsics_);
+  if (!(config_.gain_per_s > 0.0 && std::isfinite(config_.gain_per_s)))
+    throw std::invalid_argument("IbvsConfig::gain_per_s must be > 0, got " +
+                                std::to_string(config_.gain_per_s));
+  if (!(config_.speed_fraction > 0.0 && config_.speed_fraction <= 1.0))
+    throw std::invalid_argument("IbvsConfig::speed_fraction must be in (0, 1], got " +
+                                std::to_string(config_.speed_fraction));
+  if (config_.min_corners < 1 || config_.min_corners > kNumCorners)
+    throw std::invalid_argument("IbvsConfig::min_corners must be 1..4, got " +
+                                std::to_string(config_.min_corners));
+  if (!(reference_.depth_m > 0.0))
+    throw std::invalid_argument(
+        "IbvsController: reference depth must be > 0; build it with reference_features()");
+  if (config_.variant == IbvsVariant::kFeedForward && !config_.kalman_ego_compensation)
+    throw std::invalid_argument(
+        "IbvsConfig: the feed-forward variant needs kalman_ego_compensation = true (the raw-coordinate "
+        "filter's "
+        "velocity includes the camera's own motion)");
+  max_speed_ = config_.speed_fraction * arm_.max_speed_radps();
+  if (config_.variant != IbvsVariant::kPlain)
+    predictor_ = std::make_unique<perception::CornerPredictor>(config_.kalman);
+}
+
+void IbvsController::reset() {
+  if (predictor_) predictor_->reset();
+  order_valid_ = false;
+  has_prev_ = false;
+  j_prev_.setZero();
+}
+
+Eigen::Matrix<double, 2 * kNumCorners, kNumArmJoints> IbvsController::image_jacobian(
+    const ArmKinematics& arm, const render::Intrinsics& k, const Corners2d& px, double z, const Vector5d& q) {
+  // cJc = cVe eJe: the camera twist in the camera frame per joint rate
+  const Jacobian6x5 cjc = arm.camera_jacobian_in_camera(q);
+  Eigen::Matrix<double, 2 * kNumCorners, kNumArmJoints> j;
+  for (int i = 0; i < kNumCorners; ++i) j.middleRows<2>(2 * i) = point_interaction_px(k, px[i], z) * cjc;
+  return j;
+}
+
+IbvsOutput IbvsController::step(const ControllerInput& in) {
+  const Vector5d& q = in.joints.q_rad;
+  if (!q.allFinite()) throw std::invalid_argument("IbvsController::step: non-finite joint readings");
+  IbvsOutput out;
+  const perception::CornerMeasurement& m = in.corners;
+
+  // features s (detector order) and which corners are usable
+  Corners2d s{};
+  std::array<bool, kNumCorners> use{};
+  Corners2d target_vel{};
+  if (!predictor_) {
+    for (int i = 0; i < kNumCorners; ++i) {
+      use[i] = m.visible[i] && m.px[i].allFinite();
+      s[i] = use[i] ? m.px[i] : Eigen::Vector2d::Zero();
+    }
+  } else {
+    // ego shift: the image motion the camera's own motion caused since the last frame (first order)
+    Eigen::Matrix<double, 2 * kNumCorners, 1> ego = Eigen::Matrix<double, 2 * kNumCorners, 1>::Zero();
+    if (has_prev_ && config_.kalman_ego_compensation) ego = j_prev_ * (q - q_prev_);
+    const perception::CornerPrediction& p = predictor_->update(m, ego);
+    for (int i = 0; i < kNumCorners; ++i) {
+      use[i] = p.tracked[i];
+      if (!use[i]) continue;
+      s[i] = config_.variant == IbvsVariant::kKalmanPrediction ? p.predicted_px[i]
+                                                               : p.position_px[i];  // eq. (6)
+      target_vel[i] = p.velocity_pxps[i];
+    }
+  }
+  int n = 0;
+  for (bool u : use) n += u ? 1 : 0;
+  out.used = use;
+  out.features_px = s;
+
+  // match corners to s* by image position when all four are there
+  if (n == kNumCorners) {
+    order_ = clockwise_order(s);
+    order_valid_ = true;
+  }
+  if (order_valid_)
+    for (int k = 0; k < kNumCorners; ++k) out.reference_px[order_[k]] = reference_.px[k];
+
+  // depth estimate
+  out.depth_m = reference_.depth_m;
+  if (config_.depth_mode == DepthMode::kApparentSize && n == kNumCorners)
+    out.depth_m = depth_from_apparent_size(intrinsics_, s, cube_.size_m.x());
+
+  // image Jacobian of all corners with a position (zero rows for the others), kept for the next ego shift
+  Corners2d s_full = s;
+  for (int i = 0; i < kNumCorners; ++i)
+    if (!use[i]) s_full[i] = Eigen::Vector2d(intrinsics_.cx, intrinsics_.cy);
+  Eigen::Matrix<double, 2 * kNumCorners, kNumArmJoints> j_full =
+      image_jacobian(arm_, intrinsics_, s_full, out.depth_m, q);
+  for (int i = 0; i < kNumCorners; ++i)
+    if (!use[i]) j_full.middleRows<2>(2 * i).setZero();
+  j_prev_ = j_full;
+  q_prev_ = q;
+  has_prev_ = true;
+
+  std::array<bool, kNumCorners> measured{};
+  for (int i = 0; i < kNumCorners; ++i) measured[i] = m.visible[i] && m.px[i].allFinite();
+  if (order_valid_) out.measured_err_px = mean_corner_error_px(m.px, out.reference_px, measured);  // eq. (14)
+
+  if (n < config_.min_corners || !order_valid_) {
+    out.status = ControlStatus::kTargetLost;
+    return out;
+  }
+  out.err_px = mean_corner_error_px(s, out.reference_px, use);  // eq. (14)
+
+  // stack the used rows: J (2n x 5), lambda e + f (2n)
+  Eigen::MatrixXd j(2 * n, kNumArmJoints);
+  Eigen::VectorXd rhs(2 * n);
+  for (int i = 0, r = 0; i < kNumCorners; ++i) {
+    if (!use[i]) continue;
+    j.middleRows(r, 2) = j_full.middleRows<2>(2 * i);
+    Eigen::Vector2d f = config_.gain_per_s * (s[i] - out.reference_px[i]);
+    if (config_.variant == IbvsVariant::kFeedForward) f += target_vel[i];
+    rhs.segment<2>(r) = f;
+    r += 2;
+  }
+  const DampedPinv pinv = damped_pinv(j, config_.sigma_threshold_px, config_.max_damping_px);
+  out.sigma_min = pinv.sigma_min;
+  out.sigma_max = pinv.sigma_max;
+  out.damping = pinv.damping;
+  out.qdot_unsaturated_radps = -pinv.pinv * rhs;
+  out.qdot_radps = out.qdot_unsaturated_radps;
+  out.saturation_scale = saturate_whole_vector(&out.qdot_radps, max_speed_);
+  out.status = ControlStatus::kOk;
+  return out;
+}
+
+}  // namespace vsgrasp::control

@@ -1,0 +1,85 @@
+#include "control/image_features.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+#include <string>
+
+namespace vsgrasp::control {
+
+void check_intrinsics(const render::Intrinsics& k) {
+  if (!(k.fx > 0 && k.fy > 0 && k.width > 0 && k.height > 0))
+    throw std::invalid_argument("camera intrinsics need fx, fy > 0 and a positive image size, got fx " +
+                                std::to_string(k.fx) + " fy " + std::to_string(k.fy) + " size " +
+                                std::to_string(k.width) + "x" + std::to_string(k.height));
+}
+
+Eigen::Vector2d project_px(const render::Intrinsics& k, const Eigen::Vector3d& p) {
+  if (!(p.z() > 0.0))
+    throw std::invalid_argument(
+        "project_px: point is not in front of the camera (z = " + std::to_string(p.z()) + " m)");
+  return {k.fx * p.x() / p.z() + k.cx, k.fy * p.y() / p.z() + k.cy};
+}
+
+Eigen::Vector2d normalised(const render::Intrinsics& k, const Eigen::Vector2d& px) {
+  return {(px.x() - k.cx) / k.fx, (px.y() - k.cy) / k.fy};
+}
+
+PointInteraction point_interaction(double x, double y, double z) {
+  if (!(z > 0.0))
+    throw std::invalid_argument("point_interaction: depth must be > 0, got " + std::to_string(z) + " m");
+  PointInteraction l;
+  l << -1.0 / z, 0.0, x / z, x * y, -(1.0 + x * x), y,  //
+      0.0, -1.0 / z, y / z, 1.0 + y * y, -x * y, -x;
+  return l;
+}
+
+PointInteraction point_interaction_px(const render::Intrinsics& k, const Eigen::Vector2d& px, double z) {
+  const Eigen::Vector2d n = normalised(k, px);
+  PointInteraction l = point_interaction(n.x(), n.y(), z);
+  l.row(0) *= k.fx;
+  l.row(1) *= k.fy;
+  return l;
+}
+
+double mean_corner_error_px(const Corners2d& s, const Corners2d& ref,
+                            const std::array<bool, kNumCorners>& use) {
+  // eq. (14)
+  double sum = 0.0;
+  int n = 0;
+  for (int i = 0; i < kNumCorners; ++i) {
+    if (!use[i]) continue;
+    sum += (s[i] - ref[i]).norm();
+    ++n;
+  }
+  return n > 0 ? sum / n : 0.0;
+}
+
+std::array<int, kNumCorners> clockwise_order(const Corners2d& px) {
+  Eigen::Vector2d c = Eigen::Vector2d::Zero();
+  for (const auto& p : px) c += p / kNumCorners;
+  std::array<double, kNumCorners> key{};
+  for (int i = 0; i < kNumCorners; ++i) {
+    // angle from the start of the top-left sector (pointing left, -180 deg), increasing clockwise on screen
+    const double a = std::atan2(px[i].y() - c.y(), px[i].x() - c.x());
+    key[i] = std::fmod(a + std::numbers::pi, 2.0 * std::numbers::pi);
+  }
+  std::array<int, kNumCorners> order{0, 1, 2, 3};
+  std::sort(order.begin(), order.end(), [&](int a, int b) { return key[a] < key[b]; });
+  return order;
+}
+
+double depth_from_apparent_size(const render::Intrinsics& k, const Corners2d& px, double edge_m) {
+  const std::array<int, kNumCorners> o = clockwise_order(px);
+  double sum = 0.0;
+  for (int i = 0; i < kNumCorners; ++i) sum += (px[o[i]] - px[o[(i + 1) % kNumCorners]]).norm();
+  const double mean_edge_px = sum / kNumCorners;
+  if (!(mean_edge_px > 1e-6) || !(edge_m > 0.0))
+    throw std::invalid_argument("depth_from_apparent_size: degenerate corners (mean edge " +
+                                std::to_string(mean_edge_px) + " px) or edge " + std::to_string(edge_m) +
+                                " m");
+  return std::sqrt(k.fx * k.fy) * edge_m / mean_edge_px;
+}
+
+}  // namespace vsgrasp::control

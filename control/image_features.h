@@ -1,0 +1,52 @@
+// Point features of the classical servo (DESIGN.md section 9): projection, normalised coordinates, the
+// point interaction matrix, the image error of eq. (14), the canonical corner order and a depth estimate.
+#pragma once
+
+#include <Eigen/Core>
+#include <array>
+
+#include "perception/corner_measurement.h"
+#include "sim/render/scene.h"  // render::Intrinsics (plain data, no simulator code)
+
+namespace vsgrasp::control {
+
+using perception::kNumCorners;
+using Corners2d = std::array<Eigen::Vector2d, kNumCorners>;
+/// Stacked features [u0 v0 u1 v1 u2 v2 u3 v3] (px) or normalised [x0 y0 ...].
+using Features8 = Eigen::Matrix<double, 2 * kNumCorners, 1>;
+/// Interaction matrix of one point: 2x6, columns [v_x v_y v_z w_x w_y w_z] of the camera twist.
+using PointInteraction = Eigen::Matrix<double, 2, 6>;
+
+/// Throws std::invalid_argument unless fx, fy > 0 and width, height > 0.
+void check_intrinsics(const render::Intrinsics& k);
+
+/// Pinhole projection of p_c (optical frame, z forward, m) to pixels: u = fx x/z + cx, v = fy y/z + cy.
+/// Requires p_c.z() > 0 (throws std::invalid_argument otherwise).
+Eigen::Vector2d project_px(const render::Intrinsics& k, const Eigen::Vector3d& p_c);
+
+/// Normalised image coordinates (x, y) = ((u - cx)/fx, (v - cy)/fy).
+Eigen::Vector2d normalised(const render::Intrinsics& k, const Eigen::Vector2d& px);
+
+/// Point interaction matrix in normalised coordinates (DESIGN.md section 9), x' = L [v; w] for the camera
+/// twist (v, w) expressed in the camera frame:
+///   Lx = [-1/Z, 0, x/Z, x y, -(1 + x^2), y],  Ly = [0, -1/Z, y/Z, 1 + y^2, -x y, -x].  Z > 0 (m).
+PointInteraction point_interaction(double x, double y, double z_m);
+
+/// The same in pixels: diag(fx, fy) L(x, y, Z) with (x, y) = normalised(px). Rows are d(u, v)/dt (px/s).
+PointInteraction point_interaction_px(const render::Intrinsics& k, const Eigen::Vector2d& px, double z_m);
+
+/// Eq. (14): e = (1/N) sum_i |s_i - s*_i| over the N corners with use[i] (px); 0 when N = 0.
+double mean_corner_error_px(const Corners2d& s_px, const Corners2d& s_ref_px,
+                            const std::array<bool, kNumCorners>& use = {true, true, true, true});
+
+/// Canonical order of four corners as seen in the image: order[k] = index of the k-th corner, starting at
+/// the corner in the top-left sector around the centroid (angle -135 deg +- 45 deg, v down) and going
+/// clockwise on screen (top-left, top-right, bottom-right, bottom-left for an axis-aligned square).
+std::array<int, kNumCorners> clockwise_order(const Corners2d& px);
+
+/// Depth of a fronto-parallel square of edge edge_m from its apparent size: Z = sqrt(fx fy) edge_m / mean
+/// edge length in px (the four edges of the corners in clockwise order). Exact for a top face parallel to
+/// the image plane; throws std::invalid_argument when the corners are degenerate.
+double depth_from_apparent_size(const render::Intrinsics& k, const Corners2d& px, double edge_m);
+
+}  // namespace vsgrasp::control

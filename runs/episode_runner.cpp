@@ -1,0 +1,190 @@
+#include "runs/episode_runner.h"
+
+#include <chrono>
+#include <cmath>
+#include <optional>
+
+#include "control/arm_kinematics.h"
+#include "runs/csv_writer.h"
+#include "runs/episode_setup.h"
+#include "runs/judge.h"
+#include "runs/oracle_controller.h"
+#include "runs/scenario_error.h"
+#include "sim/world.h"
+
+namespace vsgrasp::runs {
+namespace {
+
+sim::TrayMotion tray_motion(const Scenario& scenario, const EpisodeSetup& s) {
+  const Eigen::Vector2d heading(std::cos(s.heading_rad), std::sin(s.heading_rad));
+  switch (scenario.motion.type) {
+    case MotionType::kLine:
+      return sim::TrayMotion::line(s.cube_start_xy, heading, s.speed_mps);
+    case MotionType::kAccel:
+      return sim::TrayMotion::constant_acceleration(s.cube_start_xy, heading * s.speed_mps,
+                                                    heading * s.accel_mps2);
+    case MotionType::kCircle: {
+      const Eigen::Vector2d left(-heading.y(), heading.x());
+      const Eigen::Vector2d centre = s.cube_start_xy + left * s.circle_radius_m;
+      const Eigen::Vector2d from_centre = s.cube_start_xy - centre;
+      return sim::TrayMotion::circle(centre, s.circle_radius_m, s.speed_mps / s.circle_radius_m,
+                                     std::atan2(from_centre.y(), from_centre.x()));
+    }
+  }
+  return sim::TrayMotion::stationary(s.cube_start_xy);
+}
+
+sim::WorldConfig world_config(const Scenario& scenario, const EpisodeSetup& setup) {
+  sim::WorldConfig c;
+  // a table large enough for every path the workspace bands allow
+  c.table.centre_xy_m = Eigen::Vector2d(0.42, 0.0);
+  c.table.size_xy_m = Eigen::Vector2d(0.54, 1.2);
+  c.tray.motion = tray_motion(scenario, setup);
+  c.cube.size_m = Eigen::Vector3d(scenario.cube.size_m[0], scenario.cube.size_m[1], scenario.cube.size_m[2]);
+  c.cube.mass_kg = scenario.cube.mass_kg;
+  c.cube.friction = scenario.cube.friction;
+  c.cube.yaw_rad = setup.cube_yaw_rad;
+  c.gripper.force_n = scenario.grasp.close_force_n;
+  return c;
+}
+
+bool is_arm_link(const sim::World& world, const std::string& body) {
+  return body != world.finger_link_name(sim::Finger::kLeft) &&
+         body != world.finger_link_name(sim::Finger::kRight) && body != "cube" && body != "tray" &&
+         body != "table" && body != "ground";
+}
+
+/// An arm link (not a finger) touching the table, tray, cube or ground: a collision.
+std::optional<std::string> arm_collision(const sim::World& world) {
+  for (const auto& c : world.contacts()) {
+    if (c.distance_m > 0.0) continue;
+    const bool a_arm = is_arm_link(world, c.body_a), b_arm = is_arm_link(world, c.body_b);
+    if (a_arm != b_arm) return (a_arm ? c.body_a : c.body_b) + " hit " + (a_arm ? c.body_b : c.body_a);
+  }
+  return std::nullopt;
+}
+
+std::vector<std::string> trajectory_columns() {
+  std::vector<std::string> cols = {"time_s", "phase"};
+  for (int j = 1; j <= 5; ++j) cols.push_back("q" + std::to_string(j) + "_rad");
+  for (int j = 1; j <= 5; ++j) cols.push_back("qd" + std::to_string(j) + "_radps");
+  for (const char* c : {"opening_m", "cube_x_m", "cube_y_m", "cube_z_m", "cube_qw", "cube_qx", "cube_qy",
+                        "cube_qz", "tcp_x_m", "tcp_y_m", "tcp_z_m", "left_force_n", "right_force_n"}) {
+    cols.push_back(c);
+  }
+  return cols;
+}
+
+}  // namespace
+
+std::vector<std::string> available_controllers() { return {"oracle"}; }
+
+void check_run_options(const RunOptions& options) {
+  const auto names = available_controllers();
+  if (std::find(names.begin(), names.end(), options.controller) == names.end()) {
+    throw ScenarioError("--controller " + options.controller + ": not available (available: oracle)");
+  }
+}
+
+EpisodeResult run_episode(const Scenario& scenario, const RunOptions& options, int episode,
+                          std::uint64_t seed, const std::filesystem::path& episode_dir) {
+  const auto wall_start = std::chrono::steady_clock::now();
+  EpisodeResult result;
+  result.episode = episode;
+  result.seed = seed;
+  const EpisodeSetup setup = draw_episode_setup(scenario, seed);
+  result.extra["cube_start_xy_m"] = {setup.cube_start_xy.x(), setup.cube_start_xy.y()};
+  result.extra["cube_yaw_rad"] = setup.cube_yaw_rad;
+  result.extra["heading_rad"] = setup.heading_rad;
+  result.extra["speed_mps"] = setup.speed_mps;
+
+  sim::World world(world_config(scenario, setup));
+  const auto arm = control::ArmKinematics::rvm2();
+  OracleController oracle(arm, scenario.grasp);
+  const int steps_per_frame =
+      std::max(1, static_cast<int>(std::lround(1.0 / (scenario.camera.rate_hz * world.dt_s()))));
+  const double frame_dt = steps_per_frame * world.dt_s();
+  const double cube_height = scenario.cube.size_m[2];
+
+  CsvWriter log(episode_dir / "trajectory.csv", trajectory_columns());
+  std::optional<HoldJudge> judge;
+  double lift_start_cube_z = 0;
+  std::optional<JudgeFailure> failure;
+  OracleCommand cmd;
+
+  const auto finish = [&](EpisodeOutcome outcome, const std::string& reason) {
+    result.outcome = outcome;
+    result.reason = reason;
+    result.sim_time_s = world.time_s();
+    result.time_to_grasp_s = oracle.grasp_time_s();
+    result.max_slip_m = judge ? judge->max_slip_m() : 0.0;
+    result.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+    return result;
+  };
+
+  for (std::int64_t step = 0;; ++step) {
+    const bool frame = step % steps_per_frame == 0;
+    const auto left = sim::summarize(world.cube_finger_contacts(sim::Finger::kLeft));
+    const auto right = sim::summarize(world.cube_finger_contacts(sim::Finger::kRight));
+    const Eigen::Isometry3d cube_pose = world.cube_pose();
+    const Eigen::Isometry3d tcp_pose = world.frame_pose("tcp");
+
+    if (frame) {
+      // control at the camera rate
+      OracleObservation obs;
+      obs.time_s = world.time_s();
+      obs.cube_pose = cube_pose;
+      obs.cube_velocity_mps = world.cube_linear_velocity();
+      obs.cube_height_m = cube_height;
+      obs.q_rad = world.joint_positions();
+      obs.left_force_n = left.normal_force_n;
+      obs.right_force_n = right.normal_force_n;
+      const GraspPhase before = oracle.phase();
+      cmd = oracle.update(obs, frame_dt);
+      if (cmd.ik_failed) return finish(EpisodeOutcome::kUnreachable, cmd.ik_message);
+      world.set_position_targets(cmd.q_target_rad);
+      if (cmd.close_gripper) world.close_gripper();
+      if (before != GraspPhase::kLift && oracle.phase() == GraspPhase::kLift)
+        lift_start_cube_z = cube_pose.translation().z();
+      if (oracle.phase() == GraspPhase::kHold && !judge) judge.emplace(scenario.judge, scenario.grasp.lift_m);
+    }
+    if (frame || options.log_steps) {
+      const Eigen::VectorXd q = world.joint_positions(), qd = world.joint_velocities();
+      const Eigen::Quaterniond rot(cube_pose.linear());
+      log.add(world.time_s()).add(to_string(oracle.phase()));
+      for (int j = 0; j < 5; ++j) log.add(q(j));
+      for (int j = 0; j < 5; ++j) log.add(qd(j));
+      log.add(world.gripper_opening_m());
+      for (int k = 0; k < 3; ++k) log.add(cube_pose.translation()(k));
+      log.add(rot.w()).add(rot.x()).add(rot.y()).add(rot.z());
+      for (int k = 0; k < 3; ++k) log.add(tcp_pose.translation()(k));
+      log.add(left.normal_force_n).add(right.normal_force_n);
+      log.end_row();
+    }
+
+    // judge every physics step of the hold
+    if (judge && oracle.phase() == GraspPhase::kHold) {
+      JudgeSample s;
+      s.time_s = world.time_s();
+      s.left_force_n = left.normal_force_n;
+      s.right_force_n = right.normal_force_n;
+      s.left_normal = left.normal_on_b;
+      s.right_normal = right.normal_on_b;
+      s.cube_touches_support = sim::summarize(world.cube_support_contacts()).points > 0;
+      s.cube_rise_m = cube_pose.translation().z() - lift_start_cube_z;
+      s.cube_in_tcp_m = tcp_pose.inverse() * cube_pose.translation();
+      if (auto f = judge->observe(s)) return finish(f->outcome, f->reason);
+    }
+    if (oracle.phase() == GraspPhase::kDone) return finish(EpisodeOutcome::kSuccess, "");
+    if (oracle.phase() == GraspPhase::kApproach || oracle.phase() == GraspPhase::kDescend) {
+      if (auto hit = arm_collision(world)) return finish(EpisodeOutcome::kCollision, *hit);
+    }
+    if (world.diverged()) return finish(EpisodeOutcome::kPhysicsDiverged, "non-finite or exploding state");
+    if (world.time_s() >= scenario.episode_timeout_s) {
+      return finish(EpisodeOutcome::kTimeout, "phase " + to_string(oracle.phase()) + " at the timeout");
+    }
+    world.step();
+  }
+}
+
+}  // namespace vsgrasp::runs

@@ -1,0 +1,72 @@
+// The "oracle": an upper-bound baseline that reads the cube's TRUE pose and velocity from the simulator
+// (DESIGN.md section 1 allows this for one clearly named baseline only). It brings the TCP above the
+// moving cube by inverse kinematics, descends while tracking it, closes, lifts and holds.
+#pragma once
+
+#include <Eigen/Geometry>
+#include <string>
+
+#include "control/arm_kinematics.h"
+#include "control/top_down_ik.h"
+#include "runs/scenario.h"
+
+namespace vsgrasp::runs {
+
+enum class GraspPhase { kApproach, kDescend, kClose, kLift, kHold, kDone };
+std::string to_string(GraspPhase phase);
+
+/// Ground truth the oracle reads (never given to the closed-loop controllers).
+struct OracleObservation {
+  double time_s = 0;
+  Eigen::Isometry3d cube_pose = Eigen::Isometry3d::Identity();  // world_T_cube, centre
+  Eigen::Vector3d cube_velocity_mps = Eigen::Vector3d::Zero();
+  double cube_height_m = 0.03;                          // edge length along z
+  control::Vector5d q_rad = control::Vector5d::Zero();  // measured joints
+  double left_force_n = 0, right_force_n = 0;           // finger-cube normal forces
+};
+
+struct OracleCommand {
+  control::Vector5d q_target_rad = control::Vector5d::Zero();
+  bool close_gripper = false;
+  bool ik_failed = false;
+  std::string ik_message;
+};
+
+class OracleController {
+ public:
+  OracleController(const control::ArmKinematics& arm, const GraspSpec& grasp);
+
+  /// One control period: updates the phase and returns the joint targets. Call at the camera rate.
+  OracleCommand update(const OracleObservation& obs, double dt_s);
+
+  GraspPhase phase() const { return phase_; }
+  /// Sim time at which the jaws closed on the cube (lift began); -1 before.
+  double grasp_time_s() const { return grasp_time_s_; }
+  /// Time the current phase began.
+  double phase_start_s() const { return phase_start_s_; }
+
+  static constexpr double kLead_s = 0.08;             // look-ahead on the cube's motion (servo lag)
+  static constexpr double kTipClearance_m = 0.005;    // fingertips this far above the tray at the grasp
+  static constexpr double kTcpAboveTips_m = 0.010;    // rvm2.urdf: tcp at 0.170 m, fingertips at 0.180 m
+  static constexpr double kAlignTolerance_m = 0.003;  // TCP within this of the target to move on
+  static constexpr double kLiftSpeed_mps = 0.05;
+
+ private:
+  void enter(GraspPhase phase, double t);
+
+  const control::ArmKinematics& arm_;
+  control::TopDownIk ik_;
+  GraspSpec grasp_;
+  GraspPhase phase_ = GraspPhase::kApproach;
+  double phase_start_s_ = 0;
+  double grasp_time_s_ = -1;
+  double z_cmd_m_ = 0;                                   // commanded TCP height
+  Eigen::Vector2d xy_hold_m_ = Eigen::Vector2d::Zero();  // where the lift happens
+  double lift_from_z_m_ = 0;
+  Eigen::Vector2d close_xy_m_ = Eigen::Vector2d::Zero();          // TCP target when the jaws start closing
+  Eigen::Vector2d close_velocity_mps_ = Eigen::Vector2d::Zero();  // and the cube's velocity then
+  double jaw_yaw_rad_ = 0;
+  int settled_frames_ = 0;
+};
+
+}  // namespace vsgrasp::runs

@@ -1,0 +1,139 @@
+#include "runs/run_command.h"
+
+#include <algorithm>
+#include <chrono>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <map>
+#include <memory>
+#include <nlohmann/json.hpp>
+
+#include "runs/episode_runner.h"
+#include "runs/run_output.h"
+#include "runs/scenario.h"
+#include "runs/seeding.h"
+
+namespace vsgrasp::runs {
+namespace {
+
+struct RunArgs {
+  std::string scenario_file;
+  std::string out_dir;
+  bool overwrite = false;
+  int episodes = 10;
+  int first_episode = 0;
+  std::uint64_t seed = 1;
+  double speed_mps = -1;
+  RunOptions options;
+};
+
+double median(std::vector<double> v) {
+  if (v.empty()) return -1;
+  std::sort(v.begin(), v.end());
+  const size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+nlohmann::ordered_json summarise(const Scenario& scenario, const RunArgs& args,
+                                 const std::vector<EpisodeResult>& results, double wall_s) {
+  int successes = 0;
+  double sim_s = 0;
+  std::map<std::string, int> outcomes;
+  std::vector<double> grasp_times;
+  for (const auto& r : results) {
+    successes += r.success();
+    sim_s += r.sim_time_s;
+    ++outcomes[to_string(r.outcome)];
+    if (r.success()) grasp_times.push_back(r.time_to_grasp_s);
+  }
+  nlohmann::ordered_json j;
+  j["scenario"] = scenario.name;
+  j["scenario_file"] = scenario.file;
+  j["controller"] = args.options.controller;
+  j["base_seed"] = args.seed;
+  j["first_episode"] = args.first_episode;
+  j["episodes"] = results.size();
+  j["successes"] = successes;
+  j["success_rate"] = results.empty() ? 0.0 : static_cast<double>(successes) / results.size();
+  j["outcomes"] = outcomes;
+  j["median_time_to_grasp_s"] =
+      grasp_times.empty() ? nlohmann::ordered_json() : nlohmann::ordered_json(median(grasp_times));
+  j["sim_time_s"] = sim_s;
+  (void)wall_s;  // wall time goes to stderr and timing.json, so summary.json is reproducible byte for byte
+  return j;
+}
+
+void run(const RunArgs& args) {
+  // validate everything before any output exists
+  Scenario scenario = args.scenario_file.empty() ? default_scenario() : load_scenario(args.scenario_file);
+  if (args.speed_mps >= 0) scenario.motion.speed_mps = {args.speed_mps, args.speed_mps};
+  validate(scenario);
+  RunOutput output(args.out_dir.empty() ? "out/" + scenario.name : args.out_dir, args.overwrite);
+  check_run_options(args.options);
+
+  output.begin();
+  std::ofstream results_file(output.staging_dir() / "results.jsonl");
+  std::vector<EpisodeResult> results;
+  const auto start = std::chrono::steady_clock::now();
+  for (int i = 0; i < args.episodes; ++i) {
+    const int episode = args.first_episode + i;
+    const std::uint64_t seed = episode_seed(args.seed, episode);
+    EpisodeResult r = run_episode(scenario, args.options, episode, seed, output.episode_dir(episode));
+    results_file << to_json(r).dump() << "\n" << std::flush;
+    results.push_back(r);
+    const int successes =
+        static_cast<int>(std::count_if(results.begin(), results.end(), [](auto& x) { return x.success(); }));
+    std::cerr << "episode " << std::setw(4) << episode << "  [" << i + 1 << "/" << args.episodes << "]  "
+              << std::setw(16) << std::left << to_string(r.outcome) << std::right << "  sim " << std::fixed
+              << std::setprecision(1) << r.sim_time_s << " s, wall " << r.wall_s << " s   successes "
+              << successes << "/" << i + 1 << (r.reason.empty() || r.success() ? "" : "   (" + r.reason + ")")
+              << std::defaultfloat << "\n";
+  }
+  results_file.close();
+  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const auto summary = summarise(scenario, args, results, wall_s);
+  write_file_atomically(output.staging_dir() / "summary.json", summary.dump(2) + "\n");
+  nlohmann::ordered_json timing;
+  timing["wall_s"] = wall_s;
+  timing["real_time_factor"] = wall_s > 0 ? summary["sim_time_s"].get<double>() / wall_s : 0.0;
+  write_file_atomically(output.staging_dir() / "timing.json", timing.dump(2) + "\n");
+  output.commit();
+  std::cerr << "vsgrasp: " << summary["successes"] << "/" << summary["episodes"] << " grasped ("
+            << scenario.name << ", " << args.options.controller << ") -> " << output.final_dir().string()
+            << "\n";
+}
+
+}  // namespace
+
+void add_run_command(CLI::App& app) {
+  auto args = std::make_shared<RunArgs>();
+  CLI::App* cmd = app.add_subcommand("run", "run a batch of grasping episodes");
+  cmd->add_option("--controller", args->options.controller, "controller")
+      ->check(CLI::IsMember(available_controllers()))
+      ->capture_default_str();
+  cmd->add_option("--predictor", args->options.predictor, "target predictor for closed-loop controllers")
+      ->check(CLI::IsMember({"none", "kalman"}))
+      ->capture_default_str();
+  cmd->add_option("--scenario", args->scenario_file, "scenario YAML (default: built-in paper set-up)");
+  cmd->add_option("--episodes", args->episodes, "number of episodes")
+      ->check(CLI::Range(1, 100000))
+      ->capture_default_str();
+  cmd->add_option(
+         "--first-episode", args->first_episode,
+         "index of the first episode (split a run over processes: results depend only on seed and index)")
+      ->check(CLI::Range(0, 100000000))
+      ->capture_default_str();
+  cmd->add_option("--seed", args->seed, "base seed; episode seeds derive from (seed, index)")
+      ->capture_default_str();
+  cmd->add_option("--out", args->out_dir, "output folder (default out/<scenario name>)");
+  cmd->add_flag("--overwrite", args->overwrite, "replace an existing output folder");
+  cmd->add_option("--speed-mps", args->speed_mps, "override the cube speed (motion.speed_mps), m/s")
+      ->check(CLI::Range(0.0, 0.2));
+  cmd->add_option("--frames", args->options.frames_every, "export every K-th camera frame as PNG (0: none)")
+      ->check(CLI::Range(0, 1000000));
+  cmd->add_flag("--log-steps", args->options.log_steps, "log every physics step in trajectory.csv");
+  cmd->callback([args] { run(*args); });
+}
+
+}  // namespace vsgrasp::runs

@@ -1,0 +1,79 @@
+// The offscreen renderer: draws a Scene (boxes and cylinders with flat colours and one directional light)
+// from a Camera into its own framebuffer of exactly the image size (no MSAA) and reads back RGB and depth.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "sim/render/egl_context.h"
+#include "sim/render/scene.h"
+
+namespace vsgrasp::render {
+
+struct RendererOptions {
+  EglOptions egl;
+  /// Shading: colour = rgb · (ambient + diffuse · max(0, n·(−light_dir))), clamped to [0, 1].
+  float ambient = 0.45f;
+  float diffuse = 0.55f;
+  int cylinder_segments = 32;
+  /// Throw EglError when a frame comes back all black although the background is not (a known
+  /// failure of broken EGL setups, DESIGN.md section 6). Costs one early-exit scan of the image.
+  bool check_black_frames = true;
+  /// Where the one-line device report goes at creation (GL_VENDOR, GL_RENDERER, ...); empty = stderr.
+  std::function<void(const std::string&)> log;
+};
+
+enum class RenderOutputs { kRgb, kRgbAndDepth };
+
+/// One rendered frame. Pixel (u, v) = column u, row v, top row first (DESIGN.md section 3).
+struct RenderResult {
+  int width = 0, height = 0;
+  /// width·height·3 bytes, row-major, RGB8, row v starts at byte 3·width·v.
+  std::vector<std::uint8_t> rgb;
+  /// width·height metres along the optical axis (optical z), row-major; 0 where nothing was drawn.
+  /// Empty when RenderOutputs::kRgb was asked for.
+  std::vector<float> depth_m;
+};
+
+/// Not thread-safe; one renderer per thread. Several renderers may live in one process (each has its own
+/// context and makes it current in render()).
+class Renderer {
+ public:
+  /// Creates the EGL context (EglContext's device order) and uploads the unit meshes and the shader.
+  /// Throws EglError (no usable EGL, shader or framebuffer failure) with the remedy in the message.
+  static std::unique_ptr<Renderer> create(const RendererOptions& options = {});
+  ~Renderer();
+  Renderer(const Renderer&) = delete;
+  Renderer& operator=(const Renderer&) = delete;
+
+  /// Renders `scene` seen from `camera` (intrinsics.width × height, the framebuffer is resized when the
+  /// size changes). Throws std::invalid_argument for bad intrinsics or primitive sizes (≤ 0), EglError for
+  /// GL errors, an incomplete framebuffer or a black frame.
+  RenderResult render(const Scene& scene, const Camera& camera,
+                      RenderOutputs outputs = RenderOutputs::kRgbAndDepth);
+
+  /// Like render(), into a caller-owned result whose buffers are reused (no allocation in steady state).
+  void render_into(const Scene& scene, const Camera& camera, RenderOutputs outputs, RenderResult& out);
+
+  /// The EGL display, GL_VENDOR, GL_RENDERER and GL_VERSION chosen, for logs.
+  const EglInfo& info() const { return context_->info(); }
+
+ private:
+  explicit Renderer(const RendererOptions& options);
+  void resize(int width, int height);
+
+  RendererOptions options_;
+  std::unique_ptr<EglContext> context_;
+  unsigned program_ = 0, vao_ = 0, vbo_ = 0;
+  unsigned fbo_ = 0, color_rb_ = 0, depth_rb_ = 0;
+  int fbo_width_ = 0, fbo_height_ = 0;
+  int box_first_ = 0, box_count_ = 0, cylinder_first_ = 0, cylinder_count_ = 0;
+  int u_mvp_ = -1, u_rot_ = -1, u_rgb_ = -1, u_top_rgb_ = -1, u_has_top_ = -1, u_light_ = -1, u_shade_ = -1;
+  std::vector<std::pair<double, std::size_t>> order_;  // draw order: (optical depth, primitive index)
+};
+
+}  // namespace vsgrasp::render

@@ -1,0 +1,25 @@
+# vsgrasp_sim: Bullet world, URDF loader, joint IO, tray/cube, contacts, ground truth (docs/sim.md).
+# Included from sim/CMakeLists.txt. tinyxml (v1, urdfdom's XML parser) gives line numbers for URDF errors.
+find_path(TINYXML_INCLUDE_DIR tinyxml.h REQUIRED)
+find_library(TINYXML_LIBRARY tinyxml REQUIRED)
+
+add_library(vsgrasp_sim STATIC
+  ${CMAKE_CURRENT_LIST_DIR}/urdf_model.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/tray_motion.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/joint_reference.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/multibody_builder.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/world.cpp)
+target_include_directories(vsgrasp_sim PUBLIC ${CMAKE_SOURCE_DIR})
+target_include_directories(vsgrasp_sim SYSTEM PRIVATE ${TINYXML_INCLUDE_DIR})
+target_link_libraries(vsgrasp_sim PUBLIC Eigen3::Eigen PRIVATE PkgConfig::BULLET PkgConfig::URDFDOM
+                                                                ${TINYXML_LIBRARY})
+
+vsgrasp_add_unit_tests(sim_tests
+  LIBS vsgrasp_sim
+  SOURCES
+    ${CMAKE_CURRENT_LIST_DIR}/test/urdf_model_test.cpp
+    ${CMAKE_CURRENT_LIST_DIR}/test/kinematics_test.cpp
+    ${CMAKE_CURRENT_LIST_DIR}/test/joint_limits_test.cpp
+    ${CMAKE_CURRENT_LIST_DIR}/test/tray_test.cpp
+    ${CMAKE_CURRENT_LIST_DIR}/test/grasp_test.cpp
+    ${CMAKE_CURRENT_LIST_DIR}/test/determinism_test.cpp)

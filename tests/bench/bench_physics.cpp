@@ -1,0 +1,354 @@
+// µs per physics step: sim::World (RV-M2 + table + moving tray + cube, motors active) beside a raw Bullet
+// world holding the same bodies, constraints and contact settings, built with plain Bullet calls (none
+// of vsgrasp's code), stepped the same way (stepSimulation(dt, 0, dt)). Goal: ratio <= 1.1.
+//   build-*/tests/bench/bench_physics [steps=2400] [repeats=3]
+#include <BulletDynamics/Featherstone/btMultiBody.h>
+#include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
+#include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
+#include <BulletDynamics/Featherstone/btMultiBodyGearConstraint.h>
+#include <BulletDynamics/Featherstone/btMultiBodyJointLimitConstraint.h>
+#include <BulletDynamics/Featherstone/btMultiBodyJointMotor.h>
+#include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
+#include <btBulletDynamicsCommon.h>
+
+#include <time.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <memory>
+#include <vector>
+
+#include "sim/world.h"
+
+namespace {
+
+// thread CPU time [us]: steadier than wall time on a shared machine
+double cpu_us() {
+  timespec ts;
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return ts.tv_sec * 1e6 + ts.tv_nsec * 1e-3;
+}
+
+constexpr double kDt = 1.0 / 240.0;
+const double kHome[5] = {0.0, 0.785398163397, -1.570796326795, -0.785398163397, 0.0};
+
+// the same command pattern for both worlds: small sinusoids about the home pose, gripper toggling
+double target(int joint, double t) {
+  const double amp[5] = {0.2, 0.1, 0.1, 0.1, 0.2};
+  return kHome[joint] + amp[joint] * std::sin(2 * M_PI * 0.25 * t + joint);
+}
+double target_rate(int joint, double t) {
+  const double amp[5] = {0.2, 0.1, 0.1, 0.1, 0.2};
+  return amp[joint] * 2 * M_PI * 0.25 * std::cos(2 * M_PI * 0.25 * t + joint);
+}
+double finger_target(double t) { return (static_cast<int>(t / 2.0) % 2 == 0) ? 0.03 : 0.0; }
+
+// ---- raw Bullet: the RV-M2 of assets/rvm2/rvm2.urdf, typed in ---------------------------------------
+struct RawLink {
+  double mass;
+  btVector3 inertia, com, joint_origin, axis, box;  // box: full size; base uses a cylinder
+  int parent;
+  bool prismatic;
+  double lower, upper, velocity, effort, damping, friction;
+};
+
+struct RawWorld {
+  btDefaultCollisionConfiguration config;
+  btCollisionDispatcher dispatcher{&config};
+  btDbvtBroadphase broadphase;
+  btMultiBodyConstraintSolver solver;
+  btMultiBodyDynamicsWorld world{&dispatcher, &broadphase, &solver, &config};
+  std::vector<std::unique_ptr<btCollisionShape>> shapes;
+  std::vector<std::unique_ptr<btCollisionObject>> objects;
+  std::vector<std::unique_ptr<btMultiBodyConstraint>> constraints;
+  std::unique_ptr<btMultiBody> mb;
+  std::vector<btMultiBodyJointMotor*> motors;
+  std::vector<RawLink> links;
+  btRigidBody* tray = nullptr;
+  double t = 0;
+
+  btCollisionShape* box(const btVector3& size) {
+    shapes.push_back(std::make_unique<btBoxShape>(size * 0.5));
+    shapes.back()->setMargin(0.001);
+    return shapes.back().get();
+  }
+  btRigidBody* rigid(btCollisionShape* s, double mass, const btVector3& pos, int group, int mask) {
+    btVector3 inertia(0, 0, 0);
+    if (mass > 0) s->calculateLocalInertia(mass, inertia);
+    btRigidBody::btRigidBodyConstructionInfo info(mass, nullptr, s, inertia);
+    info.m_startWorldTransform.setIdentity();
+    info.m_startWorldTransform.setOrigin(pos);
+    auto b = std::make_unique<btRigidBody>(info);
+    btRigidBody* raw = b.get();
+    world.addRigidBody(raw, group, mask);
+    objects.push_back(std::move(b));
+    return raw;
+  }
+
+  RawWorld() {
+    world.setGravity(btVector3(0, 0, -9.81));
+    world.getSolverInfo().m_numIterations = 50;
+    const int env = 1, tray_g = 2, base_g = 4, robot = 8, cube_g = 16;
+    // floor, table (top 0.10), tray (0.30 x 0.30 x 0.01), cube 50 x 50 x 30 mm, 0.1 kg
+    shapes.push_back(std::make_unique<btStaticPlaneShape>(btVector3(0, 0, 1), 0));
+    rigid(shapes.back().get(), 0, btVector3(0, 0, 0), env, robot | cube_g)->setFriction(0.5);
+    rigid(box(btVector3(0.4, 0.8, 0.1)), 0, btVector3(0.45, 0, 0.05), env, robot | cube_g)->setFriction(0.5);
+    tray = rigid(box(btVector3(0.3, 0.3, 0.01)), 0, btVector3(0.45, -0.1, 0.105), tray_g, robot | cube_g);
+    tray->setCollisionFlags(tray->getCollisionFlags() | btCollisionObject::CF_KINEMATIC_OBJECT);
+    tray->setActivationState(DISABLE_DEACTIVATION);
+    tray->setFriction(1.0);
+    btRigidBody* cube = rigid(box(btVector3(0.05, 0.05, 0.03)), 0.1, btVector3(0.45, -0.1, 0.125), cube_g,
+                              env | tray_g | robot | base_g);
+    cube->setFriction(1.0);
+    cube->setCollisionFlags(cube->getCollisionFlags() | btCollisionObject::CF_HAS_FRICTION_ANCHOR);
+    cube->setActivationState(DISABLE_DEACTIVATION);
+    cube->setLinearVelocity(btVector3(0, 0.01, 0));
+
+    // links: mass, inertia, COM in link frame, joint origin in parent link frame, axis, collision box
+    links = {
+        {6.3,
+         {0.02058, 0.04053, 0.04053},
+         {0.04, 0, 0.07},
+         {0, 0, 0.3},
+         {0, 0, 1},
+         {0.24, 0.14, 0.14},
+         -1,
+         false,
+         -2.617993877991,
+         2.617993877991,
+         2.443460952792,
+         120,
+         2.0,
+         0.5},
+        {5.0,
+         {0.00470833, 0.0420833, 0.0427083},
+         {0.125, 0, 0},
+         {0.12, 0, 0.1},
+         {0, -1, 0},
+         {0.31, 0.08, 0.07},
+         0,
+         false,
+         -0.523598775598,
+         1.745329251994,
+         1.378810109076,
+         200,
+         2.0,
+         0.5},
+        {4.2,
+         {0.002975, 0.02142, 0.021875},
+         {0.1, 0, 0},
+         {0.25, 0, 0},
+         {0, -1, 0},
+         {0.24, 0.07, 0.06},
+         1,
+         false,
+         -2.094395102393,
+         0.0,
+         2.443460952792,
+         100,
+         1.0,
+         0.3},
+        {2.5,
+         {0.0015, 0.00177083, 0.00177083},
+         {0.035, 0, 0},
+         {0.2, 0, 0},
+         {0, -1, 0},
+         {0.07, 0.06, 0.06},
+         2,
+         false,
+         -3.490658503989,
+         0.349065850399,
+         2.844886680751,
+         40,
+         0.5,
+         0.2},
+        {1.5,
+         {0.0012125, 0.002, 0.0028125},
+         {0.06, 0, 0},
+         {0.07, 0, 0},
+         {1, 0, 0},
+         {0.12, 0.09, 0.04},
+         3,
+         false,
+         -3.141592653590,
+         3.141592653590,
+         3.892084231947,
+         15,
+         0.2,
+         0.1},
+        {0.05,
+         {2.08333e-06, 1.20833e-05, 1.08333e-05},
+         {0, 0.005, 0},
+         {0.155, 0, 0},
+         {0, 1, 0},
+         {0.05, 0.01, 0.02},
+         4,
+         true,
+         0,
+         0.03,
+         0.05,
+         15,
+         1.0,
+         0},
+        {0.05,
+         {2.08333e-06, 1.20833e-05, 1.08333e-05},
+         {0, -0.005, 0},
+         {0.155, 0, 0},
+         {0, -1, 0},
+         {0.05, 0.01, 0.02},
+         4,
+         true,
+         0,
+         0.03,
+         0.05,
+         15,
+         1.0,
+         0},
+    };
+    const btVector3 base_com(0, 0, 0.15);
+    mb = std::make_unique<btMultiBody>(7, 8.4, btVector3(0.084, 0.084, 0.042), true, false);
+    for (int i = 0; i < 7; ++i) {
+      const RawLink& l = links[static_cast<size_t>(i)];
+      const btVector3 parent_com = l.parent < 0 ? base_com : links[static_cast<size_t>(l.parent)].com;
+      const btVector3 offset = l.joint_origin - parent_com;
+      if (l.prismatic) {
+        mb->setupPrismatic(i, l.mass, l.inertia, l.parent, btQuaternion::getIdentity(), l.axis, offset, l.com,
+                           true);
+      } else {
+        mb->setupRevolute(i, l.mass, l.inertia, l.parent, btQuaternion::getIdentity(), l.axis, offset, l.com,
+                          true);
+      }
+    }
+    shapes.push_back(std::make_unique<btCylinderShapeZ>(btVector3(0.1, 0.1, 0.15)));
+    shapes.back()->setMargin(0.001);
+    auto base_col = std::make_unique<btMultiBodyLinkCollider>(mb.get(), -1);
+    base_col->setCollisionShape(shapes.back().get());
+    base_col->setCollisionFlags(base_col->getCollisionFlags() | btCollisionObject::CF_STATIC_OBJECT);
+    world.addCollisionObject(base_col.get(), base_g, cube_g);
+    mb->setBaseCollider(base_col.get());
+    objects.push_back(std::move(base_col));
+    for (int i = 0; i < 7; ++i) {
+      auto col = std::make_unique<btMultiBodyLinkCollider>(mb.get(), i);
+      col->setCollisionShape(box(links[static_cast<size_t>(i)].box));
+      world.addCollisionObject(col.get(), robot, env | tray_g | cube_g);
+      mb->getLink(i).m_collider = col.get();
+      if (i >= 5) {
+        col->setFriction(1.0);
+        col->setSpinningFriction(0.1);
+        col->setContactStiffnessAndDamping(3e4, 1e3);
+        col->setCollisionFlags(col->getCollisionFlags() | btCollisionObject::CF_HAS_FRICTION_ANCHOR);
+      }
+      objects.push_back(std::move(col));
+    }
+    mb->setHasSelfCollision(false);
+    mb->setLinearDamping(0);
+    mb->setAngularDamping(0);
+    mb->finalizeMultiDof();
+    btTransform base_tf;
+    base_tf.setIdentity();
+    base_tf.setOrigin(base_com);
+    mb->setBaseWorldTransform(base_tf);
+    for (int i = 0; i < 5; ++i) mb->setJointPos(i, kHome[i]);
+    mb->setJointPos(5, 0.03);
+    mb->setJointPos(6, 0.03);
+    btAlignedObjectArray<btQuaternion> sq;
+    btAlignedObjectArray<btVector3> sm;
+    mb->forwardKinematics(sq, sm);
+    mb->updateCollisionObjectWorldTransforms(sq, sm);
+    world.addMultiBody(mb.get());
+    for (int i = 0; i < 7; ++i) {
+      const RawLink& l = links[static_cast<size_t>(i)];
+      constraints.push_back(std::make_unique<btMultiBodyJointLimitConstraint>(mb.get(), i, l.lower, l.upper));
+      auto m = std::make_unique<btMultiBodyJointMotor>(mb.get(), i, 0, 0.0, l.effort * kDt);
+      m->setErp(1.0);
+      m->setRhsClamp(l.velocity);
+      motors.push_back(m.get());
+      constraints.push_back(std::move(m));
+      if (l.friction > 0) {
+        auto f = std::make_unique<btMultiBodyJointMotor>(mb.get(), i, 0, 0.0, l.friction * kDt);
+        f->setPositionTarget(0, 0);
+        f->setVelocityTarget(0, 1.0);
+        constraints.push_back(std::move(f));
+      }
+    }
+    auto gear = std::make_unique<btMultiBodyGearConstraint>(mb.get(), 5, mb.get(), 6, btVector3(0, 0, 0),
+                                                            btVector3(0, 0, 0), btMatrix3x3::getIdentity(),
+                                                            btMatrix3x3::getIdentity());
+    gear->setGearRatio(-1);
+    gear->setErp(0.2);
+    gear->setMaxAppliedImpulse(200 * kDt);
+    constraints.push_back(std::move(gear));
+    for (auto& c : constraints) world.addMultiBodyConstraint(c.get());
+  }
+  ~RawWorld() {
+    for (auto& c : constraints) world.removeMultiBodyConstraint(c.get());
+    world.removeMultiBody(mb.get());
+    for (auto& o : objects) {
+      if (auto* b = btRigidBody::upcast(o.get()))
+        world.removeRigidBody(b);
+      else
+        world.removeCollisionObject(o.get());
+    }
+  }
+
+  void step() {
+    const double tn = t + kDt;
+    btTransform tf = tray->getWorldTransform();
+    tf.setOrigin(btVector3(0.45, -0.1 + 0.01 * tn, 0.105));
+    tray->setWorldTransform(tf);
+    mb->clearForcesAndTorques();
+    for (int i = 0; i < 7; ++i) {
+      const double q = i < 5 ? target(i, tn) : finger_target(tn);
+      const double qd = i < 5 ? target_rate(i, tn) : 0.0;
+      motors[static_cast<size_t>(i)]->setPositionTarget(q, 0.2);
+      motors[static_cast<size_t>(i)]->setVelocityTarget(qd, 1.0);
+      mb->addJointTorque(i, -links[static_cast<size_t>(i)].damping * mb->getJointVel(i));
+    }
+    world.stepSimulation(kDt, 0, kDt);
+    t = tn;
+  }
+};
+
+double time_ours(int steps) {
+  vsgrasp::sim::World world;  // defaults: the same scene as RawWorld
+  Eigen::VectorXd q(5);
+  const double t0 = cpu_us();
+  for (int s = 0; s < steps; ++s) {
+    const double tn = world.time_s() + world.dt_s();
+    for (int i = 0; i < 5; ++i) q[i] = target(i, tn);
+    world.set_position_targets(q);
+    world.set_gripper_target(finger_target(tn) * 2);
+    world.step();
+  }
+  const double t1 = cpu_us();
+  if (world.diverged()) std::printf("warning: sim::World diverged\n");
+  return (t1 - t0) / steps;
+}
+
+double time_raw(int steps) {
+  RawWorld raw;
+  const double t0 = cpu_us();
+  for (int s = 0; s < steps; ++s) raw.step();
+  const double t1 = cpu_us();
+  return (t1 - t0) / steps;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const int steps = argc > 1 ? std::atoi(argv[1]) : 2400;
+  const int repeats = argc > 2 ? std::atoi(argv[2]) : 3;
+  double best_ours = 1e30, best_raw = 1e30;
+  for (int r = 0; r < repeats; ++r) {  // interleaved, best of each (least disturbed by other load)
+    best_raw = std::min(best_raw, time_raw(steps));
+    best_ours = std::min(best_ours, time_ours(steps));
+  }
+  std::printf("bench_physics: %d steps x %d repeats (best, thread CPU time), dt = 1/240 s\n", steps, repeats);
+  std::printf("  raw Bullet world : %8.2f us/step\n", best_raw);
+  std::printf("  sim::World       : %8.2f us/step\n", best_ours);
+  std::printf("  ratio World/raw  : %8.3f (goal <= 1.1)\n", best_ours / best_raw);
+  std::printf("  real-time factor : %8.1f x (World)\n", (1e6 * kDt) / best_ours);
+  return 0;
+}
