@@ -2,14 +2,16 @@
 # their sources and libraries through their own .cmake file (critic.cmake: the learning library's CLI).
 set(RUNS_SOURCES
   yaml_reader.cpp scenario.cpp outcome.cpp judge.cpp run_output.cpp episode_setup.cpp episode_result.cpp csv_writer.cpp
-  oracle_controller.cpp episode_runner.cpp run_command.cpp)
+  oracle_controller.cpp episode_runner.cpp run_command.cpp camera_rig.cpp frame_export.cpp
+  closed_loop_factory.cpp)
 set(RUNS_LIBS "")
 include(${CMAKE_CURRENT_SOURCE_DIR}/critic.cmake OPTIONAL)
 
 add_library(vsgrasp_runs STATIC ${RUNS_SOURCES})
 target_include_directories(vsgrasp_runs PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(vsgrasp_runs PUBLIC Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json CLI11::CLI11
-                                          vsgrasp_sim vsgrasp_control ${RUNS_LIBS})
+                                          vsgrasp_sim vsgrasp_render vsgrasp_control vsgrasp_perception
+                                          vsgrasp_opencv ${RUNS_LIBS})
 
 add_executable(vsgrasp main.cpp)
 target_link_libraries(vsgrasp PRIVATE vsgrasp_runs)

@@ -2,11 +2,16 @@
 
 #include <chrono>
 #include <cmath>
+#include <limits>
+#include <memory>
 #include <optional>
 
 #include "control/arm_kinematics.h"
+#include "runs/camera_rig.h"
+#include "runs/closed_loop_factory.h"
 #include "runs/csv_writer.h"
 #include "runs/episode_setup.h"
+#include "runs/frame_export.h"
 #include "runs/judge.h"
 #include "runs/oracle_controller.h"
 #include "runs/scenario_error.h"
@@ -14,6 +19,8 @@
 
 namespace vsgrasp::runs {
 namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 sim::TrayMotion tray_motion(const Scenario& scenario, const EpisodeSetup& s) {
   const Eigen::Vector2d heading(std::cos(s.heading_rad), std::sin(s.heading_rad));
@@ -34,8 +41,10 @@ sim::TrayMotion tray_motion(const Scenario& scenario, const EpisodeSetup& s) {
   return sim::TrayMotion::stationary(s.cube_start_xy);
 }
 
-sim::WorldConfig world_config(const Scenario& scenario, const EpisodeSetup& setup) {
+sim::WorldConfig world_config(const Scenario& scenario, const EpisodeSetup& setup,
+                              const std::string& urdf_path) {
   sim::WorldConfig c;
+  c.urdf_path = urdf_path;
   // a table large enough for every path the workspace bands allow
   c.table.centre_xy_m = Eigen::Vector2d(0.42, 0.0);
   c.table.size_xy_m = Eigen::Vector2d(0.54, 1.2);
@@ -45,6 +54,7 @@ sim::WorldConfig world_config(const Scenario& scenario, const EpisodeSetup& setu
   c.cube.friction = scenario.cube.friction;
   c.cube.yaw_rad = setup.cube_yaw_rad;
   c.gripper.force_n = scenario.grasp.close_force_n;
+  apply_perception_colours(c);
   return c;
 }
 
@@ -68,26 +78,52 @@ std::vector<std::string> trajectory_columns() {
   std::vector<std::string> cols = {"time_s", "phase"};
   for (int j = 1; j <= 5; ++j) cols.push_back("q" + std::to_string(j) + "_rad");
   for (int j = 1; j <= 5; ++j) cols.push_back("qd" + std::to_string(j) + "_radps");
-  for (const char* c : {"opening_m", "cube_x_m", "cube_y_m", "cube_z_m", "cube_qw", "cube_qx", "cube_qy",
-                        "cube_qz", "tcp_x_m", "tcp_y_m", "tcp_z_m", "left_force_n", "right_force_n"}) {
+  for (int j = 1; j <= 5; ++j) cols.push_back("cmd" + std::to_string(j));
+  for (const char* c :
+       {"opening_m", "cube_x_m", "cube_y_m", "cube_z_m", "cube_qw", "cube_qx", "cube_qy", "cube_qz",
+        "tcp_x_m", "tcp_y_m", "tcp_z_m", "left_force_n", "right_force_n", "face_status"}) {
     cols.push_back(c);
   }
+  for (const char* prefix : {"det", "true", "pred", "ref"}) {
+    for (int i = 0; i < 4; ++i) {
+      cols.push_back(std::string(prefix) + "_u" + std::to_string(i));
+      cols.push_back(std::string(prefix) + "_v" + std::to_string(i));
+    }
+  }
+  cols.push_back("det_err_px");
+  cols.push_back("image_err_px");
   return cols;
+}
+
+std::string face_status_name(const perception::CornerDetection& d) {
+  if (d.complete) return "found";
+  std::string s(d.reason.empty() ? "not_found" : d.reason);
+  for (auto& ch : s) {
+    if (ch == ',' || ch == ' ') ch = '_';
+  }
+  return s;
 }
 
 }  // namespace
 
-std::vector<std::string> available_controllers() { return {"oracle"}; }
+std::vector<std::string> available_controllers() {
+  std::vector<std::string> names = {"oracle"};
+  for (const auto& n : closed_loop_controllers()) names.push_back(n);
+  return names;
+}
 
 void check_run_options(const RunOptions& options) {
   const auto names = available_controllers();
   if (std::find(names.begin(), names.end(), options.controller) == names.end()) {
-    throw ScenarioError("--controller " + options.controller + ": not available (available: oracle)");
+    std::string list;
+    for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
+    throw ScenarioError("--controller " + options.controller + ": not available (available: " + list + ")");
   }
 }
 
-EpisodeResult run_episode(const Scenario& scenario, const RunOptions& options, int episode,
-                          std::uint64_t seed, const std::filesystem::path& episode_dir) {
+EpisodeResult run_episode(const Scenario& scenario, const RunOptions& options,
+                          const EpisodeResources& resources, int episode, std::uint64_t seed,
+                          const std::filesystem::path& episode_dir) {
   const auto wall_start = std::chrono::steady_clock::now();
   EpisodeResult result;
   result.episode = episode;
@@ -98,26 +134,46 @@ EpisodeResult run_episode(const Scenario& scenario, const RunOptions& options, i
   result.extra["heading_rad"] = setup.heading_rad;
   result.extra["speed_mps"] = setup.speed_mps;
 
-  sim::World world(world_config(scenario, setup));
-  const auto arm = control::ArmKinematics::rvm2();
-  OracleController oracle(arm, scenario.grasp);
+  sim::World world(world_config(scenario, setup, resources.urdf_path));
+  const auto arm = resources.urdf_path.empty() ? control::ArmKinematics::rvm2()
+                                               : control::ArmKinematics::from_urdf_file(resources.urdf_path);
+  CameraRig camera(*resources.renderer, scenario.camera, seed);
+  std::optional<OracleController> oracle;
+  std::unique_ptr<EpisodeController> closed_loop;
+  if (options.controller == "oracle") {
+    oracle.emplace(arm, scenario.grasp);
+  } else {
+    closed_loop =
+        make_closed_loop_controller(options.controller, scenario, options, arm, camera.intrinsics());
+  }
+  const auto phase = [&] { return oracle ? oracle->phase() : closed_loop->phase(); };
+  const auto grasp_time = [&] { return oracle ? oracle->grasp_time_s() : closed_loop->grasp_time_s(); };
+
   const int steps_per_frame =
       std::max(1, static_cast<int>(std::lround(1.0 / (scenario.camera.rate_hz * world.dt_s()))));
   const double frame_dt = steps_per_frame * world.dt_s();
   const double cube_height = scenario.cube.size_m[2];
+  const std::filesystem::path frames_dir = episode_dir / "frames";
+  if (options.frames_every > 0) std::filesystem::create_directories(frames_dir);
 
   CsvWriter log(episode_dir / "trajectory.csv", trajectory_columns());
   std::optional<HoldJudge> judge;
   double lift_start_cube_z = 0;
-  std::optional<JudgeFailure> failure;
-  OracleCommand cmd;
+  ControlCommand cmd;
+  int frame_index = 0;
+  int detected_frames = 0;
+  double det_err_sum = 0;
+  int det_err_count = 0;
 
   const auto finish = [&](EpisodeOutcome outcome, const std::string& reason) {
     result.outcome = outcome;
     result.reason = reason;
     result.sim_time_s = world.time_s();
-    result.time_to_grasp_s = oracle.grasp_time_s();
+    result.time_to_grasp_s = grasp_time();
     result.max_slip_m = judge ? judge->max_slip_m() : 0.0;
+    result.extra["camera_frames"] = frame_index;
+    result.extra["frames_with_face"] = detected_frames;
+    result.extra["mean_detection_error_px"] = det_err_count ? det_err_sum / det_err_count : kNaN;
     result.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
     return result;
   };
@@ -130,40 +186,90 @@ EpisodeResult run_episode(const Scenario& scenario, const RunOptions& options, i
     const Eigen::Isometry3d tcp_pose = world.frame_pose("tcp");
 
     if (frame) {
-      // control at the camera rate
-      OracleObservation obs;
-      obs.time_s = world.time_s();
-      obs.cube_pose = cube_pose;
-      obs.cube_velocity_mps = world.cube_linear_velocity();
-      obs.cube_height_m = cube_height;
-      obs.q_rad = world.joint_positions();
-      obs.left_force_n = left.normal_force_n;
-      obs.right_force_n = right.normal_force_n;
-      const GraspPhase before = oracle.phase();
-      cmd = oracle.update(obs, frame_dt);
-      if (cmd.ik_failed) return finish(EpisodeOutcome::kUnreachable, cmd.ik_message);
-      world.set_position_targets(cmd.q_target_rad);
+      // camera frame: render, perceive, control
+      const CameraFrame* shot = nullptr;
+      try {
+        shot = &camera.capture(world);
+      } catch (const std::exception& e) {
+        return finish(EpisodeOutcome::kRenderFailed, e.what());
+      }
+      const GraspPhase before = phase();
+      if (oracle) {
+        OracleObservation obs;  // ground truth: the oracle baseline only
+        obs.time_s = world.time_s();
+        obs.cube_pose = cube_pose;
+        obs.cube_velocity_mps = world.cube_linear_velocity();
+        obs.cube_height_m = cube_height;
+        obs.q_rad = world.joint_positions();
+        obs.left_force_n = left.normal_force_n;
+        obs.right_force_n = right.normal_force_n;
+        const OracleCommand o = oracle->update(obs, frame_dt);
+        if (o.ik_failed) return finish(EpisodeOutcome::kUnreachable, o.ik_message);
+        cmd = ControlCommand{};
+        cmd.value = o.q_target_rad;
+        cmd.close_gripper = o.close_gripper;
+      } else {
+        control::ControllerInput input;  // perception output and joint readings only
+        input.corners = shot->measurement;
+        input.joints.time_s = world.time_s();
+        input.joints.q_rad = world.joint_positions();
+        input.joints.qdot_radps = world.joint_velocities();
+        cmd = closed_loop->update(input);
+        if (cmd.failure) return finish(*cmd.failure, cmd.failure_reason);
+      }
+      if (cmd.mode == ControlCommand::Mode::kPosition) {
+        world.set_position_targets(cmd.value);
+      } else {
+        world.set_velocity_targets(cmd.value);
+      }
       if (cmd.close_gripper) world.close_gripper();
-      if (before != GraspPhase::kLift && oracle.phase() == GraspPhase::kLift)
+      if (before != GraspPhase::kLift && phase() == GraspPhase::kLift)
         lift_start_cube_z = cube_pose.translation().z();
-      if (oracle.phase() == GraspPhase::kHold && !judge) judge.emplace(scenario.judge, scenario.grasp.lift_m);
+      if (phase() == GraspPhase::kHold && !judge) judge.emplace(scenario.judge, scenario.grasp.lift_m);
+
+      if (shot->detection.complete) ++detected_frames;
+      if (const auto err = detection_error_px(*shot)) {
+        det_err_sum += *err;
+        ++det_err_count;
+      }
+      if (options.frames_every > 0 && frame_index % options.frames_every == 0) {
+        write_eye_frame(frames_dir, frame_index, *shot, to_string(phase()));
+        write_overview_frame(frames_dir, frame_index, camera.overview(world), to_string(phase()));
+      }
+      ++frame_index;
     }
     if (frame || options.log_steps) {
+      const CameraFrame& shot = camera.last();
       const Eigen::VectorXd q = world.joint_positions(), qd = world.joint_velocities();
       const Eigen::Quaterniond rot(cube_pose.linear());
-      log.add(world.time_s()).add(to_string(oracle.phase()));
+      log.add(world.time_s()).add(to_string(phase()));
       for (int j = 0; j < 5; ++j) log.add(q(j));
       for (int j = 0; j < 5; ++j) log.add(qd(j));
+      for (int j = 0; j < 5; ++j) log.add(cmd.value(j));
       log.add(world.gripper_opening_m());
       for (int k = 0; k < 3; ++k) log.add(cube_pose.translation()(k));
       log.add(rot.w()).add(rot.x()).add(rot.y()).add(rot.z());
       for (int k = 0; k < 3; ++k) log.add(tcp_pose.translation()(k));
-      log.add(left.normal_force_n).add(right.normal_force_n);
+      log.add(left.normal_force_n).add(right.normal_force_n).add(face_status_name(shot.detection));
+      for (int i = 0; i < 4; ++i) {
+        const bool ok = shot.detection.complete;
+        log.add(ok ? shot.detection.px[i].x() : kNaN).add(ok ? shot.detection.px[i].y() : kNaN);
+      }
+      for (int i = 0; i < 4; ++i) {
+        const auto& t = shot.true_px[i];
+        log.add(t ? t->x() : kNaN).add(t ? t->y() : kNaN);
+      }
+      for (const auto* pts : {&cmd.predicted_px, &cmd.reference_px}) {
+        for (int i = 0; i < 4; ++i) {
+          log.add(cmd.has_features ? (*pts)[i].x() : kNaN).add(cmd.has_features ? (*pts)[i].y() : kNaN);
+        }
+      }
+      log.add(detection_error_px(shot).value_or(kNaN)).add(cmd.image_error_px);
       log.end_row();
     }
 
     // judge every physics step of the hold
-    if (judge && oracle.phase() == GraspPhase::kHold) {
+    if (judge && phase() == GraspPhase::kHold) {
       JudgeSample s;
       s.time_s = world.time_s();
       s.left_force_n = left.normal_force_n;
@@ -175,13 +281,13 @@ EpisodeResult run_episode(const Scenario& scenario, const RunOptions& options, i
       s.cube_in_tcp_m = tcp_pose.inverse() * cube_pose.translation();
       if (auto f = judge->observe(s)) return finish(f->outcome, f->reason);
     }
-    if (oracle.phase() == GraspPhase::kDone) return finish(EpisodeOutcome::kSuccess, "");
-    if (oracle.phase() == GraspPhase::kApproach || oracle.phase() == GraspPhase::kDescend) {
+    if (phase() == GraspPhase::kDone) return finish(EpisodeOutcome::kSuccess, "");
+    if (phase() == GraspPhase::kApproach || phase() == GraspPhase::kDescend) {
       if (auto hit = arm_collision(world)) return finish(EpisodeOutcome::kCollision, *hit);
     }
     if (world.diverged()) return finish(EpisodeOutcome::kPhysicsDiverged, "non-finite or exploding state");
     if (world.time_s() >= scenario.episode_timeout_s) {
-      return finish(EpisodeOutcome::kTimeout, "phase " + to_string(oracle.phase()) + " at the timeout");
+      return finish(EpisodeOutcome::kTimeout, "phase " + to_string(phase()) + " at the timeout");
     }
     world.step();
   }

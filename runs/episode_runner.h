@@ -1,5 +1,6 @@
-// Runs one episode end to end: builds a fresh world from the scenario and the episode's draws, runs the
-// chosen controller through the grasp phases, judges the hold, and writes the episode's logs.
+// Runs one episode end to end: builds a fresh world from the scenario and the episode's draws, renders
+// the eye-in-hand camera at the camera rate, runs perception and the chosen controller through the grasp
+// phases, judges the hold, and writes the episode's logs (and frames).
 #pragma once
 
 #include <cstdint>
@@ -10,18 +11,26 @@
 #include "runs/episode_result.h"
 #include "runs/run_options.h"
 #include "runs/scenario.h"
+#include "sim/render/renderer.h"
 
 namespace vsgrasp::runs {
 
-/// The controllers `--controller` accepts.
+/// The controllers `--controller` accepts: "oracle" and the closed-loop ones of this build.
 std::vector<std::string> available_controllers();
 
-/// Throws ScenarioError for option combinations that cannot run (e.g. --predictor with the oracle).
+/// Throws ScenarioError for option combinations that cannot run.
 void check_run_options(const RunOptions& options);
 
-/// Runs episode `episode` with `seed`; writes trajectory.csv (and frames) into `episode_dir`.
-/// Never throws for in-episode failures: they are outcomes (physics diverged, render failed, ...).
-EpisodeResult run_episode(const Scenario& scenario, const RunOptions& options, int episode,
-                          std::uint64_t seed, const std::filesystem::path& episode_dir);
+/// What episodes of one run share: the renderer (one EGL context per run) and the robot description.
+struct EpisodeResources {
+  render::Renderer* renderer = nullptr;
+  std::string urdf_path;  // empty: assets/rvm2/rvm2.urdf
+};
+
+/// Runs episode `episode` with `seed`; writes trajectory.csv (and frames/) into `episode_dir`.
+/// In-episode failures are outcomes (physics diverged, render failed, ...), not exceptions.
+EpisodeResult run_episode(const Scenario& scenario, const RunOptions& options,
+                          const EpisodeResources& resources, int episode, std::uint64_t seed,
+                          const std::filesystem::path& episode_dir);
 
 }  // namespace vsgrasp::runs

@@ -5,24 +5,6 @@
 
 namespace vsgrasp::runs {
 
-std::string to_string(GraspPhase phase) {
-  switch (phase) {
-    case GraspPhase::kApproach:
-      return "approach";
-    case GraspPhase::kDescend:
-      return "descend";
-    case GraspPhase::kClose:
-      return "close";
-    case GraspPhase::kLift:
-      return "lift";
-    case GraspPhase::kHold:
-      return "hold";
-    case GraspPhase::kDone:
-      return "done";
-  }
-  return "unknown";
-}
-
 OracleController::OracleController(const control::ArmKinematics& arm, const GraspSpec& grasp)
     : arm_(arm), ik_(arm), grasp_(grasp) {}
 

@@ -7,13 +7,13 @@
 #include <string>
 
 #include "control/arm_kinematics.h"
+#include "control/grasp_phase.h"
 #include "control/top_down_ik.h"
 #include "runs/scenario.h"
 
 namespace vsgrasp::runs {
 
-enum class GraspPhase { kApproach, kDescend, kClose, kLift, kHold, kDone };
-std::string to_string(GraspPhase phase);
+using control::GraspPhase;
 
 /// Ground truth the oracle reads (never given to the closed-loop controllers).
 struct OracleObservation {

@@ -9,10 +9,12 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 
+#include "control/arm_kinematics.h"
 #include "runs/episode_runner.h"
 #include "runs/run_output.h"
 #include "runs/scenario.h"
 #include "runs/seeding.h"
+#include "sim/urdf_model.h"
 
 namespace vsgrasp::runs {
 namespace {
@@ -24,6 +26,7 @@ struct RunArgs {
   int episodes = 10;
   int first_episode = 0;
   std::uint64_t seed = 1;
+  std::string urdf_path;
   double speed_mps = -1;
   RunOptions options;
 };
@@ -71,6 +74,13 @@ void run(const RunArgs& args) {
   validate(scenario);
   RunOutput output(args.out_dir.empty() ? "out/" + scenario.name : args.out_dir, args.overwrite);
   check_run_options(args.options);
+  if (!args.urdf_path.empty()) {
+    sim::load_urdf(args.urdf_path);  // throws UrdfError naming the file and the problem
+    control::ArmKinematics::from_urdf_file(args.urdf_path);
+  }
+  // one EGL context for the whole run; throws render::EglError (what to install or set) if none works
+  auto renderer = render::Renderer::create();
+  EpisodeResources resources{renderer.get(), args.urdf_path};
 
   output.begin();
   std::ofstream results_file(output.staging_dir() / "results.jsonl");
@@ -79,7 +89,8 @@ void run(const RunArgs& args) {
   for (int i = 0; i < args.episodes; ++i) {
     const int episode = args.first_episode + i;
     const std::uint64_t seed = episode_seed(args.seed, episode);
-    EpisodeResult r = run_episode(scenario, args.options, episode, seed, output.episode_dir(episode));
+    EpisodeResult r =
+        run_episode(scenario, args.options, resources, episode, seed, output.episode_dir(episode));
     results_file << to_json(r).dump() << "\n" << std::flush;
     results.push_back(r);
     const int successes =
@@ -127,6 +138,7 @@ void add_run_command(CLI::App& app) {
   cmd->add_option("--seed", args->seed, "base seed; episode seeds derive from (seed, index)")
       ->capture_default_str();
   cmd->add_option("--out", args->out_dir, "output folder (default out/<scenario name>)");
+  cmd->add_option("--urdf", args->urdf_path, "robot description (default assets/rvm2/rvm2.urdf)");
   cmd->add_flag("--overwrite", args->overwrite, "replace an existing output folder");
   cmd->add_option("--speed-mps", args->speed_mps, "override the cube speed (motion.speed_mps), m/s")
       ->check(CLI::Range(0.0, 0.2));

@@ -8,10 +8,11 @@ add_library(vsgrasp_sim STATIC
   ${CMAKE_CURRENT_LIST_DIR}/tray_motion.cpp
   ${CMAKE_CURRENT_LIST_DIR}/joint_reference.cpp
   ${CMAKE_CURRENT_LIST_DIR}/multibody_builder.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/world.cpp)
+  ${CMAKE_CURRENT_LIST_DIR}/world.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/ground_truth.cpp)
 target_include_directories(vsgrasp_sim PUBLIC ${CMAKE_SOURCE_DIR})
 target_include_directories(vsgrasp_sim SYSTEM PRIVATE ${TINYXML_INCLUDE_DIR})
-target_link_libraries(vsgrasp_sim PUBLIC Eigen3::Eigen PRIVATE PkgConfig::BULLET PkgConfig::URDFDOM
+target_link_libraries(vsgrasp_sim PUBLIC Eigen3::Eigen vsgrasp_render PRIVATE PkgConfig::BULLET PkgConfig::URDFDOM
                                                                 ${TINYXML_LIBRARY})
 
 vsgrasp_add_unit_tests(sim_tests

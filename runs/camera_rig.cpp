@@ -1,0 +1,99 @@
+#include "runs/camera_rig.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+#include "sim/ground_truth.h"
+
+namespace vsgrasp::runs {
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180.0;
+
+/// Standard normal draws from raw 64-bit words (Box-Muller), the same on every standard library.
+double normal(std::mt19937_64& rng) {
+  const double u1 = (static_cast<double>(rng() >> 11) + 0.5) * 0x1.0p-53;
+  const double u2 = static_cast<double>(rng() >> 11) * 0x1.0p-53;
+  return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * std::numbers::pi * u2);
+}
+
+void add_noise(std::vector<std::uint8_t>& rgb, double std_grey, std::mt19937_64& rng) {
+  if (std_grey <= 0) return;
+  for (auto& c : rgb) {
+    const double v = c + std_grey * normal(rng);
+    c = static_cast<std::uint8_t>(std::clamp(std::lround(v), 0L, 255L));
+  }
+}
+
+/// Looks at the middle of the workspace from the front-left, above the table.
+render::Camera overview_camera(const render::Intrinsics& k) {
+  const Eigen::Vector3d eye(0.95, 0.75, 0.75), target(0.40, 0.0, 0.15);
+  const Eigen::Vector3d z = (target - eye).normalized();                     // optical forward
+  const Eigen::Vector3d x = z.cross(Eigen::Vector3d::UnitZ()).normalized();  // image right
+  const Eigen::Vector3d y = z.cross(x);                                      // image down
+  render::Camera cam;
+  cam.intrinsics = k;
+  cam.world_T_optical.linear().col(0) = x;
+  cam.world_T_optical.linear().col(1) = y;
+  cam.world_T_optical.linear().col(2) = z;
+  cam.world_T_optical.translation() = eye;
+  return cam;
+}
+
+}  // namespace
+
+void apply_perception_colours(sim::WorldConfig& c) {
+  c.cube.top_rgb = Eigen::Vector3f(0.1f, 0.8f, 0.2f);
+  c.cube.rgb = Eigen::Vector3f(0.8f, 0.15f, 0.1f);
+  c.tray.rgb = Eigen::Vector3f(0.35f, 0.4f, 0.6f);
+  c.table.rgb = Eigen::Vector3f(0.6f, 0.55f, 0.5f);
+}
+
+CameraRig::CameraRig(render::Renderer& renderer, const CameraSpec& spec, std::uint64_t seed)
+    : renderer_(renderer),
+      spec_(spec),
+      intrinsics_(render::Intrinsics::from_vertical_fov(spec.width, spec.height, spec.fov_y_deg * kDeg)),
+      noise_rng_(seed ^ 0x6a09e667f3bcc909ULL) {
+  perception::CornerDetectorOptions options;
+  options.face_rgb = Eigen::Vector3f(0.1f, 0.8f, 0.2f);
+  detector_ = perception::CornerDetector(options);
+}
+
+const CameraFrame& CameraRig::capture(const sim::World& world) {
+  frame_.time_s = world.time_s();
+  frame_.camera.intrinsics = intrinsics_;
+  frame_.camera.world_T_optical = world.frame_pose("camera_optical");
+  renderer_.render_into(world.visual_scene(), frame_.camera, render::RenderOutputs::kRgb, frame_.image);
+  add_noise(frame_.image.rgb, spec_.pixel_noise_std, noise_rng_);
+  const perception::RgbImageView view{frame_.image.rgb.data(), frame_.image.width, frame_.image.height, 0};
+  frame_.detection = tracker_.update(detector_.detect(view));
+  frame_.measurement.time_s = frame_.time_s;
+  for (int i = 0; i < 4; ++i) {
+    frame_.measurement.px[i] = frame_.detection.px[i];
+    frame_.measurement.visible[i] = frame_.detection.complete && frame_.detection.visible[i];
+  }
+  frame_.true_px = sim::true_corner_pixels(world, frame_.camera);
+  return frame_;
+}
+
+render::RenderResult CameraRig::overview(const sim::World& world) {
+  return renderer_.render(world.visual_scene(), overview_camera(intrinsics_), render::RenderOutputs::kRgb);
+}
+
+std::optional<double> detection_error_px(const CameraFrame& frame) {
+  if (!frame.detection.complete) return std::nullopt;
+  double sum = 0;
+  for (int i = 0; i < 4; ++i) {
+    double best = std::numeric_limits<double>::infinity();
+    for (const auto& t : frame.true_px) {
+      if (t) best = std::min(best, (frame.detection.px[i] - *t).norm());
+    }
+    if (!std::isfinite(best)) return std::nullopt;
+    sum += best;
+  }
+  return sum / 4;
+}
+
+}  // namespace vsgrasp::runs

@@ -1,0 +1,26 @@
+// Builds the closed-loop controllers (`--controller ibvs`, later `firl`) for an episode.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "control/arm_kinematics.h"
+#include "runs/control_command.h"
+#include "runs/run_options.h"
+#include "runs/scenario.h"
+#include "sim/render/scene.h"
+
+namespace vsgrasp::runs {
+
+/// Names of the closed-loop controllers this build provides.
+std::vector<std::string> closed_loop_controllers();
+
+/// A fresh controller for one episode. Throws ScenarioError for an unknown name or bad options.
+std::unique_ptr<EpisodeController> make_closed_loop_controller(const std::string& name,
+                                                               const Scenario& scenario,
+                                                               const RunOptions& options,
+                                                               const control::ArmKinematics& arm,
+                                                               const render::Intrinsics& intrinsics);
+
+}  // namespace vsgrasp::runs

@@ -1,0 +1,69 @@
+#include "runs/frame_export.h"
+
+#include <cstdio>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <stdexcept>
+
+namespace vsgrasp::runs {
+namespace {
+
+cv::Mat to_bgr(const render::RenderResult& image) {
+  cv::Mat rgb(image.height, image.width, CV_8UC3, const_cast<std::uint8_t*>(image.rgb.data()));
+  cv::Mat bgr;
+  cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
+  return bgr;
+}
+
+std::filesystem::path frame_path(const std::filesystem::path& dir, const char* prefix, int index) {
+  char name[64];
+  std::snprintf(name, sizeof name, "%s_%06d.png", prefix, index);
+  return dir / name;
+}
+
+void write_png(const std::filesystem::path& path, const cv::Mat& image) {
+  if (!cv::imwrite(path.string(), image)) throw std::runtime_error("cannot write " + path.string());
+}
+
+void label(cv::Mat& image, const std::string& text, int row) {
+  const cv::Point at(8, 20 + 20 * row);
+  cv::putText(image, text, at, cv::FONT_HERSHEY_SIMPLEX, 0.5, cv::Scalar(0, 0, 0), 3, cv::LINE_AA);
+  cv::putText(image, text, at, cv::FONT_HERSHEY_SIMPLEX, 0.5, cv::Scalar(255, 255, 255), 1, cv::LINE_AA);
+}
+
+}  // namespace
+
+void write_eye_frame(const std::filesystem::path& dir, int frame_index, const CameraFrame& frame,
+                     const std::string& phase) {
+  cv::Mat image = to_bgr(frame.image);
+  // true corners: thin yellow crosses
+  for (const auto& t : frame.true_px) {
+    if (t)
+      cv::drawMarker(image, cv::Point2d(t->x(), t->y()), cv::Scalar(0, 220, 255), cv::MARKER_CROSS, 14, 1);
+  }
+  // detected corners: magenta circles with their identity
+  if (frame.detection.complete) {
+    for (int i = 0; i < 4; ++i) {
+      const cv::Point2d p(frame.detection.px[i].x(), frame.detection.px[i].y());
+      cv::circle(image, p, 6, cv::Scalar(255, 0, 255), 2, cv::LINE_AA);
+      cv::putText(image, std::to_string(i), p + cv::Point2d(7, -7), cv::FONT_HERSHEY_SIMPLEX, 0.5,
+                  cv::Scalar(255, 0, 255), 1, cv::LINE_AA);
+    }
+  }
+  char text[128];
+  std::snprintf(text, sizeof text, "t=%.2f s  phase %s", frame.time_s, phase.c_str());
+  label(image, text, 0);
+  label(image, "corners: " + std::string(frame.detection.reason.empty() ? "found" : frame.detection.reason),
+        1);
+  label(image, "o detected   + true (ground truth)", 2);
+  write_png(frame_path(dir, "eye", frame_index), image);
+}
+
+void write_overview_frame(const std::filesystem::path& dir, int frame_index,
+                          const render::RenderResult& image, const std::string& phase) {
+  cv::Mat bgr = to_bgr(image);
+  label(bgr, "overview   phase " + phase, 0);
+  write_png(frame_path(dir, "overview", frame_index), bgr);
+}
+
+}  // namespace vsgrasp::runs

@@ -1,0 +1,21 @@
+// PNG export of camera frames (OpenCV imgcodecs): the eye-in-hand image with overlays — detected corners
+// (numbered by identity), true corners (ground truth, thin crosses), the face status and the grasp
+// phase — and the overview image.
+#pragma once
+
+#include <filesystem>
+#include <string>
+
+#include "runs/camera_rig.h"
+
+namespace vsgrasp::runs {
+
+/// Writes `dir`/eye_NNNNNN.png with overlays. `frame_index` numbers the camera frames of the episode.
+void write_eye_frame(const std::filesystem::path& dir, int frame_index, const CameraFrame& frame,
+                     const std::string& phase);
+
+/// Writes `dir`/overview_NNNNNN.png.
+void write_overview_frame(const std::filesystem::path& dir, int frame_index,
+                          const render::RenderResult& image, const std::string& phase);
+
+}  // namespace vsgrasp::runs
