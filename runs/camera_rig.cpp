@@ -29,7 +29,7 @@ void add_noise(std::vector<std::uint8_t>& rgb, double std_grey, std::mt19937_64&
 
 /// Looks at the middle of the workspace from the front-left, above the table.
 render::Camera overview_camera(const render::Intrinsics& k) {
-  const Eigen::Vector3d eye(0.95, 0.75, 0.75), target(0.40, 0.0, 0.15);
+  const Eigen::Vector3d eye(0.90, 0.60, 0.62), target(0.40, 0.0, 0.20);
   const Eigen::Vector3d z = (target - eye).normalized();                     // optical forward
   const Eigen::Vector3d x = z.cross(Eigen::Vector3d::UnitZ()).normalized();  // image right
   const Eigen::Vector3d y = z.cross(x);                                      // image down

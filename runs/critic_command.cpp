@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <memory>
@@ -158,6 +159,9 @@ void write_critic_surface(const CriticSurfaceOptions& options) {
 
   const std::string png_path = critic_png_path(options.out_csv);
   const std::string csv_tmp = options.out_csv + ".tmp", png_tmp = png_path + ".tmp";
+  const std::filesystem::path parent = std::filesystem::path(options.out_csv).parent_path();
+  std::error_code ec;
+  if (!parent.empty()) std::filesystem::create_directories(parent, ec);  // a failure shows in write_file
   write_file(csv_tmp, csv.str());
   try {
     write_file(png_tmp, std::string(png.begin(), png.end()));
