@@ -11,6 +11,7 @@
 
 #include "control/arm_kinematics.h"
 #include "runs/episode_runner.h"
+#include "runs/episode_setup.h"
 #include "runs/run_output.h"
 #include "runs/scenario.h"
 #include "runs/seeding.h"
@@ -81,6 +82,9 @@ void run(const RunArgs& args) {
   // one EGL context for the whole run; throws render::EglError (what to install or set) if none works
   auto renderer = render::Renderer::create();
   EpisodeResources resources{renderer.get(), args.urdf_path};
+
+  // every episode's draws must succeed before anything is written
+  for (int i = 0; i < args.episodes; ++i) draw_episode_setup(scenario, episode_seed(args.seed, args.first_episode + i));
 
   output.begin();
   std::ofstream results_file(output.staging_dir() / "results.jsonl");

@@ -33,7 +33,7 @@ struct WorkspaceSpec {
   Interval start_azimuth_deg{-35.0, 35.0};
   Interval reach_radius_m{0.41, 0.53};  // the cube's path must stay in this band for path_check_s
   double reach_azimuth_deg = 60.0;      // |azimuth| limit of that band
-  double path_check_s = 12.0;
+  double path_check_s = 8.0;
 };
 
 struct CameraSpec {
