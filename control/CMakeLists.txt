@@ -3,6 +3,8 @@
 add_library(vsgrasp_control STATIC
   arm_kinematics.cpp
   command_math.cpp
+  face_geometry.cpp
+  grasp_stage.cpp
   ibvs_controller.cpp
   image_features.cpp
   pregrasp.cpp
@@ -15,4 +17,6 @@ vsgrasp_add_unit_tests(control_tests LIBS vsgrasp_control SOURCES
   test/top_down_ik_test.cpp
   test/image_features_test.cpp
   test/controller_input_test.cpp
-  test/ibvs_test.cpp)
+  test/ibvs_test.cpp
+  test/face_geometry_test.cpp
+  test/grasp_stage_test.cpp)

@@ -53,6 +53,7 @@ void IbvsController::reset() {
   if (predictor_) predictor_->reset();
   order_valid_ = false;
   has_prev_ = false;
+  plane_z_m_ = std::numeric_limits<double>::quiet_NaN();
   j_prev_.setZero();
 }
 
@@ -62,6 +63,15 @@ Eigen::Matrix<double, 2 * kNumCorners, kNumArmJoints> IbvsController::image_jaco
   const Jacobian6x5 cjc = arm.camera_jacobian_in_camera(q);
   Eigen::Matrix<double, 2 * kNumCorners, kNumArmJoints> j;
   for (int i = 0; i < kNumCorners; ++i) j.middleRows<2>(2 * i) = point_interaction_px(k, px[i], z) * cjc;
+  return j;
+}
+
+Eigen::Matrix<double, 2 * kNumCorners, kNumArmJoints> IbvsController::image_jacobian(
+    const ArmKinematics& arm, const render::Intrinsics& k, const Corners2d& px,
+    const std::array<double, kNumCorners>& z, const Vector5d& q) {
+  const Jacobian6x5 cjc = arm.camera_jacobian_in_camera(q);
+  Eigen::Matrix<double, 2 * kNumCorners, kNumArmJoints> j;
+  for (int i = 0; i < kNumCorners; ++i) j.middleRows<2>(2 * i) = point_interaction_px(k, px[i], z[i]) * cjc;
   return j;
 }
 
@@ -106,17 +116,36 @@ IbvsOutput IbvsController::step(const ControllerInput& in) {
   if (order_valid_)
     for (int k = 0; k < kNumCorners; ++k) out.reference_px[order_[k]] = reference_.px[k];
 
-  // depth estimate
-  out.depth_m = reference_.depth_m;
-  if (config_.depth_mode == DepthMode::kApparentSize && n == kNumCorners)
-    out.depth_m = depth_from_apparent_size(intrinsics_, s, cube_.size_m.x());
+  // depth estimate per corner (reference depths of the matched corners as the fallback)
+  std::array<double, kNumCorners> zs;
+  zs.fill(reference_.depth_m);
+  if (order_valid_)
+    for (int k = 0; k < kNumCorners; ++k) zs[order_[k]] = reference_.corner_depth_m[k];
+  if (config_.depth_mode == DepthMode::kApparentSize && n == kNumCorners) {
+    zs.fill(depth_from_apparent_size(intrinsics_, s, cube_.size_m.x()));
+  } else if (config_.depth_mode == DepthMode::kHorizontalPlane) {
+    const Eigen::Isometry3d base_T_camera = arm_.base_T_camera(q);
+    if (n == kNumCorners) {
+      out.face = estimate_horizontal_face(base_T_camera, intrinsics_, s, cube_);
+      if (out.face.valid) plane_z_m_ = out.face.top_z_m;
+    }
+    if (std::isfinite(plane_z_m_)) {
+      for (int i = 0; i < kNumCorners; ++i) {
+        if (!use[i]) continue;
+        const double z = depth_on_plane(base_T_camera, intrinsics_, s[i], plane_z_m_);
+        if (std::isfinite(z) && z > 1e-3) zs[i] = z;
+      }
+    }
+  }
+  out.corner_depth_m = zs;
+  out.depth_m = 0.25 * (zs[0] + zs[1] + zs[2] + zs[3]);
 
   // image Jacobian of all corners with a position (zero rows for the others), kept for the next ego shift
   Corners2d s_full = s;
   for (int i = 0; i < kNumCorners; ++i)
     if (!use[i]) s_full[i] = Eigen::Vector2d(intrinsics_.cx, intrinsics_.cy);
   Eigen::Matrix<double, 2 * kNumCorners, kNumArmJoints> j_full =
-      image_jacobian(arm_, intrinsics_, s_full, out.depth_m, q);
+      image_jacobian(arm_, intrinsics_, s_full, zs, q);
   for (int i = 0; i < kNumCorners; ++i)
     if (!use[i]) j_full.middleRows<2>(2 * i).setZero();
   j_prev_ = j_full;
@@ -133,6 +162,8 @@ IbvsOutput IbvsController::step(const ControllerInput& in) {
   }
   out.err_px = mean_corner_error_px(s, out.reference_px, use);  // eq. (14)
 
+  Corners2d ref_vel_matched = zero_corners();
+  for (int k = 0; k < kNumCorners; ++k) ref_vel_matched[order_[k]] = reference_velocity_[k];
   // stack the used rows: J (2n x 5), lambda e + f (2n)
   Eigen::MatrixXd j(2 * n, kNumArmJoints);
   Eigen::VectorXd rhs(2 * n);
@@ -141,6 +172,7 @@ IbvsOutput IbvsController::step(const ControllerInput& in) {
     j.middleRows(r, 2) = j_full.middleRows<2>(2 * i);
     Eigen::Vector2d f = config_.gain_per_s * (s[i] - out.reference_px[i]);
     if (config_.variant == IbvsVariant::kFeedForward) f += target_vel[i];
+    f -= ref_vel_matched[i];
     rhs.segment<2>(r) = f;
     r += 2;
   }

@@ -20,10 +20,12 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <limits>
 #include <memory>
 
 #include "control/arm_kinematics.h"
 #include "control/controller_input.h"
+#include "control/face_geometry.h"
 #include "control/image_features.h"
 #include "control/pregrasp.h"
 #include "perception/kalman_predictor.h"
@@ -32,10 +34,15 @@ namespace vsgrasp::control {
 
 enum class IbvsVariant { kPlain, kKalmanPrediction, kFeedForward };
 
-/// Depth Z used in the interaction matrix (one value for the four top-face corners).
+/// Depth Z used in the interaction matrix and the ego-motion compensation.
 enum class DepthMode {
-  kReference,     // Z* of the pre-grasp (constant)
-  kApparentSize,  // from the top face's apparent edge length and the known cube size (Z* if < 4 corners)
+  kReference,        // Z*_i of each corner at the pre-grasp (constant)
+  kApparentSize,     // one Z for all corners from the face's apparent edge length (exact only for a face
+                     // parallel to the image; biased for the tilted camera of assets/rvm2); Z* if < 4 corners
+  kHorizontalPlane,  // per-corner Z_i from back-projecting the corners onto a horizontal plane whose height
+                     // follows from the known perimeter (face_geometry.h; camera orientation from FK of the
+                     // measured joints). With < 4 corners: the last plane height, re-intersected from the
+                     // current camera pose; Z*_i before the first full view. Default.
 };
 
 enum class ControlStatus {
@@ -49,7 +56,7 @@ std::string to_string(ControlStatus s);
 struct IbvsConfig {
   IbvsVariant variant = IbvsVariant::kPlain;
   double gain_per_s = 5.0;  // lambda, 1/s (stable below ~50 at Ts = 0.02 with one frame delay)
-  DepthMode depth_mode = DepthMode::kApparentSize;
+  DepthMode depth_mode = DepthMode::kHorizontalPlane;
   // damping starts when the image Jacobian's smallest singular value (px/rad) falls below
   // sigma_threshold_px; mu reaches max_damping_px at a singularity. At the pre-grasp of assets/rvm2 with a
   // 640x480, 60 deg camera the singular values are ~2200, 1600, 140, 120 and 4.9 px/rad (the last: v_x vs
@@ -76,7 +83,9 @@ struct IbvsOutput {
   Corners2d features_px{};                             // s, detector order
   Corners2d reference_px{};                            // s* matched to the detector's indices
   std::array<bool, kNumCorners> used{};
-  double depth_m = 0.0;
+  double depth_m = 0.0;                              // mean of the corners' depths
+  std::array<double, kNumCorners> corner_depth_m{};  // Z_i used in L (detector order)
+  FaceEstimate face;                                 // kHorizontalPlane with 4 corners (else invalid)
   double sigma_min = 0.0, sigma_max = 0.0, damping = 0.0;
 };
 
@@ -90,6 +99,15 @@ class IbvsController {
   /// One camera frame. Uses only `input` and the controller's own state. Throws std::invalid_argument on
   /// non-finite joint readings.
   IbvsOutput step(const ControllerInput& input);
+  /// Replaces s* (e.g. the grasp stage's descent: reference_features at a decreasing height). The corner
+  /// match and the filter are kept.
+  /// reference_velocity_pxps: ds*/dt of reference.px (same order), fed forward so that a moving reference
+  /// is followed without the proportional lag: qdot = -J+ (lambda e + f - ds*/dt).
+  void set_reference(const ReferenceFeatures& reference,
+                     const Corners2d& reference_velocity_pxps = zero_corners()) {
+    reference_ = reference;
+    reference_velocity_ = reference_velocity_pxps;
+  }
   /// Forgets the filter, the corner match and the previous joint reading (new episode / target lost).
   void reset();
 
@@ -103,12 +121,19 @@ class IbvsController {
                                                                               const render::Intrinsics& k,
                                                                               const Corners2d& px, double z_m,
                                                                               const Vector5d& q_rad);
+  /// The same with one depth per corner.
+  static Eigen::Matrix<double, 2 * kNumCorners, kNumArmJoints> image_jacobian(
+      const ArmKinematics& arm, const render::Intrinsics& k, const Corners2d& px,
+      const std::array<double, kNumCorners>& z_m, const Vector5d& q_rad);
+  /// Plane height (base z) of the top face from the last full view; NaN before one.
+  double plane_z_m() const { return plane_z_m_; }
 
  private:
   ArmKinematics arm_;
   render::Intrinsics intrinsics_;
   CubeModel cube_;
   ReferenceFeatures reference_;
+  Corners2d reference_velocity_ = zero_corners();  // ds*/dt, reference order
   IbvsConfig config_;
   Vector5d max_speed_;
   std::unique_ptr<perception::CornerPredictor> predictor_;
@@ -116,6 +141,7 @@ class IbvsController {
   std::array<int, kNumCorners> order_{0, 1, 2, 3};
   bool order_valid_ = false;
   bool has_prev_ = false;
+  double plane_z_m_ = std::numeric_limits<double>::quiet_NaN();
   Vector5d q_prev_ = Vector5d::Zero();
   Eigen::Matrix<double, 2 * kNumCorners, kNumArmJoints> j_prev_ =
       Eigen::Matrix<double, 2 * kNumCorners, kNumArmJoints>::Zero();

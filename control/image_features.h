@@ -12,6 +12,12 @@ namespace vsgrasp::control {
 
 using perception::kNumCorners;
 using Corners2d = std::array<Eigen::Vector2d, kNumCorners>;
+/// Four zero vectors (Eigen's default constructor leaves vectors uninitialised).
+inline Corners2d zero_corners() {
+  Corners2d c;
+  for (auto& p : c) p.setZero();
+  return c;
+}
 /// Stacked features [u0 v0 u1 v1 u2 v2 u3 v3] (px) or normalised [x0 y0 ...].
 using Features8 = Eigen::Matrix<double, 2 * kNumCorners, 1>;
 /// Interaction matrix of one point: 2x6, columns [v_x v_y v_z w_x w_y w_z] of the camera twist.

@@ -33,6 +33,7 @@ ReferenceFeatures reference_features(const ArmKinematics& arm, const render::Int
   ref.top_T_camera = pregrasp_top_T_tcp(h) * arm.tcp_T_camera();
   const Eigen::Isometry3d camera_T_top = ref.top_T_camera.inverse();
   Corners2d px;
+  std::array<double, kNumCorners> z{};
   const auto corners = top_face_corners(cube);
   for (int i = 0; i < kNumCorners; ++i) {
     const Eigen::Vector3d pc = camera_T_top * corners[i];
@@ -40,6 +41,7 @@ ReferenceFeatures reference_features(const ArmKinematics& arm, const render::Int
       throw std::invalid_argument("reference features: cube corner behind the camera at pre-grasp height " +
                                   std::to_string(h) + " m");
     px[i] = project_px(k, pc);
+    z[i] = pc.z();
     if (px[i].x() < 0 || px[i].y() < 0 || px[i].x() > k.width - 1 || px[i].y() > k.height - 1)
       throw std::invalid_argument("reference features: cube corner at (" + std::to_string(px[i].x()) + ", " +
                                   std::to_string(px[i].y()) + ") px is outside the " +
@@ -48,7 +50,10 @@ ReferenceFeatures reference_features(const ArmKinematics& arm, const render::Int
                                   " m; raise the height or widen the field of view");
   }
   const std::array<int, kNumCorners> o = clockwise_order(px);
-  for (int i = 0; i < kNumCorners; ++i) ref.px[i] = px[o[i]];
+  for (int i = 0; i < kNumCorners; ++i) {
+    ref.px[i] = px[o[i]];
+    ref.corner_depth_m[i] = z[o[i]];
+  }
   // depth of the top-face plane along the optical axis: the camera origin's distance to the plane over
   // the cosine between the optical axis and the plane normal (= 1 for the vertical hand)
   const Eigen::Vector3d axis_in_top = ref.top_T_camera.linear().col(2);

@@ -30,6 +30,7 @@ Eigen::Isometry3d pregrasp_top_T_tcp(double tcp_above_top_m);
 struct ReferenceFeatures {
   Corners2d px{};        // top-face corners at the pre-grasp, in clockwise_order (top-left first), px
   double depth_m = 0.0;  // camera -> top-face plane along the optical axis at the pre-grasp, m
+  std::array<double, kNumCorners> corner_depth_m{};  // Z*_i of each corner of px (optical z), m
   Eigen::Isometry3d top_T_camera = Eigen::Isometry3d::Identity();
 };
 

@@ -2,8 +2,10 @@
 
 #include <chrono>
 #include <cmath>
+#include <fstream>
 #include <limits>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <optional>
 
 #include "control/arm_kinematics.h"
@@ -12,6 +14,7 @@
 #include "runs/csv_writer.h"
 #include "runs/episode_setup.h"
 #include "runs/frame_export.h"
+#include "runs/ibvs_episode_controller.h"
 #include "runs/judge.h"
 #include "runs/oracle_controller.h"
 #include "runs/scenario_error.h"
@@ -104,6 +107,23 @@ std::string face_status_name(const perception::CornerDetection& d) {
   return s;
 }
 
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+/// Wall time per part of one episode (written to episode_dir/timing.json, never to results.jsonl: it is not
+/// reproducible). capture = render + pixel noise + corner detection and tracking + ground-truth corners
+/// (CameraRig::capture does all four); perception is measured apart by re-running a detector with the
+/// rig's settings on every kPerceptionSample-th captured image, scaled to all frames.
+struct EpisodeTiming {
+  static constexpr int kPerceptionSample = 5;
+  double physics_s = 0, capture_s = 0, control_s = 0, logging_s = 0, export_s = 0;
+  double perception_sampled_s = 0;
+  int perception_samples = 0, frames = 0;
+  std::int64_t steps = 0;
+};
+
 }  // namespace
 
 std::vector<std::string> available_controllers() {
@@ -125,6 +145,10 @@ EpisodeResult run_episode(const Scenario& scenario, const RunOptions& options,
                           const EpisodeResources& resources, int episode, std::uint64_t seed,
                           const std::filesystem::path& episode_dir) {
   const auto wall_start = std::chrono::steady_clock::now();
+  EpisodeTiming timing;
+  perception::CornerDetectorOptions timing_detector_options;  // the rig's settings (camera_rig.cpp)
+  timing_detector_options.face_rgb = Eigen::Vector3f(0.1f, 0.8f, 0.2f);
+  perception::CornerDetector timing_detector(timing_detector_options);
   EpisodeResult result;
   result.episode = episode;
   result.seed = seed;
@@ -174,7 +198,30 @@ EpisodeResult run_episode(const Scenario& scenario, const RunOptions& options,
     result.extra["camera_frames"] = frame_index;
     result.extra["frames_with_face"] = detected_frames;
     result.extra["mean_detection_error_px"] = det_err_count ? det_err_sum / det_err_count : kNaN;
+    if (const auto* ibvs = dynamic_cast<const IbvsEpisodeController*>(closed_loop.get())) {
+      const nlohmann::ordered_json metrics = ibvs->metrics();
+      for (const auto& [key, value] : metrics.items()) result.extra[key] = value;
+    }
     result.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+    // wall time per part: a separate file (not reproducible, so never in results.jsonl)
+    const double perception_s = timing.perception_samples
+                                    ? timing.perception_sampled_s / timing.perception_samples * timing.frames
+                                    : 0.0;
+    nlohmann::ordered_json t;
+    t["wall_s"] = result.wall_s;
+    t["sim_time_s"] = result.sim_time_s;
+    t["real_time_factor"] = result.wall_s > 0 ? result.sim_time_s / result.wall_s : 0.0;
+    t["physics_s"] = timing.physics_s;
+    t["render_s"] = std::max(0.0, timing.capture_s - perception_s);
+    t["perception_s"] = perception_s;
+    t["control_s"] = timing.control_s;
+    t["logging_s"] = timing.logging_s;
+    t["export_s"] = timing.export_s;
+    t["other_s"] = result.wall_s - timing.physics_s - timing.capture_s - timing.control_s - timing.logging_s -
+                   timing.export_s;
+    t["physics_steps"] = timing.steps;
+    t["camera_frames"] = timing.frames;
+    std::ofstream(episode_dir / "timing.json") << t.dump(2) << "\n";
     return result;
   };
 
@@ -188,11 +235,22 @@ EpisodeResult run_episode(const Scenario& scenario, const RunOptions& options,
     if (frame) {
       // camera frame: render, perceive, control
       const CameraFrame* shot = nullptr;
+      auto t0 = Clock::now();
       try {
         shot = &camera.capture(world);
       } catch (const std::exception& e) {
         return finish(EpisodeOutcome::kRenderFailed, e.what());
       }
+      timing.capture_s += seconds_since(t0);
+      if (timing.frames % EpisodeTiming::kPerceptionSample == 0) {
+        t0 = Clock::now();
+        const perception::RgbImageView view{shot->image.rgb.data(), shot->image.width, shot->image.height, 0};
+        (void)timing_detector.detect(view);
+        timing.perception_sampled_s += seconds_since(t0);
+        ++timing.perception_samples;
+      }
+      ++timing.frames;
+      t0 = Clock::now();
       const GraspPhase before = phase();
       if (oracle) {
         OracleObservation obs;  // ground truth: the oracle baseline only
@@ -223,6 +281,7 @@ EpisodeResult run_episode(const Scenario& scenario, const RunOptions& options,
         world.set_velocity_targets(cmd.value);
       }
       if (cmd.close_gripper) world.close_gripper();
+      timing.control_s += seconds_since(t0);
       if (before != GraspPhase::kLift && phase() == GraspPhase::kLift)
         lift_start_cube_z = cube_pose.translation().z();
       if (phase() == GraspPhase::kHold && !judge) judge.emplace(scenario.judge, scenario.grasp.lift_m);
@@ -233,12 +292,15 @@ EpisodeResult run_episode(const Scenario& scenario, const RunOptions& options,
         ++det_err_count;
       }
       if (options.frames_every > 0 && frame_index % options.frames_every == 0) {
+        const auto te = Clock::now();
         write_eye_frame(frames_dir, frame_index, *shot, to_string(phase()));
         write_overview_frame(frames_dir, frame_index, camera.overview(world), to_string(phase()));
+        timing.export_s += seconds_since(te);
       }
       ++frame_index;
     }
     if (frame || options.log_steps) {
+      const auto tl = Clock::now();
       const CameraFrame& shot = camera.last();
       const Eigen::VectorXd q = world.joint_positions(), qd = world.joint_velocities();
       const Eigen::Quaterniond rot(cube_pose.linear());
@@ -266,6 +328,7 @@ EpisodeResult run_episode(const Scenario& scenario, const RunOptions& options,
       }
       log.add(detection_error_px(shot).value_or(kNaN)).add(cmd.image_error_px);
       log.end_row();
+      timing.logging_s += seconds_since(tl);
     }
 
     // judge every physics step of the hold
@@ -289,7 +352,10 @@ EpisodeResult run_episode(const Scenario& scenario, const RunOptions& options,
     if (world.time_s() >= scenario.episode_timeout_s) {
       return finish(EpisodeOutcome::kTimeout, "phase " + to_string(phase()) + " at the timeout");
     }
+    const auto tp = Clock::now();
     world.step();
+    timing.physics_s += seconds_since(tp);
+    ++timing.steps;
   }
 }
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstring>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
@@ -44,8 +45,13 @@ nlohmann::ordered_json summarise(const Scenario& scenario, const RunArgs& args,
   int successes = 0;
   double sim_s = 0;
   std::map<std::string, int> outcomes;
-  std::vector<double> grasp_times;
+  std::vector<double> grasp_times, final_errs, tracking_errs;
   for (const auto& r : results) {
+    const auto number = [&](const char* key, std::vector<double>& to) {
+      if (r.extra.contains(key) && r.extra[key].is_number()) to.push_back(r.extra[key].get<double>());
+    };
+    number("final_image_err_px", final_errs);
+    number("median_tracking_err_px", tracking_errs);
     successes += r.success();
     sim_s += r.sim_time_s;
     ++outcomes[to_string(r.outcome)];
@@ -63,6 +69,15 @@ nlohmann::ordered_json summarise(const Scenario& scenario, const RunArgs& args,
   j["outcomes"] = outcomes;
   j["median_time_to_grasp_s"] =
       grasp_times.empty() ? nlohmann::ordered_json() : nlohmann::ordered_json(median(grasp_times));
+  // closed-loop controllers: medians over the episodes that reached the descent / tracked
+  if (!final_errs.empty() || !tracking_errs.empty()) {
+    const auto med = [&](const std::vector<double>& v) {
+      return v.empty() ? nlohmann::ordered_json() : nlohmann::ordered_json(median(v));
+    };
+    j["predictor"] = args.options.predictor;
+    j["median_final_image_err_px"] = med(final_errs);
+    j["median_tracking_err_px"] = med(tracking_errs);
+  }
   j["sim_time_s"] = sim_s;
   (void)wall_s;  // wall time goes to stderr and timing.json, so summary.json is reproducible byte for byte
   return j;
@@ -84,11 +99,14 @@ void run(const RunArgs& args) {
   EpisodeResources resources{renderer.get(), args.urdf_path};
 
   // every episode's draws must succeed before anything is written
-  for (int i = 0; i < args.episodes; ++i) draw_episode_setup(scenario, episode_seed(args.seed, args.first_episode + i));
+  for (int i = 0; i < args.episodes; ++i)
+    draw_episode_setup(scenario, episode_seed(args.seed, args.first_episode + i));
 
   output.begin();
   std::ofstream results_file(output.staging_dir() / "results.jsonl");
   std::vector<EpisodeResult> results;
+  nlohmann::ordered_json parts =
+      nlohmann::ordered_json::object();  // per-part wall time summed over the episodes (episode timing.json)
   const auto start = std::chrono::steady_clock::now();
   for (int i = 0; i < args.episodes; ++i) {
     const int episode = args.first_episode + i;
@@ -96,6 +114,15 @@ void run(const RunArgs& args) {
     EpisodeResult r =
         run_episode(scenario, args.options, resources, episode, seed, output.episode_dir(episode));
     results_file << to_json(r).dump() << "\n" << std::flush;
+    {
+      std::ifstream tf(output.episode_dir(episode) / "timing.json");
+      if (tf) {
+        const auto t = nlohmann::ordered_json::parse(tf, nullptr, false);
+        if (t.is_object())
+          for (const auto& [key, value] : t.items())
+            if (value.is_number()) parts[key] = parts.value(key, 0.0) + value.get<double>();
+      }
+    }
     results.push_back(r);
     const int successes =
         static_cast<int>(std::count_if(results.begin(), results.end(), [](auto& x) { return x.success(); }));
@@ -112,8 +139,24 @@ void run(const RunArgs& args) {
   nlohmann::ordered_json timing;
   timing["wall_s"] = wall_s;
   timing["real_time_factor"] = wall_s > 0 ? summary["sim_time_s"].get<double>() / wall_s : 0.0;
+  parts.erase("real_time_factor");
+  timing["episodes_total"] = parts;
+  timing["camera"] = {{"width", scenario.camera.width}, {"height", scenario.camera.height}};
   write_file_atomically(output.staging_dir() / "timing.json", timing.dump(2) + "\n");
   output.commit();
+  if (parts.contains("wall_s") && parts["wall_s"].get<double>() > 0) {
+    const double w = parts["wall_s"].get<double>();
+    std::cerr << std::fixed << std::setprecision(2) << "vsgrasp: real-time factor "
+              << timing["real_time_factor"].get<double>() << " (sim " << summary["sim_time_s"].get<double>()
+              << " s / wall " << wall_s << " s); episode wall time:";
+    for (const char* k :
+         {"physics_s", "render_s", "perception_s", "control_s", "logging_s", "export_s", "other_s"}) {
+      const double v = parts.value(k, 0.0);
+      std::cerr << " " << std::string(k, std::strlen(k) - 2) << " " << v << " s (" << std::setprecision(1)
+                << 100.0 * v / w << " %)" << std::setprecision(2);
+    }
+    std::cerr << std::defaultfloat << "\n";
+  }
   std::cerr << "vsgrasp: " << summary["successes"] << "/" << summary["episodes"] << " grasped ("
             << scenario.name << ", " << args.options.controller << ") -> " << output.final_dir().string()
             << "\n";

@@ -64,6 +64,26 @@ void read_judge(YamlMap m, JudgeSpec& j) {
   m.finish();
 }
 
+void read_controller(YamlMap m, ControllerSpec& c) {
+  c.variant = m.choice("variant", c.variant, {"plain", "kalman", "feedforward"});
+  c.gain_per_s = m.number("gain_per_s", c.gain_per_s, 0.1, 50.0);
+  c.depth_mode = m.choice("depth_mode", c.depth_mode, {"plane", "apparent_size", "reference"});
+  c.speed_fraction = m.number("speed_fraction", c.speed_fraction, 0.05, 1.0);
+  c.align_err_px = m.number("align_err_px", c.align_err_px, 0.1, 100.0);
+  c.align_frames = m.integer("align_frames", c.align_frames, 1, 1000);
+  c.coarse_to_track_px = m.number("coarse_to_track_px", c.coarse_to_track_px, 1.0, 1000.0);
+  c.visual_min_height_m = m.number("visual_min_height_m", c.visual_min_height_m, 0.005, 0.25);
+  c.target_lost_s = m.number("target_lost_s", c.target_lost_s, 0.02, 60.0);
+  c.search_timeout_s = m.number("search_timeout_s", c.search_timeout_s, 0.1, 600.0);
+  c.lead_s = m.number("lead_s", c.lead_s, 0.0, 1.0);
+  YamlMap k = m.map("kalman");
+  c.kalman_process_std_pxps2 = k.number("process_std_pxps2", c.kalman_process_std_pxps2, 1e-3, 1e4);
+  c.kalman_measurement_std_px = k.number("measurement_std_px", c.kalman_measurement_std_px, 1e-3, 100.0);
+  c.kalman_max_missed_frames = k.integer("max_missed_frames", c.kalman_max_missed_frames, 0, 1000);
+  k.finish();
+  m.finish();
+}
+
 }  // namespace
 
 std::string to_string(MotionType type) {
@@ -92,6 +112,7 @@ Scenario load_scenario(const std::string& path) {
   read_camera(root.map("camera"), s.camera);
   read_grasp(root.map("grasp"), s.grasp);
   read_judge(root.map("judge"), s.judge);
+  read_controller(root.map("controller"), s.controller);
   root.finish();
   validate(s);
   return s;
@@ -99,6 +120,12 @@ Scenario load_scenario(const std::string& path) {
 
 void validate(const Scenario& s) {
   const std::string where = s.file.empty() ? "built-in scenario" : s.file;
+  if (s.controller.visual_min_height_m >= s.grasp.approach_height_m) {
+    throw ScenarioError(where + ": key 'controller.visual_min_height_m' (" +
+                        std::to_string(s.controller.visual_min_height_m) +
+                        ") must be below 'grasp.approach_height_m' (" +
+                        std::to_string(s.grasp.approach_height_m) + ")");
+  }
   const auto& w = s.workspace;
   if (w.start_radius_m.min < w.reach_radius_m.min || w.start_radius_m.max > w.reach_radius_m.max) {
     throw ScenarioError(where +

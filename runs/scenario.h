@@ -60,6 +60,26 @@ struct JudgeSpec {
   double max_slip_m = 0.005;        // cube vs TCP motion during the hold
 };
 
+/// The closed-loop controllers' settings (`controller:`; IBVS and its grasp stage). The oracle ignores them.
+struct ControllerSpec {
+  std::string variant = "feedforward";  // plain | kalman | feedforward (IBVS law, docs/control.md)
+  double gain_per_s = 5.0;              // lambda
+  std::string depth_mode = "plane";     // plane | apparent_size | reference
+  double speed_fraction = 1.0;          // saturation at this fraction of Table 1
+  // grasp stage
+  double align_err_px = 3.0;          // track -> descend when eq. (14) stays below this ...
+  int align_frames = 10;              // ... for this many frames in a row
+  double coarse_to_track_px = 40.0;   // position-based approach -> IBVS below this error
+  double visual_min_height_m = 0.02;  // IBVS descent down to this TCP height above the face
+  double target_lost_s = 1.0;         // face unseen this long before the descent: target_lost
+  double search_timeout_s = 15.0;     // no face found this long: target_lost
+  double lead_s = 0.06;               // look-ahead of the position targets on the estimated motion
+  // Kalman filter (perception::KalmanConfig)
+  double kalman_process_std_pxps2 = 2.0;
+  double kalman_measurement_std_px = 0.5;
+  int kalman_max_missed_frames = 10;
+};
+
 struct Scenario {
   std::string name = "default";
   std::string file;  // where it was loaded from ("" = built-in defaults)
@@ -70,6 +90,7 @@ struct Scenario {
   CameraSpec camera;
   GraspSpec grasp;
   JudgeSpec judge;
+  ControllerSpec controller;
 };
 
 /// The defaults (the paper's set-up: 10 mm/s straight line in XY, random start and heading).

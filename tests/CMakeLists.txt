@@ -1,2 +1,28 @@
-# Cross-module tests and benchmarks (benchmarks are programs, not ctest tests).
+# Cross-module and end-to-end tests (docs/testing.md) and benchmarks (benchmarks are programs, not ctest tests).
 add_subdirectory(bench)
+
+# Test names start with their group, so `ctest -R '^Cross'`, `-R '^Cli'` and `-R '^Golden'` run one group.
+if(TARGET vsgrasp_runs AND TARGET vsgrasp)
+  # cross/: independent formulations against each other (kinematics vs Bullet, projection vs renderer+detector)
+  vsgrasp_add_unit_tests(cross_tests LIBS vsgrasp_runs vsgrasp_control vsgrasp_sim vsgrasp_render
+                         vsgrasp_perception SOURCES
+    cross/kinematics_cross_test.cpp
+    cross/projection_cross_test.cpp)
+
+  # cli/ and golden/: the real vsgrasp binary in scratch folders
+  add_library(vsgrasp_cli_test_support STATIC support/cli_runner.cpp)
+  target_include_directories(vsgrasp_cli_test_support PUBLIC ${CMAKE_SOURCE_DIR})
+  target_compile_definitions(vsgrasp_cli_test_support PRIVATE VSGRASP_CLI="$<TARGET_FILE:vsgrasp>")
+
+  vsgrasp_add_unit_tests(cli_tests LIBS vsgrasp_cli_test_support nlohmann_json::nlohmann_json SOURCES
+    cli/determinism_test.cpp
+    cli/input_errors_test.cpp
+    cli/critic_test.cpp
+    cli/oracle_test.cpp)
+  add_dependencies(cli_tests vsgrasp)
+
+  vsgrasp_add_unit_tests(golden_tests LIBS vsgrasp_cli_test_support SOURCES golden/trajectory_golden_test.cpp)
+  target_compile_definitions(golden_tests PRIVATE
+                             VSGRASP_GOLDEN_FILE="${CMAKE_CURRENT_SOURCE_DIR}/golden/oracle_seed1_episode0.csv")
+  add_dependencies(golden_tests vsgrasp)
+endif()

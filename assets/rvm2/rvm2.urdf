@@ -218,12 +218,15 @@
     <origin xyz="0.17 0 0" rpy="0 0 0"/>
   </joint>
   <link name="tcp"/>
-  <!-- eye-in-hand camera, optical frame (x right, y down, z forward = approach axis, DESIGN.md section 3);
-       mounted 0.060 m off the hand axis along hand z, so the jaws stay at the image border; a frame, no body -->
+  <!-- eye-in-hand camera, optical frame (x right = the jaw direction, y down, z forward; DESIGN.md section 3).
+       Mounted beside the gripper housing, 0.100 m from the flange along the approach axis and 0.070 m off it
+       along hand z, its optical axis tilted 35 deg toward the approach axis (optical z = cos35 x_hand -
+       sin35 z_hand), so that the cube's top face stays in view, clear of the housing and the jaws, from the
+       pre-grasp pose down to the grasp. A frame, no body. -->
   <joint name="camera_joint" type="fixed">
     <parent link="hand_link"/>
     <child link="camera_optical"/>
-    <origin xyz="0.03 0 0.06" rpy="1.570796326795 0 1.570796326795"/>
+    <origin xyz="0.10 0 0.07" rpy="2.181661564992912 0 1.570796326795"/>
   </joint>
   <link name="camera_optical"/>
 </robot>

@@ -75,14 +75,17 @@ TEST(ArmKinematics, FkMatchesClosedFormMovemasterFk) {
     const Eigen::Isometry3d fk = a.base_T_tcp(q);
     EXPECT_LT((fk.translation() - p).norm(), 1e-9) << q.transpose();
     EXPECT_LT((fk.linear() - rot).norm(), 1e-9) << q.transpose();
-    // camera: 0.030 m along the hand axis from the flange, 0.060 m along hand z; optical z = hand x,
-    // optical x = hand y (image right = jaw direction), optical y = hand z
+    // camera: 0.100 m along the hand axis from the flange, 0.070 m along hand z; optical z tilted 35 deg
+    // from the hand axis toward it (cos35 x_hand - sin35 z_hand), optical x = hand y (image right = jaw
+    // direction), optical y = optical z x optical x
+    const double tilt = 35.0 * std::numbers::pi / 180.0;
     const Eigen::Vector3d flange_p = p - tcp * rot.col(0);
     const Eigen::Isometry3d cam = a.base_T_camera(q);
-    EXPECT_LT((cam.translation() - (flange_p + 0.030 * rot.col(0) + 0.060 * rot.col(2))).norm(), 1e-9);
-    EXPECT_LT((cam.linear().col(2) - rot.col(0)).norm(), 1e-9);
+    const Eigen::Vector3d oz = std::cos(tilt) * rot.col(0) - std::sin(tilt) * rot.col(2);
+    EXPECT_LT((cam.translation() - (flange_p + 0.100 * rot.col(0) + 0.070 * rot.col(2))).norm(), 1e-9);
+    EXPECT_LT((cam.linear().col(2) - oz).norm(), 1e-9);
     EXPECT_LT((cam.linear().col(0) - rot.col(1)).norm(), 1e-9);
-    EXPECT_LT((cam.linear().col(1) - rot.col(2)).norm(), 1e-9);
+    EXPECT_LT((cam.linear().col(1) - oz.cross(rot.col(1))).norm(), 1e-9);
   }
 }
 
@@ -136,9 +139,9 @@ TEST(ArmKinematics, TwistTransformChainsToTheCameraJacobian) {
       EXPECT_LT((cjc.block<3, 1>(3, i) - w).norm(), 1e-6);
     }
   }
-  // hand-eye: the URDF's camera_joint (0.03, 0, 0.06) from the flange, TCP 0.17 along the hand axis
-  EXPECT_LT((a.hand_T_camera().translation() - Eigen::Vector3d(0.03, 0, 0.06)).norm(), 1e-12);
-  EXPECT_LT((a.tcp_T_camera().translation() - Eigen::Vector3d(-0.14, 0, 0.06)).norm(), 1e-12);
+  // hand-eye: the URDF's camera_joint (0.10, 0, 0.07) from the flange, TCP 0.17 along the hand axis
+  EXPECT_LT((a.hand_T_camera().translation() - Eigen::Vector3d(0.10, 0, 0.07)).norm(), 1e-12);
+  EXPECT_LT((a.tcp_T_camera().translation() - Eigen::Vector3d(-0.07, 0, 0.07)).norm(), 1e-12);
 }
 
 TEST(ArmKinematics, BadUrdfErrorsNameTheFileAndItem) {

@@ -83,7 +83,8 @@ TEST(PreGrasp, ReferenceFeaturesEqualProjectionFromTheArmsPreGraspPose) {
   const CubeModel cube;
   const double h = 0.10;
   const ReferenceFeatures ref = reference_features(a, k, cube, h);
-  EXPECT_NEAR(ref.depth_m, h + 0.14, 1e-12);  // camera 0.14 m behind the TCP along the approach axis
+  // camera 0.07 m behind the TCP along the approach axis, its axis 35 deg off the vertical
+  EXPECT_NEAR(ref.depth_m, (h + 0.07) / std::cos(35.0 * kPi / 180.0), 1e-12);
   std::mt19937_64 rng(5);
   std::uniform_real_distribution<double> radius(0.44, 0.50), azimuth(-0.6, 0.6), yaw(-kPi, kPi);
   for (int n = 0; n < 200; ++n) {
@@ -106,7 +107,9 @@ TEST(PreGrasp, ReferenceFeaturesEqualProjectionFromTheArmsPreGraspPose) {
   EXPECT_LT(ref.px[1].y(), ref.px[2].y());
   EXPECT_GT(ref.px[2].x(), ref.px[3].x());
   EXPECT_THROW(reference_features(a, k, cube, 0.0), std::invalid_argument);
-  EXPECT_THROW(reference_features(a, k, cube, 0.005), std::invalid_argument);  // corners leave the image
+  EXPECT_THROW(reference_features(a, k, cube, -0.01), std::invalid_argument);
+  // the tilted camera keeps the face in view down to the last centimetres of the descent
+  EXPECT_NO_THROW(reference_features(a, k, cube, 0.01));
 }
 
 }  // namespace

@@ -107,6 +107,34 @@ TEST_F(ScenarioFile, IntervalMinAboveMaxIsRejected) {
   EXPECT_NE(msg.find("min must not exceed max"), std::string::npos) << msg;
 }
 
+TEST_F(ScenarioFile, ControllerSectionReadsEveryKeyType) {
+  const Scenario s = load_scenario(
+      write("controller:\n  variant: kalman\n  gain_per_s: 8\n  depth_mode: reference\n  align_frames: 4\n"
+            "  kalman: {process_std_pxps2: 20, max_missed_frames: 3}\n"));
+  EXPECT_EQ(s.controller.variant, "kalman");
+  EXPECT_DOUBLE_EQ(s.controller.gain_per_s, 8.0);
+  EXPECT_EQ(s.controller.depth_mode, "reference");
+  EXPECT_EQ(s.controller.align_frames, 4);
+  EXPECT_DOUBLE_EQ(s.controller.kalman_process_std_pxps2, 20.0);
+  EXPECT_EQ(s.controller.kalman_max_missed_frames, 3);
+  EXPECT_DOUBLE_EQ(s.controller.kalman_measurement_std_px, 0.5);  // default kept
+  EXPECT_EQ(load_scenario(write("{}\n")).controller.variant, "feedforward");
+}
+
+TEST_F(ScenarioFile, ControllerSectionIsStrict) {
+  std::string msg = error_of("controller: {variant: pid}\n");  // choice
+  EXPECT_NE(msg.find("'controller.variant'"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("{plain, kalman, feedforward}"), std::string::npos) << msg;
+  msg = error_of("controller: {gain_per_s: 0}\n");  // number out of range
+  EXPECT_NE(msg.find("'controller.gain_per_s'"), std::string::npos) << msg;
+  msg = error_of("controller: {align_frames: 2.5}\n");  // integer
+  EXPECT_NE(msg.find("'controller.align_frames'"), std::string::npos) << msg;
+  msg = error_of("controller: {kalman: {noise: 1}}\n");  // unknown nested key
+  EXPECT_NE(msg.find("'controller.kalman.noise'"), std::string::npos) << msg;
+  msg = error_of("controller: {visual_min_height_m: 0.15}\n");  // cross-field: above the approach height
+  EXPECT_NE(msg.find("controller.visual_min_height_m"), std::string::npos) << msg;
+}
+
 TEST(ShippedScenarios, AllLoad) {
   for (const char* name : {"paper", "fast", "accel", "circle"}) {
     const std::string path = std::string(VSGRASP_ASSETS_DIR) + "/scenarios/" + name + ".yaml";

@@ -1,7 +1,10 @@
 #include "sim/render/renderer.h"
 
 #include <algorithm>
+#include <bit>
+#include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <iostream>
 #include <sstream>
 #include <stdexcept>
@@ -68,6 +71,54 @@ GLuint compile(GLenum type, const char* source) {
     throw EglError(std::string("EGL/GL: shader compilation failed on this GL driver: ") + log);
   }
   return s;
+}
+
+// Drops the alpha byte of n RGBA8 pixels: dst receives 3n bytes. On little-endian machines a pixel word
+// holds R in its low byte, and four words become three per step; Mesa's own GL_RGB readback swizzles
+// byte by byte and costs ≈2–4× more on llvmpipe (docs/render.md).
+void rgba_to_rgb(const std::uint32_t* src, std::size_t n, std::uint8_t* dst) {
+  std::size_t i = 0;
+  if constexpr (std::endian::native == std::endian::little) {
+    for (; i + 4 <= n; i += 4, src += 4, dst += 12) {
+      const std::uint64_t p0 = src[0], p1 = src[1], p2 = src[2], p3 = src[3];
+      // bytes 0–7 and 8–11 as two stores from registers (a small array here would go through the stack
+      // and stall on store forwarding: 5× slower)
+      const std::uint64_t low = (p0 & 0xFFFFFFu) | (p1 & 0xFFFFFFu) << 24 | (p2 & 0xFFFFu) << 48;
+      const std::uint32_t high = static_cast<std::uint32_t>(((p2 >> 16) & 0xFFu) | (p3 & 0xFFFFFFu) << 8);
+      std::memcpy(dst, &low, 8);
+      std::memcpy(dst + 8, &high, 4);
+    }
+  }
+  for (; i < n; ++i, ++src, dst += 3) {
+    std::uint8_t bytes[4];
+    std::memcpy(bytes, src, 4);  // GL wrote R, G, B, A in memory order
+    dst[0] = bytes[0];
+    dst[1] = bytes[1];
+    dst[2] = bytes[2];
+  }
+}
+
+// Radius of a sphere about the shape frame's origin that holds the whole primitive [m].
+double bounding_radius(const Primitive& p) {
+  if (p.shape == Shape::kBox) return 0.5 * p.size_m.norm();
+  return std::hypot(p.size_m.x(), 0.5 * p.size_m.z());
+}
+
+// Whether a sphere (centre c in the optical frame [m], radius r [m]) lies wholly outside one plane of the
+// view frustum: near/far at optical z = near_m/far_m, sides through the optical centre at the image
+// borders u = −0.5 − m, W − 0.5 + m, v = −0.5 − m, H − 0.5 + m (m = 2 px margin). Conservative: true
+// only when no point of the sphere can reach a pixel.
+bool outside_frustum(const Eigen::Vector3d& c, double r, const Intrinsics& k) {
+  if (c.z() + r < k.near_m || c.z() - r > k.far_m) return true;
+  const double m = 2.0;
+  // inside the side half-spaces where n·c ≥ 0, e.g. u ≥ −0.5 − m ⇔ fx·x + (cx + 0.5 + m)·z ≥ 0 (z > 0)
+  const Eigen::Vector3d normals[4] = {{k.fx, 0.0, k.cx + 0.5 + m},
+                                      {-k.fx, 0.0, k.width - 0.5 + m - k.cx},
+                                      {0.0, k.fy, k.cy + 0.5 + m},
+                                      {0.0, -k.fy, k.height - 0.5 + m - k.cy}};
+  for (const Eigen::Vector3d& n : normals)
+    if (n.dot(c) < -r * n.norm()) return true;
+  return false;
 }
 
 }  // namespace
@@ -212,10 +263,15 @@ void Renderer::render_into(const Scene& scene, const Camera& camera, RenderOutpu
   glUniform2f(u_shade_, options_.ambient, options_.diffuse);
   // front to back (by the optical depth of each primitive's centre), so early depth tests skip the
   // shading of what is hidden: the table and tray, drawn last, cost only their visible pixels
+  // (primitives wholly outside the frustum are left out: they would only cost vertex work)
   const Eigen::Isometry3d optical_T_world = camera.world_T_optical.inverse();
   order_.clear();
-  for (std::size_t i = 0; i < scene.primitives.size(); ++i)
-    order_.emplace_back((optical_T_world * scene.primitives[i].world_T_shape.translation()).z(), i);
+  for (std::size_t i = 0; i < scene.primitives.size(); ++i) {
+    const Primitive& p = scene.primitives[i];
+    const Eigen::Vector3d centre = optical_T_world * p.world_T_shape.translation();
+    if (options_.cull_outside_frustum && outside_frustum(centre, bounding_radius(p), k)) continue;
+    order_.emplace_back(centre.z(), i);
+  }
   std::sort(order_.begin(), order_.end());
   for (const auto& [depth, index] : order_) {
     const Primitive& p = scene.primitives[index];
@@ -243,13 +299,32 @@ void Renderer::render_into(const Scene& scene, const Camera& camera, RenderOutpu
   out.height = h;
   out.rgb.resize(n * 3);
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  glReadPixels(0, 0, w, h, GL_RGB, GL_UNSIGNED_BYTE, out.rgb.data());
+  if (options_.rgba_readback) {
+    rgba_.resize(n);
+    glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, rgba_.data());
+    rgba_to_rgb(rgba_.data(), n, out.rgb.data());
+  } else {
+    glReadPixels(0, 0, w, h, GL_RGB, GL_UNSIGNED_BYTE, out.rgb.data());
+  }
   if (outputs == RenderOutputs::kRgbAndDepth) {
     out.depth_m.resize(n);
     glReadPixels(0, 0, w, h, GL_DEPTH_COMPONENT, GL_FLOAT, out.depth_m.data());
-    const double near_m = k.near_m, far_m = k.far_m;
-    for (float& d : out.depth_m)
-      d = d >= 1.0f ? 0.0f : static_cast<float>(depth_from_window(d, near_m, far_m));
+    // depth_from_window() rewritten without cancellation, z = 2fn / ((f + n) − (2d − 1)(f − n))
+    // = fn / (n + (1 − d)(f − n)): 1 − d is exact in float for d ≥ 0.5 and every term is positive, so
+    // float is accurate to a few ulp (≈1e-7 relative), and the branch-free loop vectorises
+    const float fn = static_cast<float>(k.far_m * k.near_m), n_m = static_cast<float>(k.near_m),
+                f_minus_n = static_cast<float>(k.far_m - k.near_m);
+    // (background d = 1 → 0 by masking the bits: a select or a product by a bool is not vectorised by
+    // GCC under its default -ftrapping-math; z is finite there, = far)
+    float* depth = out.depth_m.data();
+    for (std::size_t i = 0; i < n; ++i) {
+      const float d = depth[i];
+      const float z = fn / (n_m + (1.0f - d) * f_minus_n);
+      std::uint32_t bits;
+      std::memcpy(&bits, &z, 4);
+      bits &= 0u - static_cast<std::uint32_t>(d < 1.0f);
+      std::memcpy(&depth[i], &bits, 4);
+    }
   } else {
     out.depth_m.clear();
   }

@@ -20,6 +20,14 @@ struct RendererOptions {
   float ambient = 0.45f;
   float diffuse = 0.55f;
   int cylinder_segments = 32;
+  /// Read colour back as RGBA8 (a plain copy on Mesa) and drop alpha on the CPU. false =
+  /// glReadPixels(GL_RGB) straight into the result, converted by the driver: same bytes, ≈0.2–0.4 ms
+  /// slower per 640×480 frame on Mesa llvmpipe (its generic per-pixel swizzle), see docs/render.md.
+  bool rgba_readback = true;
+  /// Skip the draw of a primitive whose bounding sphere lies wholly outside the view frustum (outside
+  /// one of its six planes, with a 2 px margin at the image borders). Never changes the image: such a
+  /// primitive yields no fragment.
+  bool cull_outside_frustum = true;
   /// Throw EglError when a frame comes back all black although the background is not (a known
   /// failure of broken EGL setups, DESIGN.md section 6). Costs one early-exit scan of the image.
   bool check_black_frames = true;
@@ -74,6 +82,7 @@ class Renderer {
   int box_first_ = 0, box_count_ = 0, cylinder_first_ = 0, cylinder_count_ = 0;
   int u_mvp_ = -1, u_rot_ = -1, u_rgb_ = -1, u_top_rgb_ = -1, u_has_top_ = -1, u_light_ = -1, u_shade_ = -1;
   std::vector<std::pair<double, std::size_t>> order_;  // draw order: (optical depth, primitive index)
+  std::vector<std::uint32_t> rgba_;                    // RGBA8 readback, one word per pixel
 };
 
 }  // namespace vsgrasp::render

@@ -41,10 +41,13 @@ TEST(Kinematics, ZeroPoseAndCameraFrame) {
   // zero pose: everything horizontal along +x, TCP at a1 + a2 + a3 + 0.24, height d1
   const Eigen::Isometry3d tcp = world.frame_pose("tcp");
   EXPECT_NEAR((tcp.translation() - Eigen::Vector3d(0.12 + 0.25 + 0.2 + 0.24, 0, 0.4)).norm(), 0, 1e-9);
-  // camera optical frame: z (optical axis) along the hand's approach axis, 0.06 m off it along hand z
+  // camera optical frame: 0.10 m along the approach axis, 0.07 m off it along hand z, optical axis tilted
+  // 35 deg from the approach axis toward it; image x along the jaw direction (hand y)
   const Eigen::Isometry3d cam = world.frame_pose("camera_optical");
-  EXPECT_NEAR((cam.linear().col(2) - Eigen::Vector3d::UnitX()).norm(), 0, 1e-9);
-  EXPECT_NEAR((cam.translation() - Eigen::Vector3d(0.12 + 0.25 + 0.2 + 0.07 + 0.03, 0, 0.46)).norm(), 0,
+  const double tilt = 35.0 * M_PI / 180.0;
+  EXPECT_NEAR((cam.linear().col(2) - Eigen::Vector3d(std::cos(tilt), 0, -std::sin(tilt))).norm(), 0, 1e-9);
+  EXPECT_NEAR((cam.linear().col(0) - Eigen::Vector3d::UnitY()).norm(), 0, 1e-9);
+  EXPECT_NEAR((cam.translation() - Eigen::Vector3d(0.12 + 0.25 + 0.2 + 0.07 + 0.10, 0, 0.47)).norm(), 0,
               1e-9);
   EXPECT_THROW(world.frame_pose("no_such_frame"), std::invalid_argument);
 }

@@ -1,15 +1,19 @@
 // bench_render: ms per frame for render + readback of a typical scene (15 primitives) at 320×240 and
 // 640×480, beside the floor — a minimal EGL program that only clears and reads back an FBO of the same
 // size (raw EGL/GL calls, written here) — and ms per 640×480 frame for corner extraction.
-// Usage: bench_render [frames=200]
+// Usage: bench_render [frames=200]. Each figure is the median over 10 interleaved rounds of frames/10
+// frames (the machine is shared; interleaving keeps load swings out of the ratios). "old" is the renderer
+// with RendererOptions{rgba_readback = false, cull_outside_frustum = false}, "new" its defaults.
 #include <EGL/egl.h>
 #include <EGL/eglext.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <numbers>
+#include <string>
 #include <vector>
 
 #include "perception/corner_detector.h"
@@ -76,60 +80,76 @@ struct Floor {
     return context != EGL_NO_CONTEXT;
   }
 
-  // with_triangle: also draw one full-screen triangle with a constant-colour shader (the cost of drawing
-  // anything at all, which on llvmpipe is most of a frame).
-  double ms_per_frame(int w, int h, int frames, bool with_triangle = false) {
+  // One FBO of w×h (RGBA8 + 32F depth, as the renderer's) and, for the triangle modes, a constant-colour
+  // full-screen triangle: the cost of drawing anything at all, which on llvmpipe is most of a frame.
+  enum class Mode { kClearRead, kTriangle, kTriangleDepth };
+  struct Target {
+    GLuint fbo = 0, rb[2] = {0, 0}, prog = 0, vao = 0;
+    int w = 0, h = 0;
+    std::vector<unsigned char> buf;
+  };
+
+  Target prepare(int w, int h) {
     eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, context);
-    GLuint fbo, rb[2];
-    glGenFramebuffers(1, &fbo);
-    glGenRenderbuffers(2, rb);
-    glBindRenderbuffer(GL_RENDERBUFFER, rb[0]);
+    Target t;
+    t.w = w;
+    t.h = h;
+    glGenFramebuffers(1, &t.fbo);
+    glGenRenderbuffers(2, t.rb);
+    glBindRenderbuffer(GL_RENDERBUFFER, t.rb[0]);
     glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, w, h);
-    glBindRenderbuffer(GL_RENDERBUFFER, rb[1]);
+    glBindRenderbuffer(GL_RENDERBUFFER, t.rb[1]);
     glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT32F, w, h);
-    glBindFramebuffer(GL_FRAMEBUFFER, fbo);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, rb[0]);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, rb[1]);
+    glBindFramebuffer(GL_FRAMEBUFFER, t.fbo);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, t.rb[0]);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, t.rb[1]);
     glViewport(0, 0, w, h);
-    std::vector<unsigned char> buf(static_cast<std::size_t>(w) * h * 4);
+    t.buf.resize(static_cast<std::size_t>(w) * h * 4);
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    GLuint prog = 0, vao = 0;
-    if (with_triangle) {
-      const char* vs =
-          "#version 330 core\nvoid main(){vec2 p=vec2((gl_VertexID&1)*4-1,(gl_VertexID&2)*2-1);"
-          "gl_Position=vec4(p,0.5,1);}";
-      const char* fs = "#version 330 core\nout vec4 c;void main(){c=vec4(0.2,0.6,0.3,1);}";
-      prog = glCreateProgram();
-      for (auto [type, src] : {std::pair{GL_VERTEX_SHADER, vs}, std::pair{GL_FRAGMENT_SHADER, fs}}) {
-        const GLuint sh = glCreateShader(type);
-        glShaderSource(sh, 1, &src, nullptr);
-        glCompileShader(sh);
-        glAttachShader(prog, sh);
-      }
-      glLinkProgram(prog);
-      glGenVertexArrays(1, &vao);
+    const char* vs =
+        "#version 330 core\nvoid main(){vec2 p=vec2((gl_VertexID&1)*4-1,(gl_VertexID&2)*2-1);"
+        "gl_Position=vec4(p,0.5,1);}";
+    const char* fs = "#version 330 core\nout vec4 c;void main(){c=vec4(0.2,0.6,0.3,1);}";
+    t.prog = glCreateProgram();
+    for (auto [type, src] : {std::pair{GL_VERTEX_SHADER, vs}, std::pair{GL_FRAGMENT_SHADER, fs}}) {
+      const GLuint sh = glCreateShader(type);
+      glShaderSource(sh, 1, &src, nullptr);
+      glCompileShader(sh);
+      glAttachShader(t.prog, sh);
     }
-    auto frame = [&](int i) {
+    glLinkProgram(t.prog);
+    glGenVertexArrays(1, &t.vao);
+    return t;
+  }
+
+  // ms per frame over `frames` frames of clear (+ triangle) + glReadPixels(GL_RGBA).
+  double ms_per_frame(Target& t, Mode mode, int frames) {
+    eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, context);
+    glBindFramebuffer(GL_FRAMEBUFFER, t.fbo);
+    if (mode == Mode::kTriangleDepth)
+      glEnable(GL_DEPTH_TEST);
+    else
+      glDisable(GL_DEPTH_TEST);
+    const auto t0 = Clock::now();
+    for (int i = 0; i < frames; ++i) {
       glClearColor(0.1f * (i % 7), 0.5f, 0.7f, 1.0f);
       glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-      if (with_triangle) {
-        glUseProgram(prog);
-        glBindVertexArray(vao);
+      if (mode != Mode::kClearRead) {
+        glUseProgram(t.prog);
+        glBindVertexArray(t.vao);
         glDrawArrays(GL_TRIANGLES, 0, 3);
       }
-      glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, buf.data());
-    };
-    for (int i = 0; i < 10; ++i) frame(i);
-    const auto t0 = Clock::now();
-    for (int i = 0; i < frames; ++i) frame(i);
-    const double ms = ms_since(t0, frames);
-    if (with_triangle) {
-      glDeleteProgram(prog);
-      glDeleteVertexArrays(1, &vao);
+      glReadPixels(0, 0, t.w, t.h, GL_RGBA, GL_UNSIGNED_BYTE, t.buf.data());
     }
-    glDeleteFramebuffers(1, &fbo);
-    glDeleteRenderbuffers(2, rb);
-    return ms;
+    return ms_since(t0, frames);
+  }
+
+  void release(Target& t) {
+    eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, context);
+    glDeleteProgram(t.prog);
+    glDeleteVertexArrays(1, &t.vao);
+    glDeleteFramebuffers(1, &t.fbo);
+    glDeleteRenderbuffers(2, t.rb);
   }
 };
 
@@ -185,13 +205,26 @@ render::Camera eye_in_hand(int w, int h) {
   return c;
 }
 
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   const int frames = argc > 1 ? std::atoi(argv[1]) : 200;
-  std::unique_ptr<render::Renderer> renderer;
+  const int rounds = 10, block = std::max(1, frames / rounds);
+  // "before": the renderer as it was (driver-converted GL_RGB readback, no frustum culling);
+  // "after": the defaults. Both in this process, measured in interleaved rounds.
+  std::unique_ptr<render::Renderer> before, after;
   try {
-    renderer = render::Renderer::create();
+    render::RendererOptions legacy;
+    legacy.rgba_readback = false;
+    legacy.cull_outside_frustum = false;
+    legacy.log = [](const std::string&) {};
+    before = render::Renderer::create(legacy);
+    after = render::Renderer::create();
   } catch (const render::EglError& e) {
     std::fprintf(stderr, "bench_render: %s\n", e.what());
     return 1;
@@ -202,28 +235,48 @@ int main(int argc, char** argv) {
     return 1;
   }
   const render::Scene scene = typical_scene();
-  std::printf("bench_render: %d frames each, %zu primitives; renderer on %s; floor on %s\n", frames,
-              scene.primitives.size(), renderer->info().display.c_str(), floor.label.c_str());
-  std::printf("%-9s %10s %12s %12s %12s %10s %10s %12s\n", "size", "floor_ms", "floor+tri_ms", "rgb_ms",
-              "rgb+depth_ms", "rgb/floor", "rgbd/floor", "rgb/floor+tri");
+  const char* threads = std::getenv("LP_NUM_THREADS");
+  std::printf(
+      "bench_render: %d rounds x %d frames per figure (median of rounds), %zu primitives; renderer on %s; "
+      "floor on %s; LP_NUM_THREADS=%s\n",
+      rounds, block, scene.primitives.size(), after->info().display.c_str(), floor.label.c_str(),
+      threads ? threads : "(unset)");
+  std::printf("%-9s %8s %8s %9s | %8s %8s | %8s %8s | %9s %9s %9s\n", "size", "floor", "+tri", "+tri+z",
+              "rgb_old", "rgbd_old", "rgb_new", "rgbd_new", "old/floor", "new/floor", "new/tri+z");
   render::RenderResult result;
   for (auto [w, h] : {std::pair{320, 240}, std::pair{640, 480}}) {
-    const double floor_ms = floor.ms_per_frame(w, h, frames);
-    const double floor_tri_ms = floor.ms_per_frame(w, h, frames, true);
+    Floor::Target target = floor.prepare(w, h);
     const render::Camera cam = eye_in_hand(w, h);
-    double ms[2];
-    int i = 0;
-    for (auto outputs : {render::RenderOutputs::kRgb, render::RenderOutputs::kRgbAndDepth}) {
-      for (int k = 0; k < 10; ++k) renderer->render_into(scene, cam, outputs, result);
-      const auto t0 = Clock::now();
-      for (int k = 0; k < frames; ++k) renderer->render_into(scene, cam, outputs, result);
-      ms[i++] = ms_since(t0, frames);
+    // warm-up (shader compilation, framebuffer allocation)
+    for (auto* r : {before.get(), after.get()})
+      for (auto outputs : {render::RenderOutputs::kRgb, render::RenderOutputs::kRgbAndDepth})
+        for (int k = 0; k < 10; ++k) r->render_into(scene, cam, outputs, result);
+    for (auto mode : {Floor::Mode::kClearRead, Floor::Mode::kTriangle, Floor::Mode::kTriangleDepth})
+      floor.ms_per_frame(target, mode, 10);
+    std::vector<double> ms[7];
+    for (int round = 0; round < rounds; ++round) {
+      ms[0].push_back(floor.ms_per_frame(target, Floor::Mode::kClearRead, block));
+      ms[1].push_back(floor.ms_per_frame(target, Floor::Mode::kTriangle, block));
+      ms[2].push_back(floor.ms_per_frame(target, Floor::Mode::kTriangleDepth, block));
+      int i = 3;
+      for (auto* r : {before.get(), after.get()})
+        for (auto outputs : {render::RenderOutputs::kRgb, render::RenderOutputs::kRgbAndDepth}) {
+          const auto t0 = Clock::now();
+          for (int k = 0; k < block; ++k) r->render_into(scene, cam, outputs, result);
+          ms[i++].push_back(ms_since(t0, block));
+        }
     }
-    std::printf("%4dx%-4d %10.3f %12.3f %12.3f %12.3f %10.2f %10.2f %12.2f\n", w, h, floor_ms, floor_tri_ms,
-                ms[0], ms[1], ms[0] / floor_ms, ms[1] / floor_ms, ms[0] / floor_tri_ms);
+    floor.release(target);
+    double m[7];
+    for (int i = 0; i < 7; ++i) m[i] = median(ms[i]);
+    std::printf("%4dx%-4d %8.3f %8.3f %9.3f | %8.3f %8.3f | %8.3f %8.3f | %9.2f %9.2f %9.2f\n", w, h, m[0],
+                m[1], m[2], m[3], m[4], m[5], m[6], m[3] / m[0], m[5] / m[0], m[5] / m[2]);
   }
+  std::printf(
+      "(ms per frame; floor = clear + glReadPixels RGBA of a bare FBO, +tri = with one full-screen\n"
+      " constant-colour triangle, +tri+z = the same with the depth test on, as every real scene needs)\n");
   // corner extraction on the 640×480 frame
-  renderer->render_into(scene, eye_in_hand(640, 480), render::RenderOutputs::kRgb, result);
+  after->render_into(scene, eye_in_hand(640, 480), render::RenderOutputs::kRgb, result);
   perception::CornerDetector detector;
   const perception::RgbImageView view{result.rgb.data(), result.width, result.height, 0};
   perception::CornerDetection det = detector.detect(view);

@@ -230,6 +230,49 @@ TEST(Renderer, TwoRenderersAndForcedBackends) {
   }
 }
 
+// The fast paths (RGBA readback with the alpha dropped on the CPU, frustum culling) against the driver's
+// GL_RGB readback and drawing everything: the same bytes and depths, for primitives inside, straddling and
+// just outside each image border and the near plane, at a size whose pixel count is not a multiple of 4.
+TEST(Renderer, FastPathsMatchDriverPaths) {
+  RendererOptions fast, plain;
+  fast.log = plain.log = [](const std::string&) {};
+  plain.rgba_readback = false;
+  plain.cull_outside_frustum = false;
+  std::unique_ptr<Renderer> a, b;
+  try {
+    a = Renderer::create(fast);
+    b = Renderer::create(plain);
+  } catch (const EglError& e) {
+    GTEST_SKIP() << "EGL cannot start on this machine: " << e.what();
+  }
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> uni(-1.0, 1.0), unit(0.0, 1.0);
+  for (int trial = 0; trial < 6; ++trial) {
+    const Camera cam = look_down(161, 119, 0.3, 0.3 * uni(rng), 3.0 * uni(rng), {0.0, 0.0});
+    Scene scene;
+    for (int i = 0; i < 40; ++i) {
+      Primitive p =
+          box(Eigen::Vector3d(0.01 + 0.04 * unit(rng), 0.01 + 0.04 * unit(rng), 0.01 + 0.04 * unit(rng)),
+              Eigen::Translation3d(0.3 * uni(rng), 0.3 * uni(rng), 0.32 * unit(rng)) *
+                  Eigen::AngleAxisd(3.0 * uni(rng), Eigen::Vector3d(uni(rng), uni(rng), 1).normalized()) *
+                  Eigen::Isometry3d::Identity(),
+              Eigen::Vector3f(unit(rng), unit(rng), unit(rng)));
+      if (i % 3 == 0) {
+        p.shape = Shape::kCylinder;
+        p.size_m.y() = 0;
+      }
+      scene.primitives.push_back(p);
+    }
+    for (RenderOutputs outputs : {RenderOutputs::kRgb, RenderOutputs::kRgbAndDepth}) {
+      const RenderResult ra = a->render(scene, cam, outputs);
+      const RenderResult rb = b->render(scene, cam, outputs);
+      ASSERT_EQ(ra.rgb.size(), 161u * 119 * 3);
+      EXPECT_TRUE(ra.rgb == rb.rgb) << "trial " << trial;
+      EXPECT_TRUE(ra.depth_m == rb.depth_m) << "trial " << trial;
+    }
+  }
+}
+
 TEST(Renderer, RejectsBadInput) {
   REQUIRE_RENDERER(r);
   Scene scene;

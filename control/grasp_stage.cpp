@@ -1,0 +1,367 @@
+#include "control/grasp_stage.h"
+
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+namespace vsgrasp::control {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kPi = std::numbers::pi;
+
+void require(bool ok, const std::string& field, double value, const std::string& allowed) {
+  if (!ok)
+    throw std::invalid_argument("GraspStageConfig::" + field + " = " + std::to_string(value) + ": must be " +
+                                allowed);
+}
+
+bool all_visible(const perception::CornerMeasurement& m) {
+  for (int i = 0; i < kNumCorners; ++i)
+    if (!(m.visible[i] && m.px[i].allFinite())) return false;
+  return true;
+}
+
+GraspFailure failure_of(IkStatus s) {
+  return s == IkStatus::kJointLimit ? GraspFailure::kJointLimit : GraspFailure::kUnreachable;
+}
+
+}  // namespace
+
+std::string to_string(GraspStageStep s) {
+  switch (s) {
+    case GraspStageStep::kSearch:
+      return "search";
+    case GraspStageStep::kCoarse:
+      return "coarse";
+    case GraspStageStep::kTrack:
+      return "track";
+    case GraspStageStep::kDescendVisual:
+      return "descend_visual";
+    case GraspStageStep::kDescendBlind:
+      return "descend_blind";
+    case GraspStageStep::kClose:
+      return "close";
+    case GraspStageStep::kLift:
+      return "lift";
+    case GraspStageStep::kHold:
+      return "hold";
+    case GraspStageStep::kDone:
+      return "done";
+  }
+  return "?";
+}
+
+std::string to_string(GraspFailure f) {
+  switch (f) {
+    case GraspFailure::kNone:
+      return "none";
+    case GraspFailure::kTargetLost:
+      return "target_lost";
+    case GraspFailure::kUnreachable:
+      return "unreachable";
+    case GraspFailure::kJointLimit:
+      return "joint_limit";
+  }
+  return "?";
+}
+
+void validate(const GraspStageConfig& c) {
+  require(c.approach_height_m > 0, "approach_height_m", c.approach_height_m, "> 0");
+  require(c.descend_speed_mps > 0, "descend_speed_mps", c.descend_speed_mps, "> 0");
+  require(c.lift_m > 0, "lift_m", c.lift_m, "> 0");
+  require(c.lift_speed_mps > 0, "lift_speed_mps", c.lift_speed_mps, "> 0");
+  require(c.hold_s >= 0, "hold_s", c.hold_s, ">= 0");
+  require(c.close_time_s > 0, "close_time_s", c.close_time_s, "> 0");
+  require(c.align_err_px > 0, "align_err_px", c.align_err_px, "> 0");
+  require(c.align_frames >= 1, "align_frames", c.align_frames, ">= 1");
+  require(c.coarse_to_track_px > 0, "coarse_to_track_px", c.coarse_to_track_px, "> 0");
+  require(c.visual_min_height_m > 0 && c.visual_min_height_m < c.approach_height_m, "visual_min_height_m",
+          c.visual_min_height_m, "in (0, approach_height_m)");
+  require(c.target_lost_s > 0, "target_lost_s", c.target_lost_s, "> 0");
+  require(c.search_timeout_s > 0, "search_timeout_s", c.search_timeout_s, "> 0");
+  require(c.unreachable_s >= 0, "unreachable_s", c.unreachable_s, ">= 0");
+  require(c.velocity_window_s > 0, "velocity_window_s", c.velocity_window_s, "> 0");
+  require(c.lead_s >= 0, "lead_s", c.lead_s, ">= 0");
+  require(c.search_sweep_degps > 0, "search_sweep_degps", c.search_sweep_degps, "> 0");
+}
+
+GraspPhase GraspStage::phase_of(GraspStageStep s) {
+  switch (s) {
+    case GraspStageStep::kSearch:
+    case GraspStageStep::kCoarse:
+    case GraspStageStep::kTrack:
+      return GraspPhase::kApproach;
+    case GraspStageStep::kDescendVisual:
+    case GraspStageStep::kDescendBlind:
+      return GraspPhase::kDescend;
+    case GraspStageStep::kClose:
+      return GraspPhase::kClose;
+    case GraspStageStep::kLift:
+      return GraspPhase::kLift;
+    case GraspStageStep::kHold:
+      return GraspPhase::kHold;
+    case GraspStageStep::kDone:
+      return GraspPhase::kDone;
+  }
+  return GraspPhase::kApproach;
+}
+
+GraspStage::GraspStage(const ArmKinematics& arm, const render::Intrinsics& intrinsics, const CubeModel& cube,
+                       const GraspStageConfig& config, const IbvsConfig& ibvs)
+    : arm_(arm),
+      ik_(arm_),
+      k_(intrinsics),
+      cube_(cube),
+      cfg_((validate(config), config)),
+      ref_approach_(reference_features(arm_, k_, cube_, cfg_.approach_height_m)),
+      ibvs_(arm_, k_, cube_, ref_approach_, ibvs) {
+  reference_features(arm_, k_, cube_, cfg_.visual_min_height_m);  // throws if s* leaves the image there
+}
+
+void GraspStage::enter(GraspStageStep s, double t) {
+  step_ = s;
+  step_start_s_ = t;
+  settled_frames_ = 0;
+  aligned_frames_ = 0;
+}
+
+IkResult GraspStage::ik(const Eigen::Vector3d& tcp, const Vector5d& q) const {
+  const bool square = std::abs(cube_.size_m.x() - cube_.size_m.y()) < 1e-9;
+  return ik_.solve(tcp, jaw_yaw_rad_, q(4), square ? kPi / 2 : kPi);
+}
+
+void GraspStage::observe_face(double t, const FaceEstimate& f) {
+  if (!f.valid) return;
+  faces_.push_back({t, f.centre_m});
+  while (!faces_.empty() && faces_.front().t < t - cfg_.velocity_window_s - 1e-9) faces_.pop_front();
+  // velocity: least-squares line through the centres of the window (needs >= 0.1 s of samples)
+  const double span = faces_.back().t - faces_.front().t;
+  if (faces_.size() >= 3 && span >= 0.1) {
+    double tm = 0;
+    Eigen::Vector3d pm = Eigen::Vector3d::Zero();
+    for (const auto& s : faces_) {
+      tm += s.t;
+      pm += s.centre;
+    }
+    tm /= faces_.size();
+    pm /= faces_.size();
+    double stt = 0;
+    Eigen::Vector3d stp = Eigen::Vector3d::Zero();
+    for (const auto& s : faces_) {
+      stt += (s.t - tm) * (s.t - tm);
+      stp += (s.t - tm) * (s.centre - pm);
+    }
+    velocity_mps_ = stp / stt;
+    velocity_mps_.z() = 0.0;                    // the tray moves in the horizontal plane
+    centre_m_ = pm + velocity_mps_ * (t - tm);  // the fitted line at t (less noisy than the last sample)
+  } else {
+    centre_m_ = f.centre_m;
+  }
+  centre_t_s_ = t;
+  top_z_m_ = f.top_z_m;
+  // jaw yaw: along the face's first edge (the IK folds it by the cube's symmetry toward the current J5)
+  const std::array<int, kNumCorners> o = clockwise_order([&] {
+    Corners2d xy;
+    for (int i = 0; i < kNumCorners; ++i) xy[i] = f.corners_m[i].head<2>();
+    return xy;
+  }());
+  const Eigen::Vector3d edge = f.corners_m[o[1]] - f.corners_m[o[0]];
+  jaw_yaw_rad_ = std::atan2(edge.y(), edge.x());
+  have_face_ = true;
+  last_face_s_ = t;
+}
+
+Eigen::Vector3d GraspStage::predicted_centre(double t) const {
+  return centre_m_ + velocity_mps_ * (t - centre_t_s_);
+}
+
+GraspStageOutput GraspStage::update(const ControllerInput& in) {
+  const double t = in.joints.time_s;
+  const Vector5d& q = in.joints.q_rad;
+  if (std::isnan(start_s_)) {
+    start_s_ = t;
+    step_start_s_ = t;
+  }
+  GraspStageOutput out;
+  // the servo runs every frame: it keeps the Kalman filter, the corner match and the plane estimate current
+  out.ibvs = ibvs_.step(in);
+  out.measured_err_px = out.ibvs.measured_err_px;
+  const bool full_view = all_visible(in.corners);
+  const bool before_close = step_ < GraspStageStep::kClose;
+  if (full_view && before_close) {
+    FaceEstimate f = out.ibvs.face;
+    if (!f.valid) {
+      Corners2d px;
+      for (int i = 0; i < kNumCorners; ++i) px[i] = in.corners.px[i];
+      f = estimate_horizontal_face(arm_.base_T_camera(q), k_, px, cube_);
+    }
+    observe_face(t, f);
+  }
+  const Eigen::Vector3d tcp = arm_.base_T_tcp(q).translation();
+  const double grasp_z =
+      top_z_m_ - cube_.size_m.z() + cfg_.tip_clearance_m + cfg_.tcp_above_tips_m;  // TCP at the grasp
+
+  // failures before the descent: face lost too long, pre-grasp without an IK solution
+  const auto fail = [&](GraspFailure f, const std::string& why) {
+    out.failure = f;
+    out.failure_reason = why;
+    out.value = q;
+    out.phase = phase();
+    out.step = step_;
+    return out;
+  };
+  if (step_ == GraspStageStep::kSearch && t - start_s_ > cfg_.search_timeout_s)
+    return fail(GraspFailure::kTargetLost,
+                "no cube face found within " + std::to_string(cfg_.search_timeout_s) + " s of search");
+  if ((step_ == GraspStageStep::kCoarse || step_ == GraspStageStep::kTrack ||
+       step_ == GraspStageStep::kDescendVisual) &&
+      t - last_face_s_ > cfg_.target_lost_s)
+    return fail(GraspFailure::kTargetLost,
+                "cube face not seen for " + std::to_string(t - last_face_s_) + " s in " + to_string(step_));
+  if (have_face_ && step_ <= GraspStageStep::kDescendVisual) {
+    const Eigen::Vector3d c = predicted_centre(t);
+    const IkResult pre = ik(Eigen::Vector3d(c.x(), c.y(), top_z_m_ + cfg_.approach_height_m), q);
+    const IkResult low = ik(Eigen::Vector3d(c.x(), c.y(), grasp_z), q);
+    const IkResult& bad = pre.ok() ? low : pre;
+    if (bad.ok()) {
+      ik_bad_since_s_ = kNaN;
+    } else {
+      if (std::isnan(ik_bad_since_s_)) ik_bad_since_s_ = t;
+      if (t - ik_bad_since_s_ > cfg_.unreachable_s)
+        return fail(failure_of(bad.status), "estimated cube position has no top-down grasp: " + bad.message);
+    }
+  }
+  if (step_ == GraspStageStep::kTrack || step_ == GraspStageStep::kDescendVisual) {
+    const Vector5d lo = arm_.lower_rad(), hi = arm_.upper_rad();
+    const double tol = 0.2 * kPi / 180.0;
+    for (int j = 0; j < kNumArmJoints; ++j)
+      if (q(j) < lo(j) + tol || q(j) > hi(j) - tol)
+        return fail(GraspFailure::kJointLimit,
+                    "joint " + std::to_string(j + 1) + " at its range limit while servoing");
+  }
+
+  // position target helper: top-down IK, on failure hold the current joints (the timer above decides)
+  const auto position = [&](const Eigen::Vector3d& target) {
+    const IkResult r = ik(target, q);
+    out.velocity_mode = false;
+    out.value = r.ok() ? r.q_rad : q;
+    return r;
+  };
+
+  const Eigen::Vector3d ahead = predicted_centre(t + cfg_.lead_s);
+  switch (step_) {
+    case GraspStageStep::kSearch: {
+      // survey pose, the waist sweeping +-A (a sinusoid whose peak rate is the sweep rate)
+      const double a = cfg_.search_sweep_deg * kPi / 180.0;
+      const double w = cfg_.search_sweep_degps * kPi / 180.0 / std::max(a, 1e-6);
+      const double az = a * std::sin(w * (t - start_s_));
+      jaw_yaw_rad_ = az + kPi / 2;
+      const IkResult r = position(Eigen::Vector3d(cfg_.search_radius_m * std::cos(az),
+                                                  cfg_.search_radius_m * std::sin(az), cfg_.search_height_m));
+      if (!r.ok()) return fail(failure_of(r.status), "search pose: " + r.message);
+      if (have_face_) enter(GraspStageStep::kCoarse, t);
+      break;
+    }
+    case GraspStageStep::kCoarse: {
+      // position-based approach to the pre-grasp above the estimated (predicted) cube position
+      position(Eigen::Vector3d(ahead.x(), ahead.y(), top_z_m_ + cfg_.approach_height_m));
+      if (out.ibvs.status == ControlStatus::kOk && full_view && out.measured_err_px < cfg_.coarse_to_track_px)
+        enter(GraspStageStep::kTrack, t);
+      break;
+    }
+    case GraspStageStep::kTrack: {
+      if (out.ibvs.status != ControlStatus::kOk) {
+        enter(GraspStageStep::kCoarse, t);
+        position(Eigen::Vector3d(ahead.x(), ahead.y(), top_z_m_ + cfg_.approach_height_m));
+        break;
+      }
+      out.velocity_mode = true;
+      out.value = out.ibvs.qdot_radps;
+      out.servoing = true;
+      const bool small = full_view && out.measured_err_px < cfg_.align_err_px;
+      if (small) converged_once_ = true;
+      out.tracking_sample = converged_once_ && full_view;
+      aligned_frames_ = small ? aligned_frames_ + 1 : 0;
+      if (aligned_frames_ >= cfg_.align_frames) {
+        final_track_err_px_ = out.measured_err_px;
+        h_ref_m_ = cfg_.approach_height_m;
+        enter(GraspStageStep::kDescendVisual, t);
+      }
+      break;
+    }
+    case GraspStageStep::kDescendVisual: {
+      if (out.ibvs.status != ControlStatus::kOk) {  // face lost: finish the descent on the estimate
+        z_cmd_m_ = tcp.z();
+        enter(GraspStageStep::kDescendBlind, t);
+        position(Eigen::Vector3d(ahead.x(), ahead.y(), z_cmd_m_));
+        break;
+      }
+      out.velocity_mode = true;
+      out.value = out.ibvs.qdot_radps;
+      out.servoing = true;
+      out.tracking_sample = full_view;
+      // next frame's reference: s*(h) at the height the descent will have reached, with its image velocity
+      const double dt = std::max(1e-3, ibvs_.config().kalman.ts_s);
+      const double h_next = std::max(cfg_.visual_min_height_m, h_ref_m_ - cfg_.descend_speed_mps * dt);
+      const ReferenceFeatures prev = reference_features(arm_, k_, cube_, h_ref_m_);
+      const ReferenceFeatures next = reference_features(arm_, k_, cube_, h_next);
+      Corners2d vel;
+      for (int i = 0; i < kNumCorners; ++i) vel[i] = (next.px[i] - prev.px[i]) / dt;
+      ibvs_.set_reference(next, vel);
+      h_ref_m_ = h_next;
+      if (h_ref_m_ <= cfg_.visual_min_height_m) {
+        ibvs_.set_reference(next);
+        z_cmd_m_ = tcp.z();
+        enter(GraspStageStep::kDescendBlind, t);
+      }
+      break;
+    }
+    case GraspStageStep::kDescendBlind: {
+      const double dt = std::max(1e-3, ibvs_.config().kalman.ts_s);
+      z_cmd_m_ = std::max(grasp_z, z_cmd_m_ - cfg_.descend_speed_mps * dt);
+      const IkResult r = position(Eigen::Vector3d(ahead.x(), ahead.y(), z_cmd_m_));
+      if (!r.ok()) return fail(failure_of(r.status), "descent target: " + r.message);
+      const bool there = z_cmd_m_ == grasp_z && std::abs(tcp.z() - grasp_z) < 0.002 &&
+                         (tcp.head<2>() - predicted_centre(t).head<2>()).norm() < 0.004;
+      settled_frames_ = there ? settled_frames_ + 1 : 0;
+      if (settled_frames_ >= 3 || t - step_start_s_ > 3.0) enter(GraspStageStep::kClose, t);
+      break;
+    }
+    case GraspStageStep::kClose: {
+      out.close_gripper = true;
+      position(Eigen::Vector3d(ahead.x(), ahead.y(), z_cmd_m_));
+      if (t - step_start_s_ >= cfg_.close_time_s) {
+        grasp_time_s_ = t;
+        hold_xy_m_ = tcp.head<2>();
+        lift_from_z_m_ = tcp.z();
+        z_cmd_m_ = tcp.z();
+        enter(GraspStageStep::kLift, t);
+      }
+      break;
+    }
+    case GraspStageStep::kLift: {
+      out.close_gripper = true;
+      const double dt = std::max(1e-3, ibvs_.config().kalman.ts_s);
+      z_cmd_m_ = std::min(lift_from_z_m_ + cfg_.lift_m, z_cmd_m_ + cfg_.lift_speed_mps * dt);
+      const IkResult r = position(Eigen::Vector3d(hold_xy_m_.x(), hold_xy_m_.y(), z_cmd_m_));
+      if (!r.ok()) return fail(failure_of(r.status), "lift target: " + r.message);
+      const bool up = std::abs(tcp.z() - (lift_from_z_m_ + cfg_.lift_m)) < 0.002;
+      settled_frames_ = up ? settled_frames_ + 1 : 0;
+      if (settled_frames_ >= 5) enter(GraspStageStep::kHold, t);
+      break;
+    }
+    case GraspStageStep::kHold:
+    case GraspStageStep::kDone: {
+      out.close_gripper = true;
+      position(Eigen::Vector3d(hold_xy_m_.x(), hold_xy_m_.y(), lift_from_z_m_ + cfg_.lift_m));
+      if (step_ == GraspStageStep::kHold && t - step_start_s_ >= cfg_.hold_s) enter(GraspStageStep::kDone, t);
+      break;
+    }
+  }
+  out.phase = phase();
+  out.step = step_;
+  return out;
+}
+
+}  // namespace vsgrasp::control

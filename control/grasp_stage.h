@@ -1,0 +1,158 @@
+// The grasp state machine of the closed-loop controllers, driven by perception output and the arm's own
+// joint readings only (DESIGN.md section 1). Reported phases (control::GraspPhase) and the stages inside:
+//
+//   kApproach  search   no face seen yet: a survey pose above the start band, the waist sweeping
+//              coarse   face seen: position targets (top-down IK) to the pre-grasp above the cube position
+//                       estimated from the back-projected face (face_geometry.h) plus its estimated motion
+//              track    IBVS (control::IbvsController) at s*(approach height) until the eq. (14) error is
+//                       below align_err_px for align_frames frames in a row ("small and steady")
+//   kDescend   visual   IBVS toward s*(h) with h falling at descend_speed_mps (the reference's own image
+//                       velocity fed forward), down to visual_min_height_m above the face
+//              blind    position targets down to the grasp height over the estimated cube position,
+//                       updated by every full view and extrapolated with the estimated velocity in between
+//                       (the jaws hide the face in the last centimetres)
+//   kClose     jaws closing for close_time_s, following the predicted cube motion
+//   kLift      TCP straight up by lift_m (IK), at lift_speed_mps
+//   kHold      hold_s, then kDone.
+// Failures (the episode ends): target_lost (no face for target_lost_s before the descent, or none found
+// within search_timeout_s), unreachable / joint_limit (the pre-grasp or a position target has no valid
+// top-down IK solution for unreachable_s, or a joint sits at its range limit while servoing).
+#pragma once
+
+#include <deque>
+#include <string>
+
+#include "control/arm_kinematics.h"
+#include "control/controller_input.h"
+#include "control/face_geometry.h"
+#include "control/grasp_phase.h"
+#include "control/ibvs_controller.h"
+#include "control/pregrasp.h"
+#include "control/top_down_ik.h"
+
+namespace vsgrasp::control {
+
+enum class GraspStageStep {
+  kSearch,
+  kCoarse,
+  kTrack,
+  kDescendVisual,
+  kDescendBlind,
+  kClose,
+  kLift,
+  kHold,
+  kDone
+};
+std::string to_string(GraspStageStep s);
+
+enum class GraspFailure { kNone, kTargetLost, kUnreachable, kJointLimit };
+std::string to_string(GraspFailure f);
+
+struct GraspStageConfig {
+  // geometry of the grasp (scenario grasp.*)
+  double approach_height_m = 0.10;  // TCP above the top face at the pre-grasp (s* height)
+  double descend_speed_mps = 0.05;
+  double lift_m = 0.05;
+  double lift_speed_mps = 0.05;
+  double hold_s = 2.0;
+  double close_time_s = 1.0;        // jaws closing before the lift
+  double tip_clearance_m = 0.005;   // fingertips this far above the support at the grasp
+  double tcp_above_tips_m = 0.010;  // assets/rvm2: TCP 0.170 m, fingertips 0.180 m from the flange
+  // thresholds (scenario controller.*)
+  double align_err_px = 3.0;          // track -> descend when eq. (14) stays below this ...
+  int align_frames = 10;              // ... for this many frames in a row
+  double coarse_to_track_px = 40.0;   // coarse -> track when eq. (14) falls below this
+  double visual_min_height_m = 0.02;  // IBVS descent down to this TCP height above the face
+  double target_lost_s = 1.0;         // no face this long before the descent: target_lost
+  double search_timeout_s = 15.0;     // no face found this long: target_lost
+  double unreachable_s = 0.5;         // no IK solution for the pre-grasp this long: unreachable/joint_limit
+  double velocity_window_s = 0.3;     // cube velocity from a line fit over this much of the face track
+  double lead_s = 0.06;               // position targets look this far ahead on the estimated motion
+  // survey pose of the search: TCP radius and height, waist sweep amplitude and rate
+  double search_radius_m = 0.50;
+  double search_height_m = 0.26;
+  double search_sweep_deg = 40.0;
+  double search_sweep_degps = 30.0;
+};
+
+/// Throws std::invalid_argument naming the field.
+void validate(const GraspStageConfig& c);
+
+struct GraspStageOutput {
+  GraspPhase phase = GraspPhase::kApproach;
+  GraspStageStep step = GraspStageStep::kSearch;
+  bool velocity_mode = false;  // value is qdot [rad/s] (IBVS) or q targets [rad]
+  Vector5d value = Vector5d::Zero();
+  bool close_gripper = false;
+  GraspFailure failure = GraspFailure::kNone;
+  std::string failure_reason;
+  IbvsOutput ibvs;               // this frame's servo figures (features, s*, errors)
+  bool servoing = false;         // the IBVS command was used this frame (track / visual descent)
+  bool tracking_sample = false;  // servoing after the first convergence: counts for the median
+  double measured_err_px = std::numeric_limits<double>::quiet_NaN();  // eq. (14), measured corners vs s*
+};
+
+class GraspStage {
+ public:
+  /// reference_features must be valid at cfg.approach_height_m (throws std::invalid_argument otherwise).
+  GraspStage(const ArmKinematics& arm, const render::Intrinsics& intrinsics, const CubeModel& cube,
+             const GraspStageConfig& config, const IbvsConfig& ibvs);
+
+  /// One camera frame (perception output + joint readings only).
+  GraspStageOutput update(const ControllerInput& input);
+
+  GraspPhase phase() const { return phase_of(step_); }
+  GraspStageStep step() const { return step_; }
+  /// Sim time the lift began (jaws closed); -1 before.
+  double grasp_time_s() const { return grasp_time_s_; }
+  /// eq. (14) at the start of the descent (end of tracking); NaN before.
+  double final_track_err_px() const { return final_track_err_px_; }
+  const IbvsController& ibvs() const { return ibvs_; }
+
+  static GraspPhase phase_of(GraspStageStep s);
+
+ private:
+  struct FaceSample {
+    double t;
+    Eigen::Vector3d centre;
+  };
+  void enter(GraspStageStep s, double t);
+  void observe_face(double t, const FaceEstimate& f);
+  Eigen::Vector3d predicted_centre(double t) const;
+  IkResult ik(const Eigen::Vector3d& tcp, const Vector5d& q) const;
+
+  ArmKinematics arm_;
+  TopDownIk ik_;
+  render::Intrinsics k_;
+  CubeModel cube_;
+  GraspStageConfig cfg_;
+  ReferenceFeatures ref_approach_;
+  IbvsController ibvs_;
+
+  GraspStageStep step_ = GraspStageStep::kSearch;
+  double step_start_s_ = 0.0;
+  double start_s_ = std::numeric_limits<double>::quiet_NaN();
+  double grasp_time_s_ = -1.0;
+  double final_track_err_px_ = std::numeric_limits<double>::quiet_NaN();
+  int aligned_frames_ = 0;
+  bool converged_once_ = false;
+  double last_face_s_ = std::numeric_limits<double>::quiet_NaN();
+  double ik_bad_since_s_ = std::numeric_limits<double>::quiet_NaN();
+  // face track in the base frame
+  std::deque<FaceSample> faces_;
+  Eigen::Vector3d centre_m_ = Eigen::Vector3d::Zero();
+  double centre_t_s_ = 0.0;
+  Eigen::Vector3d velocity_mps_ = Eigen::Vector3d::Zero();
+  double top_z_m_ = 0.0;
+  double jaw_yaw_rad_ = 0.0;
+  bool have_face_ = false;
+  // descent / close / lift state
+  double h_ref_m_ = 0.0;  // current s* height (visual descent)
+  double z_cmd_m_ = 0.0;  // commanded TCP height (position stages)
+  Eigen::Vector2d hold_xy_m_ = Eigen::Vector2d::Zero();
+  double lift_from_z_m_ = 0.0;
+  int settled_frames_ = 0;
+  double search_phase_rad_ = 0.0;
+};
+
+}  // namespace vsgrasp::control

@@ -1,0 +1,125 @@
+#include "runs/ibvs_episode_controller.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "runs/scenario_error.h"
+
+namespace vsgrasp::runs {
+namespace {
+
+control::CubeModel cube_model(const Scenario& s) {
+  control::CubeModel c;
+  c.size_m = Eigen::Vector3d(s.cube.size_m[0], s.cube.size_m[1], s.cube.size_m[2]);
+  return c;
+}
+
+control::GraspStage make_stage(const Scenario& s, const RunOptions& o, const control::ArmKinematics& arm,
+                               const render::Intrinsics& k) {
+  const double ts = std::max(1, static_cast<int>(std::lround(240.0 / s.camera.rate_hz))) / 240.0;
+  try {
+    return control::GraspStage(arm, k, cube_model(s), grasp_stage_config(s), ibvs_config(s, o, ts));
+  } catch (const std::invalid_argument& e) {
+    throw ScenarioError((s.file.empty() ? std::string("built-in scenario") : s.file) +
+                        ": the ibvs controller refuses these settings: " + e.what());
+  }
+}
+
+}  // namespace
+
+control::IbvsConfig ibvs_config(const Scenario& s, const RunOptions& o, double frame_period_s) {
+  const ControllerSpec& c = s.controller;
+  control::IbvsConfig cfg;
+  cfg.variant = o.predictor == "none"   ? control::IbvsVariant::kPlain
+                : c.variant == "plain"  ? control::IbvsVariant::kPlain
+                : c.variant == "kalman" ? control::IbvsVariant::kKalmanPrediction
+                                        : control::IbvsVariant::kFeedForward;
+  cfg.gain_per_s = c.gain_per_s;
+  cfg.depth_mode = c.depth_mode == "reference"       ? control::DepthMode::kReference
+                   : c.depth_mode == "apparent_size" ? control::DepthMode::kApparentSize
+                                                     : control::DepthMode::kHorizontalPlane;
+  cfg.speed_fraction = c.speed_fraction;
+  cfg.kalman.ts_s = frame_period_s;
+  cfg.kalman.process_std_pxps2 = c.kalman_process_std_pxps2;
+  cfg.kalman.measurement_std_px = c.kalman_measurement_std_px;
+  cfg.kalman.max_missed_frames = c.kalman_max_missed_frames;
+  return cfg;
+}
+
+control::GraspStageConfig grasp_stage_config(const Scenario& s) {
+  control::GraspStageConfig g;
+  g.approach_height_m = s.grasp.approach_height_m;
+  g.descend_speed_mps = s.grasp.descend_speed_mps;
+  g.lift_m = s.grasp.lift_m;
+  g.hold_s = s.grasp.hold_s;
+  g.close_time_s = s.grasp.close_time_s;
+  g.align_err_px = s.controller.align_err_px;
+  g.align_frames = s.controller.align_frames;
+  g.coarse_to_track_px = s.controller.coarse_to_track_px;
+  g.visual_min_height_m = s.controller.visual_min_height_m;
+  g.target_lost_s = s.controller.target_lost_s;
+  g.search_timeout_s = s.controller.search_timeout_s;
+  g.lead_s = s.controller.lead_s;
+  return g;
+}
+
+IbvsEpisodeController::IbvsEpisodeController(const Scenario& scenario, const RunOptions& options,
+                                             const control::ArmKinematics& arm,
+                                             const render::Intrinsics& intrinsics)
+    : stage_(make_stage(scenario, options, arm, intrinsics)),
+      variant_(control::to_string(stage_.ibvs().config().variant)) {}
+
+ControlCommand IbvsEpisodeController::update(const control::ControllerInput& input) {
+  const control::GraspStageOutput out = stage_.update(input);
+  ++frames_per_step_[control::to_string(out.step)];
+  if (out.tracking_sample && std::isfinite(out.measured_err_px))
+    tracking_err_px_.push_back(out.measured_err_px);
+  ControlCommand cmd;
+  cmd.mode = out.velocity_mode ? ControlCommand::Mode::kVelocity : ControlCommand::Mode::kPosition;
+  cmd.value = out.value;
+  cmd.close_gripper = out.close_gripper;
+  if (out.failure != control::GraspFailure::kNone) {
+    cmd.failure = out.failure == control::GraspFailure::kTargetLost   ? EpisodeOutcome::kTargetLost
+                  : out.failure == control::GraspFailure::kJointLimit ? EpisodeOutcome::kJointLimit
+                                                                      : EpisodeOutcome::kUnreachable;
+    cmd.failure_reason = out.failure_reason;
+  }
+  bool any = false;
+  for (bool u : out.ibvs.used) any = any || u;
+  const bool matched = out.ibvs.status == control::ControlStatus::kOk || any;
+  cmd.has_features = matched && out.phase != GraspPhase::kLift && out.phase != GraspPhase::kHold &&
+                     out.phase != GraspPhase::kDone;
+  for (int i = 0; i < 4; ++i) {
+    cmd.predicted_px[i] = out.ibvs.used[i]
+                              ? out.ibvs.features_px[i]
+                              : Eigen::Vector2d::Constant(std::numeric_limits<double>::quiet_NaN());
+    cmd.reference_px[i] = out.ibvs.reference_px[i];
+  }
+  bool measured = true;
+  for (int i = 0; i < 4; ++i) measured = measured && input.corners.visible[i];
+  cmd.image_error_px =
+      measured && cmd.has_features ? out.measured_err_px : std::numeric_limits<double>::quiet_NaN();
+  return cmd;
+}
+
+nlohmann::ordered_json IbvsEpisodeController::metrics() const {
+  nlohmann::ordered_json j;
+  j["variant"] = variant_;
+  const double final_err = stage_.final_track_err_px();
+  j["final_image_err_px"] =
+      std::isfinite(final_err) ? nlohmann::ordered_json(final_err) : nlohmann::ordered_json();
+  if (tracking_err_px_.empty()) {
+    j["median_tracking_err_px"] = nullptr;
+  } else {
+    std::vector<double> v = tracking_err_px_;
+    std::sort(v.begin(), v.end());
+    const size_t n = v.size();
+    j["median_tracking_err_px"] = n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+  }
+  j["tracking_frames"] = tracking_err_px_.size();
+  j["frames_per_stage"] = frames_per_step_;
+  return j;
+}
+
+}  // namespace vsgrasp::runs

@@ -1,0 +1,46 @@
+// The classical image-Jacobian servo as an episode controller (`vsgrasp run --controller ibvs`):
+// ControllerInput (perception corners + joint readings, nothing else) -> Kalman predictor (--predictor
+// kalman, the scenario's controller.variant) or none (--predictor none: the plain law) -> IbvsController ->
+// grasp stage (control/grasp_stage.h) -> ControlCommand. Settings from the scenario's controller: and grasp:
+// sections (docs/scenarios.md).
+#pragma once
+
+#include <map>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "control/grasp_stage.h"
+#include "runs/control_command.h"
+#include "runs/run_options.h"
+#include "runs/scenario.h"
+
+namespace vsgrasp::runs {
+
+/// The servo and grasp-stage settings a scenario and the run options select. frame_period_s: the camera
+/// period (the Kalman filter's Ts). Throws ScenarioError for values the controller refuses.
+control::IbvsConfig ibvs_config(const Scenario& scenario, const RunOptions& options, double frame_period_s);
+control::GraspStageConfig grasp_stage_config(const Scenario& scenario);
+
+class IbvsEpisodeController : public EpisodeController {
+ public:
+  IbvsEpisodeController(const Scenario& scenario, const RunOptions& options,
+                        const control::ArmKinematics& arm, const render::Intrinsics& intrinsics);
+
+  ControlCommand update(const control::ControllerInput& input) override;
+  GraspPhase phase() const override { return stage_.phase(); }
+  double grasp_time_s() const override { return stage_.grasp_time_s(); }
+
+  /// Per-episode figures for results.jsonl: final_image_err_px (eq. 14 when the descent began),
+  /// median_tracking_err_px (median eq. 14 over the servoing frames after the first convergence), the
+  /// variant, the frames per stage.
+  nlohmann::ordered_json metrics() const;
+
+ private:
+  control::GraspStage stage_;
+  std::string variant_;
+  std::vector<double> tracking_err_px_;
+  std::map<std::string, int> frames_per_step_;
+};
+
+}  // namespace vsgrasp::runs
