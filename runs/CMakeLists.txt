@@ -3,7 +3,7 @@
 set(RUNS_SOURCES
   yaml_reader.cpp scenario.cpp outcome.cpp judge.cpp run_output.cpp episode_setup.cpp episode_result.cpp csv_writer.cpp
   oracle_controller.cpp episode_runner.cpp run_command.cpp camera_rig.cpp frame_export.cpp
-  closed_loop_factory.cpp ibvs_episode_controller.cpp)
+  closed_loop_factory.cpp ibvs_episode_controller.cpp line_chart.cpp episode_plot.cpp)
 set(RUNS_LIBS "")
 include(${CMAKE_CURRENT_SOURCE_DIR}/critic.cmake OPTIONAL)
 

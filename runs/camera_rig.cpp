@@ -1,6 +1,7 @@
 #include "runs/camera_rig.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -62,11 +63,17 @@ CameraRig::CameraRig(render::Renderer& renderer, const CameraSpec& spec, std::ui
 }
 
 const CameraFrame& CameraRig::capture(const sim::World& world) {
+  using Clock = std::chrono::steady_clock;
+  const auto seconds = [](Clock::time_point a, Clock::time_point b) {
+    return std::chrono::duration<double>(b - a).count();
+  };
+  const auto t0 = Clock::now();
   frame_.time_s = world.time_s();
   frame_.camera.intrinsics = intrinsics_;
   frame_.camera.world_T_optical = world.frame_pose("camera_optical");
   renderer_.render_into(world.visual_scene(), frame_.camera, render::RenderOutputs::kRgb, frame_.image);
   add_noise(frame_.image.rgb, spec_.pixel_noise_std, noise_rng_);
+  const auto t1 = Clock::now();
   const perception::RgbImageView view{frame_.image.rgb.data(), frame_.image.width, frame_.image.height, 0};
   frame_.detection = tracker_.update(detector_.detect(view));
   frame_.measurement.time_s = frame_.time_s;
@@ -74,7 +81,12 @@ const CameraFrame& CameraRig::capture(const sim::World& world) {
     frame_.measurement.px[i] = frame_.detection.px[i];
     frame_.measurement.visible[i] = frame_.detection.complete && frame_.detection.visible[i];
   }
+  const auto t2 = Clock::now();
   frame_.true_px = sim::true_corner_pixels(world, frame_.camera);
+  timing_.render_s += seconds(t0, t1);
+  timing_.perception_s += seconds(t1, t2);
+  timing_.truth_s += seconds(t2, Clock::now());
+  ++timing_.frames;
   return frame_;
 }
 

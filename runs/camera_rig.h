@@ -32,6 +32,14 @@ struct CameraFrame {
   std::array<std::optional<Eigen::Vector2d>, 4> true_px;  // ground truth, cube order
 };
 
+/// Wall time spent in the rig, summed over its frames [s].
+struct CaptureTiming {
+  double render_s = 0;      // render + readback + pixel noise
+  double perception_s = 0;  // corner detection + identity tracking
+  double truth_s = 0;       // ground-truth corner projection (logging only)
+  int frames = 0;
+};
+
 class CameraRig {
  public:
   /// `renderer` is shared over the run's episodes; `seed` drives the pixel noise.
@@ -44,6 +52,7 @@ class CameraRig {
 
   const render::Intrinsics& intrinsics() const { return intrinsics_; }
   const CameraFrame& last() const { return frame_; }
+  const CaptureTiming& timing() const { return timing_; }
 
  private:
   render::Renderer& renderer_;
@@ -53,6 +62,7 @@ class CameraRig {
   perception::CornerTracker tracker_;
   std::mt19937_64 noise_rng_;
   CameraFrame frame_;
+  CaptureTiming timing_;
 };
 
 /// Mean distance between detected corners and the nearest true corners [px]; empty if not comparable.

@@ -5,6 +5,8 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <limits>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 
@@ -40,6 +42,8 @@ class EpisodeController {
   virtual GraspPhase phase() const = 0;
   /// Sim time at which the jaws closed on the cube (lift began); -1 before.
   virtual double grasp_time_s() const = 0;
+  /// Per-episode figures for results.jsonl (image errors, frames per stage, ...); reproducible values only.
+  virtual nlohmann::ordered_json metrics() const { return nlohmann::ordered_json::object(); }
 };
 
 }  // namespace vsgrasp::runs

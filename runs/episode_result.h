@@ -19,6 +19,9 @@ struct EpisodeResult {
   double max_slip_m = 0;         // worst cube-vs-hand motion during the hold
   double wall_s = 0;             // wall-clock time of the episode (not part of the determinism check)
   nlohmann::ordered_json extra;  // controller-specific figures (image errors, ...)
+  /// Wall time per part of the episode (physics, render, perception, control, ...): timing.json only,
+  /// never results.jsonl (not reproducible).
+  nlohmann::ordered_json timing = nlohmann::ordered_json::object();
 
   bool success() const { return outcome == EpisodeOutcome::kSuccess; }
 };

@@ -14,7 +14,6 @@
 #include "runs/csv_writer.h"
 #include "runs/episode_setup.h"
 #include "runs/frame_export.h"
-#include "runs/ibvs_episode_controller.h"
 #include "runs/judge.h"
 #include "runs/oracle_controller.h"
 #include "runs/scenario_error.h"
@@ -77,11 +76,19 @@ std::optional<std::string> arm_collision(const sim::World& world) {
   return std::nullopt;
 }
 
+// prefix + index + suffix (appending, not `"q" + std::to_string(j)`: GCC 12 -Wrestrict false positive)
+std::string indexed(const char* prefix, int index, const char* suffix = "") {
+  std::string name(prefix);
+  name += std::to_string(index);
+  name += suffix;
+  return name;
+}
+
 std::vector<std::string> trajectory_columns() {
   std::vector<std::string> cols = {"time_s", "phase"};
-  for (int j = 1; j <= 5; ++j) cols.push_back("q" + std::to_string(j) + "_rad");
-  for (int j = 1; j <= 5; ++j) cols.push_back("qd" + std::to_string(j) + "_radps");
-  for (int j = 1; j <= 5; ++j) cols.push_back("cmd" + std::to_string(j));
+  for (int j = 1; j <= 5; ++j) cols.push_back(indexed("q", j, "_rad"));
+  for (int j = 1; j <= 5; ++j) cols.push_back(indexed("qd", j, "_radps"));
+  for (int j = 1; j <= 5; ++j) cols.push_back(indexed("cmd", j));
   for (const char* c :
        {"opening_m", "cube_x_m", "cube_y_m", "cube_z_m", "cube_qw", "cube_qx", "cube_qy", "cube_qz",
         "tcp_x_m", "tcp_y_m", "tcp_z_m", "left_force_n", "right_force_n", "face_status"}) {
@@ -89,8 +96,8 @@ std::vector<std::string> trajectory_columns() {
   }
   for (const char* prefix : {"det", "true", "pred", "ref"}) {
     for (int i = 0; i < 4; ++i) {
-      cols.push_back(std::string(prefix) + "_u" + std::to_string(i));
-      cols.push_back(std::string(prefix) + "_v" + std::to_string(i));
+      cols.push_back(indexed((std::string(prefix) + "_u").c_str(), i));
+      cols.push_back(indexed((std::string(prefix) + "_v").c_str(), i));
     }
   }
   cols.push_back("det_err_px");
@@ -112,15 +119,9 @@ double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
-/// Wall time per part of one episode (written to episode_dir/timing.json, never to results.jsonl: it is not
-/// reproducible). capture = render + pixel noise + corner detection and tracking + ground-truth corners
-/// (CameraRig::capture does all four); perception is measured apart by re-running a detector with the
-/// rig's settings on every kPerceptionSample-th captured image, scaled to all frames.
+/// Wall time per part of one episode outside the camera rig (which times render and perception itself).
 struct EpisodeTiming {
-  static constexpr int kPerceptionSample = 5;
   double physics_s = 0, capture_s = 0, control_s = 0, logging_s = 0, export_s = 0;
-  double perception_sampled_s = 0;
-  int perception_samples = 0, frames = 0;
   std::int64_t steps = 0;
 };
 
@@ -146,9 +147,6 @@ EpisodeResult run_episode(const Scenario& scenario, const RunOptions& options,
                           const std::filesystem::path& episode_dir) {
   const auto wall_start = std::chrono::steady_clock::now();
   EpisodeTiming timing;
-  perception::CornerDetectorOptions timing_detector_options;  // the rig's settings (camera_rig.cpp)
-  timing_detector_options.face_rgb = Eigen::Vector3f(0.1f, 0.8f, 0.2f);
-  perception::CornerDetector timing_detector(timing_detector_options);
   EpisodeResult result;
   result.episode = episode;
   result.seed = seed;
@@ -173,8 +171,7 @@ EpisodeResult run_episode(const Scenario& scenario, const RunOptions& options,
   const auto phase = [&] { return oracle ? oracle->phase() : closed_loop->phase(); };
   const auto grasp_time = [&] { return oracle ? oracle->grasp_time_s() : closed_loop->grasp_time_s(); };
 
-  const int steps_per_frame =
-      std::max(1, static_cast<int>(std::lround(1.0 / (scenario.camera.rate_hz * world.dt_s()))));
+  const int steps_per_frame = camera_steps_per_frame(scenario.camera);
   const double frame_dt = steps_per_frame * world.dt_s();
   const double cube_height = scenario.cube.size_m[2];
   const std::filesystem::path frames_dir = episode_dir / "frames";
@@ -198,30 +195,28 @@ EpisodeResult run_episode(const Scenario& scenario, const RunOptions& options,
     result.extra["camera_frames"] = frame_index;
     result.extra["frames_with_face"] = detected_frames;
     result.extra["mean_detection_error_px"] = det_err_count ? det_err_sum / det_err_count : kNaN;
-    if (const auto* ibvs = dynamic_cast<const IbvsEpisodeController*>(closed_loop.get())) {
-      const nlohmann::ordered_json metrics = ibvs->metrics();
+    if (closed_loop) {
+      const nlohmann::ordered_json metrics = closed_loop->metrics();  // keep alive through the loop
       for (const auto& [key, value] : metrics.items()) result.extra[key] = value;
     }
     result.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-    // wall time per part: a separate file (not reproducible, so never in results.jsonl)
-    const double perception_s = timing.perception_samples
-                                    ? timing.perception_sampled_s / timing.perception_samples * timing.frames
-                                    : 0.0;
-    nlohmann::ordered_json t;
+    // wall time per part (not reproducible: timing.json only)
+    const CaptureTiming& rig = camera.timing();
+    nlohmann::ordered_json& t = result.timing;
     t["wall_s"] = result.wall_s;
     t["sim_time_s"] = result.sim_time_s;
     t["real_time_factor"] = result.wall_s > 0 ? result.sim_time_s / result.wall_s : 0.0;
     t["physics_s"] = timing.physics_s;
-    t["render_s"] = std::max(0.0, timing.capture_s - perception_s);
-    t["perception_s"] = perception_s;
+    t["render_s"] = rig.render_s;
+    t["perception_s"] = rig.perception_s;
     t["control_s"] = timing.control_s;
     t["logging_s"] = timing.logging_s;
     t["export_s"] = timing.export_s;
+    t["ground_truth_s"] = rig.truth_s;
     t["other_s"] = result.wall_s - timing.physics_s - timing.capture_s - timing.control_s - timing.logging_s -
                    timing.export_s;
     t["physics_steps"] = timing.steps;
-    t["camera_frames"] = timing.frames;
-    std::ofstream(episode_dir / "timing.json") << t.dump(2) << "\n";
+    t["camera_frames"] = rig.frames;
     return result;
   };
 
@@ -242,14 +237,6 @@ EpisodeResult run_episode(const Scenario& scenario, const RunOptions& options,
         return finish(EpisodeOutcome::kRenderFailed, e.what());
       }
       timing.capture_s += seconds_since(t0);
-      if (timing.frames % EpisodeTiming::kPerceptionSample == 0) {
-        t0 = Clock::now();
-        const perception::RgbImageView view{shot->image.rgb.data(), shot->image.width, shot->image.height, 0};
-        (void)timing_detector.detect(view);
-        timing.perception_sampled_s += seconds_since(t0);
-        ++timing.perception_samples;
-      }
-      ++timing.frames;
       t0 = Clock::now();
       const GraspPhase before = phase();
       if (oracle) {
@@ -293,7 +280,7 @@ EpisodeResult run_episode(const Scenario& scenario, const RunOptions& options,
       }
       if (options.frames_every > 0 && frame_index % options.frames_every == 0) {
         const auto te = Clock::now();
-        write_eye_frame(frames_dir, frame_index, *shot, to_string(phase()));
+        write_eye_frame(frames_dir, frame_index, *shot, to_string(phase()), closed_loop ? &cmd : nullptr);
         write_overview_frame(frames_dir, frame_index, camera.overview(world), to_string(phase()));
         timing.export_s += seconds_since(te);
       }

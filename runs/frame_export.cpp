@@ -1,5 +1,6 @@
 #include "runs/frame_export.h"
 
+#include <cmath>
 #include <cstdio>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -34,8 +35,20 @@ void label(cv::Mat& image, const std::string& text, int row) {
 }  // namespace
 
 void write_eye_frame(const std::filesystem::path& dir, int frame_index, const CameraFrame& frame,
-                     const std::string& phase) {
+                     const std::string& phase, const ControlCommand* command) {
   cv::Mat image = to_bgr(frame.image);
+  const bool features = command && command->has_features;
+  if (features) {
+    // reference s*: cyan quad; prediction used by the controller: orange diamonds
+    for (int i = 0; i < 4; ++i) {
+      const auto& a = command->reference_px[i];
+      const auto& b = command->reference_px[(i + 1) % 4];
+      cv::line(image, cv::Point2d(a.x(), a.y()), cv::Point2d(b.x(), b.y()), cv::Scalar(255, 255, 0), 1,
+               cv::LINE_AA);
+      const auto& p = command->predicted_px[i];
+      cv::drawMarker(image, cv::Point2d(p.x(), p.y()), cv::Scalar(0, 140, 255), cv::MARKER_DIAMOND, 10, 2);
+    }
+  }
   // true corners: thin yellow crosses
   for (const auto& t : frame.true_px) {
     if (t)
@@ -55,7 +68,13 @@ void write_eye_frame(const std::filesystem::path& dir, int frame_index, const Ca
   label(image, text, 0);
   label(image, "corners: " + std::string(frame.detection.reason.empty() ? "found" : frame.detection.reason),
         1);
-  label(image, "o detected   + true (ground truth)", 2);
+  if (features && std::isfinite(command->image_error_px)) {
+    std::snprintf(text, sizeof text, "image error e = %.2f px (eq. 14)", command->image_error_px);
+    label(image, text, 2);
+  }
+  label(image,
+        features ? "o detected  + true  <> predicted  [] reference" : "o detected   + true (ground truth)",
+        features ? 3 : 2);
   write_png(frame_path(dir, "eye", frame_index), image);
 }
 

@@ -7,12 +7,14 @@
 #include <string>
 
 #include "runs/camera_rig.h"
+#include "runs/control_command.h"
 
 namespace vsgrasp::runs {
 
-/// Writes `dir`/eye_NNNNNN.png with overlays. `frame_index` numbers the camera frames of the episode.
+/// Writes `dir`/eye_NNNNNN.png with overlays. `frame_index` numbers the camera frames of the episode;
+/// `command` (closed-loop controllers) adds the predicted and reference corners and the image error.
 void write_eye_frame(const std::filesystem::path& dir, int frame_index, const CameraFrame& frame,
-                     const std::string& phase);
+                     const std::string& phase, const ControlCommand* command = nullptr);
 
 /// Writes `dir`/overview_NNNNNN.png.
 void write_overview_frame(const std::filesystem::path& dir, int frame_index,

@@ -17,7 +17,7 @@ control::CubeModel cube_model(const Scenario& s) {
 
 control::GraspStage make_stage(const Scenario& s, const RunOptions& o, const control::ArmKinematics& arm,
                                const render::Intrinsics& k) {
-  const double ts = std::max(1, static_cast<int>(std::lround(240.0 / s.camera.rate_hz))) / 240.0;
+  const double ts = camera_frame_period_s(s.camera);
   try {
     return control::GraspStage(arm, k, cube_model(s), grasp_stage_config(s), ibvs_config(s, o, ts));
   } catch (const std::invalid_argument& e) {

@@ -34,7 +34,7 @@ class IbvsEpisodeController : public EpisodeController {
   /// Per-episode figures for results.jsonl: final_image_err_px (eq. 14 when the descent began),
   /// median_tracking_err_px (median eq. 14 over the servoing frames after the first convergence), the
   /// variant, the frames per stage.
-  nlohmann::ordered_json metrics() const;
+  nlohmann::ordered_json metrics() const override;
 
  private:
   control::GraspStage stage_;

@@ -4,8 +4,10 @@
 #include <exception>
 #include <iostream>
 
+#include "control/arm_types.h"
 #include "runs/run_command.h"
 #include "runs/scenario_error.h"
+#include "sim/urdf_model.h"
 
 #if __has_include("runs/critic_command.h")
 #include "runs/critic_command.h"
@@ -23,6 +25,12 @@ int main(int argc, char** argv) {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? 0 : 2;
+  } catch (const vsgrasp::sim::UrdfError& e) {  // a bad --urdf is bad user input too
+    std::cerr << "vsgrasp: " << e.what() << "\n";
+    return 2;
+  } catch (const vsgrasp::control::KinematicsError& e) {
+    std::cerr << "vsgrasp: " << e.what() << "\n";
+    return 2;
   } catch (const vsgrasp::runs::ScenarioError& e) {
     std::cerr << "vsgrasp: " << e.what() << "\n";
     return 2;

@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "control/arm_kinematics.h"
+#include "runs/episode_plot.h"
 #include "runs/episode_runner.h"
 #include "runs/episode_setup.h"
 #include "runs/run_output.h"
@@ -114,15 +115,12 @@ void run(const RunArgs& args) {
     EpisodeResult r =
         run_episode(scenario, args.options, resources, episode, seed, output.episode_dir(episode));
     results_file << to_json(r).dump() << "\n" << std::flush;
-    {
-      std::ifstream tf(output.episode_dir(episode) / "timing.json");
-      if (tf) {
-        const auto t = nlohmann::ordered_json::parse(tf, nullptr, false);
-        if (t.is_object())
-          for (const auto& [key, value] : t.items())
-            if (value.is_number()) parts[key] = parts.value(key, 0.0) + value.get<double>();
-      }
+    write_file_atomically(output.episode_dir(episode) / "timing.json", r.timing.dump(2) + "\n");
+    for (const auto& [key, value] : r.timing.items()) {
+      if (value.is_number()) parts[key] = parts.value(key, 0.0) + value.get<double>();
     }
+    write_episode_plot(output.episode_dir(episode) / "trajectory.csv",
+                       output.episode_dir(episode) / "plot.png");
     results.push_back(r);
     const int successes =
         static_cast<int>(std::count_if(results.begin(), results.end(), [](auto& x) { return x.success(); }));

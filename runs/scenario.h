@@ -3,6 +3,8 @@
 // out-of-range values and NaN are errors (ScenarioError, exit code 2).
 #pragma once
 
+#include <algorithm>
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -92,6 +94,18 @@ struct Scenario {
   JudgeSpec judge;
   ControllerSpec controller;
 };
+
+/// The physics rate of every episode (sim::PhysicsConfig default, DESIGN.md section 5).
+inline constexpr double kPhysicsRateHz = 240.0;
+
+/// Physics steps per camera frame: the camera period rounded to whole steps (50 Hz -> 5 steps, 48 Hz).
+inline int camera_steps_per_frame(const CameraSpec& camera) {
+  return std::max(1, static_cast<int>(std::lround(kPhysicsRateHz / camera.rate_hz)));
+}
+/// The camera period the controllers and the predictor are given [s].
+inline double camera_frame_period_s(const CameraSpec& camera) {
+  return camera_steps_per_frame(camera) / kPhysicsRateHz;
+}
 
 /// The defaults (the paper's set-up: 10 mm/s straight line in XY, random start and heading).
 Scenario default_scenario();

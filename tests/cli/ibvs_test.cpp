@@ -1,0 +1,53 @@
+// The closed loop end to end: `vsgrasp run --controller ibvs` on the paper scenario grasps from images
+// (2 episodes keep CI fast; the 50-episode figure is in docs/closed_loop.md), logs the controller's
+// features, exports frames with overlays and writes the per-episode plot.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+
+#include "tests/support/cli_runner.h"
+
+namespace vsgrasp::tests {
+namespace {
+namespace fs = std::filesystem;
+
+TEST(CliIbvs, PaperScenarioTwoEpisodesGraspedWithFeaturesFramesAndPlot) {
+  ScratchDir dir("ibvs");
+  const std::string scenario = std::string(VSGRASP_ASSETS_DIR) + "/scenarios/paper.yaml";
+  const CliResult r =
+      run_cli(dir.path(), {"run", "--controller", "ibvs", "--scenario", scenario, "--episodes", "2", "--seed",
+                           "1", "--frames", "100", "--out", "out"});
+  ASSERT_EQ(r.exit_code, 0) << r.describe();
+  const fs::path out = dir / "out";
+  const auto summary = nlohmann::json::parse(read_file(out / "summary.json"));
+  EXPECT_EQ(summary["controller"], "ibvs");
+  EXPECT_EQ(summary["successes"], 2) << read_file(out / "results.jsonl");
+  ASSERT_TRUE(summary.contains("median_tracking_err_px")) << summary.dump(2);
+  EXPECT_LT(summary["median_tracking_err_px"].get<double>(), 2.0) << summary.dump(2);
+
+  for (const char* episode : {"episode_0000", "episode_0001"}) {
+    const fs::path ep = out / episode;
+    EXPECT_TRUE(fs::exists(ep / "plot.png")) << episode;
+    EXPECT_TRUE(fs::exists(ep / "frames" / "eye_000100.png")) << episode;
+    EXPECT_TRUE(fs::exists(ep / "frames" / "overview_000100.png")) << episode;
+    // the controller's image error and reference corners are logged while it tracks
+    const auto lines = read_lines(ep / "trajectory.csv");
+    const auto header = split_csv(lines.at(0));
+    const auto column = [&](const std::string& name) {
+      const auto it = std::find(header.begin(), header.end(), name);
+      EXPECT_NE(it, header.end()) << name;
+      return static_cast<size_t>(it - header.begin());
+    };
+    const size_t err = column("image_err_px"), ref = column("ref_u0");
+    int tracked = 0;
+    for (size_t i = 1; i < lines.size(); ++i) {
+      const auto row = split_csv(lines[i]);
+      if (std::isfinite(std::stod(row.at(err))) && std::isfinite(std::stod(row.at(ref)))) ++tracked;
+    }
+    EXPECT_GT(tracked, 20) << episode << ": too few frames with features logged";
+  }
+}
+
+}  // namespace
+}  // namespace vsgrasp::tests
