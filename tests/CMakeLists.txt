@@ -1,6 +1,11 @@
 # Cross-module and end-to-end tests (docs/testing.md) and benchmarks (benchmarks are programs, not ctest tests).
 add_subdirectory(bench)
 
+# urdfdom's own checker accepts the robot description (liburdfdom-tools, installed by scripts/setup.sh)
+find_program(CHECK_URDF check_urdf REQUIRED)
+add_test(NAME Urdf.CheckUrdfAcceptsRvm2 COMMAND ${CHECK_URDF} ${CMAKE_SOURCE_DIR}/assets/rvm2/rvm2.urdf)
+set_tests_properties(Urdf.CheckUrdfAcceptsRvm2 PROPERTIES PASS_REGULAR_EXPRESSION "Successfully Parsed XML")
+
 # Test names start with their group, so `ctest -R '^Cross'`, `-R '^Cli'` and `-R '^Golden'` run one group.
 if(TARGET vsgrasp_runs AND TARGET vsgrasp)
   # cross/: independent formulations against each other (kinematics vs Bullet, projection vs renderer+detector)
