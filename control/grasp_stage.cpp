@@ -1,5 +1,6 @@
 #include "control/grasp_stage.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -84,6 +85,9 @@ void validate(const GraspStageConfig& c) {
   require(c.velocity_window_s > 0, "velocity_window_s", c.velocity_window_s, "> 0");
   require(c.lead_s >= 0, "lead_s", c.lead_s, ">= 0");
   require(c.search_sweep_degps > 0, "search_sweep_degps", c.search_sweep_degps, "> 0");
+  require(c.search_min_radius_m > 0 && c.search_min_radius_m < c.search_max_radius_m, "search_min_radius_m",
+          c.search_min_radius_m, "in (0, search_max_radius_m)");
+  require(c.search_blob_hold_s >= 0, "search_blob_hold_s", c.search_blob_hold_s, ">= 0");
 }
 
 GraspPhase GraspStage::phase_of(GraspStageStep s) {
@@ -172,6 +176,18 @@ void GraspStage::observe_face(double t, const FaceEstimate& f) {
   last_face_s_ = t;
 }
 
+Eigen::Vector3d GraspStage::blob_target(const perception::FaceBlob& blob, const Vector5d& q) const {
+  const double face_z = have_face_ ? top_z_m_ : cfg_.search_face_z_m;
+  const Eigen::Vector3d p = point_on_plane(arm_.base_T_camera(q), k_, blob.centroid_px, face_z);
+  if (!p.allFinite()) return p;
+  // the pre-grasp over that point (there the face would sit at s*), its radius clamped to the reach band
+  Eigen::Vector2d xy = p.head<2>();
+  const double r = xy.norm();
+  if (r < 1e-6) return Eigen::Vector3d::Constant(kNaN);
+  xy *= std::clamp(r, cfg_.search_min_radius_m, cfg_.search_max_radius_m) / r;
+  return Eigen::Vector3d(xy.x(), xy.y(), face_z + cfg_.approach_height_m);
+}
+
 Eigen::Vector3d GraspStage::predicted_centre(double t) const {
   return centre_m_ + velocity_mps_ * (t - centre_t_s_);
 }
@@ -252,15 +268,57 @@ GraspStageOutput GraspStage::update(const ControllerInput& in) {
   const Eigen::Vector3d ahead = predicted_centre(t + cfg_.lead_s);
   switch (step_) {
     case GraspStageStep::kSearch: {
-      // survey pose, the waist sweeping +-A (a sinusoid whose peak rate is the sweep rate)
+      if (have_face_) {  // a full view this frame: hand over to the coarse approach at once
+        enter(GraspStageStep::kCoarse, t);
+        position(Eigen::Vector3d(ahead.x(), ahead.y(), top_z_m_ + cfg_.approach_height_m));
+        break;
+      }
       const double a = cfg_.search_sweep_deg * kPi / 180.0;
       const double w = cfg_.search_sweep_degps * kPi / 180.0 / std::max(a, 1e-6);
-      const double az = a * std::sin(w * (t - start_s_));
+      double dt = 0.0;
+      if (std::isnan(search_last_s_)) {
+        // first frame: the sweep starts toward the side the current view does not cover (the azimuth of
+        // the image centre's ray on the expected face plane; + when that ray misses it)
+        const Eigen::Vector3d c =
+            point_on_plane(arm_.base_T_camera(q), k_, Eigen::Vector2d(k_.cx, k_.cy), cfg_.search_face_z_m);
+        search_phase_rad_ = c.allFinite() && std::atan2(c.y(), c.x()) > 0 ? kPi : 0.0;
+      } else {
+        dt = t - search_last_s_;
+      }
+      search_last_s_ = t;
+      // 1. a partial view (blob without four corners): steer over it
+      if (in.corners.blob.seen) {
+        const Eigen::Vector3d target = blob_target(in.corners.blob, q);
+        if (target.allFinite() && ik(target, q).ok()) {
+          blob_target_m_ = target;
+          blob_seen_s_ = t;
+        }
+      }
+      const bool steering = !std::isnan(blob_seen_s_) && t - blob_seen_s_ <= cfg_.search_blob_hold_s;
+      if (steering) {
+        const double az = std::atan2(blob_target_m_.y(), blob_target_m_.x());
+        jaw_yaw_rad_ = az + kPi / 2;
+        const IkResult r = position(blob_target_m_);
+        if (r.ok()) {
+          sweeping_ = false;
+          break;
+        }
+      }
+      // 2. nothing in view: the survey pose, the waist sweeping +-A (a sinusoid whose peak rate is the sweep
+      // rate); after a blob it starts at the blob's azimuth, moving on toward that side
+      if (!sweeping_) {
+        const double az_b = std::atan2(blob_target_m_.y(), blob_target_m_.x());
+        const double s = std::asin(std::clamp(az_b / std::max(a, 1e-6), -1.0, 1.0));
+        search_phase_rad_ = az_b >= 0 ? s : kPi - s;
+        sweeping_ = true;
+      } else {
+        search_phase_rad_ += w * dt;
+      }
+      const double az = a * std::sin(search_phase_rad_);
       jaw_yaw_rad_ = az + kPi / 2;
       const IkResult r = position(Eigen::Vector3d(cfg_.search_radius_m * std::cos(az),
                                                   cfg_.search_radius_m * std::sin(az), cfg_.search_height_m));
       if (!r.ok()) return fail(failure_of(r.status), "search pose: " + r.message);
-      if (have_face_) enter(GraspStageStep::kCoarse, t);
       break;
     }
     case GraspStageStep::kCoarse: {

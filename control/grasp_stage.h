@@ -1,7 +1,10 @@
 // The grasp state machine of the closed-loop controllers, driven by perception output and the arm's own
 // joint readings only (DESIGN.md section 1). Reported phases (control::GraspPhase) and the stages inside:
 //
-//   kApproach  search   no face seen yet: a survey pose above the start band, the waist sweeping
+//   kApproach  search   no full face seen yet: a face-coloured blob (cut by the image border, occluded)
+//                       steers the TCP over the point its centroid's ray meets on the expected face plane;
+//                       with nothing in view, a survey pose above the start band, the waist sweeping
+//                       (starting toward the side a blob was last seen on)
 //              coarse   face seen: position targets (top-down IK) to the pre-grasp above the cube position
 //                       estimated from the back-projected face (face_geometry.h) plus its estimated motion
 //              track    IBVS (control::IbvsController) at s*(approach height) until the eq. (14) error is
@@ -70,9 +73,16 @@ struct GraspStageConfig {
   double lead_s = 0.06;               // position targets look this far ahead on the estimated motion
   // survey pose of the search: TCP radius and height, waist sweep amplitude and rate
   double search_radius_m = 0.50;
-  double search_height_m = 0.26;
+  double search_height_m = 0.32;
   double search_sweep_deg = 40.0;
-  double search_sweep_degps = 30.0;
+  double search_sweep_degps = 60.0;
+  // steering toward a partial view in the search: the face plane height assumed before the first full
+  // estimate (the set-up's support height + cube height, not measured), the TCP radius band the target is
+  // clamped to, and how long the last blob target is kept after the blob vanished before sweeping
+  double search_face_z_m = 0.14;
+  double search_min_radius_m = 0.36;
+  double search_max_radius_m = 0.56;
+  double search_blob_hold_s = 0.5;
 };
 
 /// Throws std::invalid_argument naming the field.
@@ -120,6 +130,8 @@ class GraspStage {
   void observe_face(double t, const FaceEstimate& f);
   Eigen::Vector3d predicted_centre(double t) const;
   IkResult ik(const Eigen::Vector3d& tcp, const Vector5d& q) const;
+  /// Search: TCP target over the partial face blob (NaN vector when the ray misses the plane).
+  Eigen::Vector3d blob_target(const perception::FaceBlob& blob, const Vector5d& q) const;
 
   ArmKinematics arm_;
   TopDownIk ik_;
@@ -152,7 +164,12 @@ class GraspStage {
   Eigen::Vector2d hold_xy_m_ = Eigen::Vector2d::Zero();
   double lift_from_z_m_ = 0.0;
   int settled_frames_ = 0;
+  // search: sweep phase phi (azimuth = A sin phi), the last blob target and when it was seen
   double search_phase_rad_ = 0.0;
+  double search_last_s_ = std::numeric_limits<double>::quiet_NaN();
+  bool sweeping_ = true;
+  Eigen::Vector3d blob_target_m_ = Eigen::Vector3d::Zero();
+  double blob_seen_s_ = std::numeric_limits<double>::quiet_NaN();
 };
 
 }  // namespace vsgrasp::control

@@ -43,6 +43,29 @@ render::Camera overview_camera(const render::Intrinsics& k) {
   return cam;
 }
 
+/// The partial view for the search (perception::FaceBlob): a face-coloured blob without four corners.
+perception::FaceBlob face_blob(const perception::CornerDetection& d) {
+  perception::FaceBlob b;
+  if (d.complete || d.status == perception::FaceStatus::kNotFound || d.outline.empty()) return b;
+  // area centroid of the convex hull (shoelace); the vertex mean for a degenerate hull
+  const auto& p = d.outline;
+  double a2 = 0;
+  Eigen::Vector2d c = Eigen::Vector2d::Zero(), mean = Eigen::Vector2d::Zero();
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const Eigen::Vector2d& u = p[i];
+    const Eigen::Vector2d& v = p[(i + 1) % p.size()];
+    const double cr = u.x() * v.y() - u.y() * v.x();
+    a2 += cr;
+    c += cr * (u + v);
+    mean += u;
+  }
+  b.centroid_px = std::abs(a2) > 1e-9 ? Eigen::Vector2d(c / (3.0 * a2)) : Eigen::Vector2d(mean / p.size());
+  b.seen = true;
+  b.cut_by_border = d.status == perception::FaceStatus::kCutByBorder;
+  b.area_px = d.area_px;
+  return b;
+}
+
 }  // namespace
 
 void apply_perception_colours(sim::WorldConfig& c) {
@@ -81,6 +104,7 @@ const CameraFrame& CameraRig::capture(const sim::World& world) {
     frame_.measurement.px[i] = frame_.detection.px[i];
     frame_.measurement.visible[i] = frame_.detection.complete && frame_.detection.visible[i];
   }
+  frame_.measurement.blob = face_blob(frame_.detection);
   const auto t2 = Clock::now();
   frame_.true_px = sim::true_corner_pixels(world, frame_.camera);
   timing_.render_s += seconds(t0, t1);

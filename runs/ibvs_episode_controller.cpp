@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "runs/scenario_error.h"
+#include "sim/world_config.h"
 
 namespace vsgrasp::runs {
 namespace {
@@ -61,6 +62,11 @@ control::GraspStageConfig grasp_stage_config(const Scenario& s) {
   g.target_lost_s = s.controller.target_lost_s;
   g.search_timeout_s = s.controller.search_timeout_s;
   g.lead_s = s.controller.lead_s;
+  // the face plane the search assumes before its first full estimate: the set-up's support (table top +
+  // tray thickness, the defaults runs/episode_runner.cpp keeps) + the cube height - known set-up, no
+  // measurement of this episode
+  const sim::WorldConfig world;
+  g.search_face_z_m = world.table.top_z_m + world.tray.size_m.z() + s.cube.size_m[2];
   return g;
 }
 

@@ -43,8 +43,11 @@ static_assert(std::is_aggregate_v<ControllerInput>);
 static_assert(member_count<ControllerInput>() == 2);
 static_assert(std::is_same_v<decltype(ControllerInput::corners), perception::CornerMeasurement>);
 static_assert(std::is_same_v<decltype(ControllerInput::joints), JointState>);
-// CornerMeasurement = { time, 4 pixel positions, 4 visibility flags }
-static_assert(member_count<perception::CornerMeasurement>() == 3);
+// CornerMeasurement = { time, 4 pixel positions, 4 visibility flags, the partial-view blob (image data) }
+static_assert(member_count<perception::CornerMeasurement>() == 4);
+static_assert(std::is_same_v<decltype(perception::CornerMeasurement::blob), perception::FaceBlob>);
+static_assert(member_count<perception::FaceBlob>() == 4);
+static_assert(std::is_same_v<decltype(perception::FaceBlob::centroid_px), Eigen::Vector2d>);
 static_assert(std::is_same_v<decltype(perception::CornerMeasurement::time_s), double>);
 static_assert(std::is_same_v<decltype(perception::CornerMeasurement::px), std::array<Eigen::Vector2d, 4>>);
 static_assert(std::is_same_v<decltype(perception::CornerMeasurement::visible), std::array<bool, 4>>);

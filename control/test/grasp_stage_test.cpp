@@ -4,6 +4,8 @@
 // with the TCP on the moving cube; without a cube it fails as target_lost; out of reach as unreachable.
 #include <gtest/gtest.h>
 
+#include <optional>
+
 #include "control/grasp_stage.h"
 #include "test_scene.h"
 
@@ -11,6 +13,58 @@ namespace vsgrasp::control {
 namespace {
 
 constexpr double kTs = 0.02;
+
+/// The partial view a blob detector would report: the projected face polygon clipped to the image
+/// (Sutherland-Hodgman), its area centroid; seen when some of it is in the image but not all four corners.
+perception::FaceBlob partial_blob(const ArmKinematics& arm, const render::Intrinsics& k,
+                                  const CubeModel& cube, const Vector5d& q,
+                                  const Eigen::Isometry3d& world_T_top) {
+  perception::FaceBlob b;
+  const Eigen::Isometry3d camera_T_top = arm.base_T_camera(q).inverse() * world_T_top;
+  std::vector<Eigen::Vector2d> poly;
+  for (const Eigen::Vector3d& c : top_face_corners(cube)) {
+    const Eigen::Vector3d pc = camera_T_top * c;
+    if (pc.z() <= 0.01) return b;  // behind the camera: not handled by this little helper
+    poly.emplace_back(k.fx * pc.x() / pc.z() + k.cx, k.fy * pc.y() / pc.z() + k.cy);
+  }
+  int inside = 0;
+  for (const auto& p : poly)
+    inside += p.x() >= 0 && p.y() >= 0 && p.x() <= k.width - 1 && p.y() <= k.height - 1;
+  if (inside == 4) return b;
+  // clip against u >= 0, u <= W-1, v >= 0, v <= H-1
+  const std::array<std::pair<int, double>, 4> planes{
+      {{0, 0.0}, {0, -(k.width - 1.0)}, {1, 0.0}, {1, -(k.height - 1.0)}}};
+  for (int e = 0; e < 4; ++e) {
+    const int axis = planes[e].first;
+    const double sign = e % 2 == 0 ? 1.0 : -1.0;
+    const auto value = [&](const Eigen::Vector2d& p) { return sign * p(axis) + planes[e].second; };
+    std::vector<Eigen::Vector2d> outp;
+    for (std::size_t i = 0; i < poly.size(); ++i) {
+      const Eigen::Vector2d& a = poly[i];
+      const Eigen::Vector2d& c = poly[(i + 1) % poly.size()];
+      const double fa = value(a), fc = value(c);
+      if (fa >= 0) outp.push_back(a);
+      if ((fa >= 0) != (fc >= 0)) outp.push_back(a + (c - a) * (fa / (fa - fc)));
+    }
+    poly = outp;
+    if (poly.size() < 3) return b;
+  }
+  double a2 = 0;
+  Eigen::Vector2d c = Eigen::Vector2d::Zero();
+  for (std::size_t i = 0; i < poly.size(); ++i) {
+    const Eigen::Vector2d& u = poly[i];
+    const Eigen::Vector2d& v = poly[(i + 1) % poly.size()];
+    const double cr = u.x() * v.y() - u.y() * v.x();
+    a2 += cr;
+    c += cr * (u + v);
+  }
+  if (std::abs(a2) < 20.0) return b;  // below a detector's minimum blob area
+  b.seen = true;
+  b.cut_by_border = true;
+  b.centroid_px = c / (3.0 * a2);
+  b.area_px = 0.5 * std::abs(a2);
+  return b;
+}
 
 struct StageRun {
   GraspStageStep last = GraspStageStep::kSearch;
@@ -21,12 +75,14 @@ struct StageRun {
   double final_track_err_px = -1;
   double median_track_err_px = -1;
   double max_speed_ratio = 0;
+  double first_full_view_s = -1;  // the search ended (coarse entered)
   std::vector<GraspStageStep> steps;
+  std::vector<double> tcp_to_cube_xy_m;  // per frame
 };
 
 StageRun run_stage(const Eigen::Vector3d& top0, const Eigen::Vector3d& vel, double yaw, double seconds,
                    IbvsVariant variant = IbvsVariant::kFeedForward, bool cube_present = true,
-                   double gain_per_s = 5.0) {
+                   double gain_per_s = 5.0, bool partial_views = true) {
   const ArmKinematics& arm = test::arm();
   const render::Intrinsics k = test::camera_640x480();
   const CubeModel cube;
@@ -46,10 +102,14 @@ StageRun run_stage(const Eigen::Vector3d& top0, const Eigen::Vector3d& vel, doub
     const Eigen::Vector3d top = top0 + vel * t;
     ControllerInput in;
     in.corners = test::observe(arm, k, cube, q, test::top_pose(top, yaw), t);
+    if (partial_views && cube_present)
+      in.corners.blob = partial_blob(arm, k, cube, q, test::top_pose(top, yaw));
     if (!cube_present) in.corners.visible.fill(false);
     in.joints = {t, q, qdot};
     const GraspStageOutput out = stage.update(in);
     if (r.steps.empty() || r.steps.back() != out.step) r.steps.push_back(out.step);
+    if (out.step != GraspStageStep::kSearch && r.first_full_view_s < 0) r.first_full_view_s = t;
+    r.tcp_to_cube_xy_m.push_back((arm.base_T_tcp(q).translation().head<2>() - top.head<2>()).norm());
     r.last = out.step;
     if (out.failure != GraspFailure::kNone) {
       r.failure = out.failure;
@@ -111,6 +171,49 @@ TEST(GraspStage, SearchesTracksDescendsAndClosesOnAMovingCube) {
         what.c_str(), r.grasp_time_s, 1e3 * r.close_xy_err_m, 1e3 * r.close_z_err_m, r.final_track_err_px,
         r.median_track_err_px);
   }
+}
+
+// A blob cut by the border, no corners: the search's position target is the pre-grasp over the point the
+// blob centroid's ray meets on the expected face plane (checked against FK of the commanded joints), so a
+// blob on the right of the image and one on the left send the TCP to opposite sides of the view.
+TEST(GraspStage, APartialViewSteersTowardTheBlob) {
+  const ArmKinematics& arm = test::arm();
+  const render::Intrinsics k = test::camera_640x480();
+  const CubeModel cube;
+  GraspStageConfig cfg;
+  Vector5d q;
+  q << 0.0, 0.785398163397, -1.570796326795, -0.785398163397, 0.0;  // sim's home pose
+  std::array<Eigen::Vector3d, 2> tcp;
+  for (int side = 0; side < 2; ++side) {
+    GraspStage stage(arm, k, cube, cfg, IbvsConfig{});
+    ControllerInput in;
+    in.joints = {0.0, q, Vector5d::Zero()};
+    in.corners.blob.seen = true;
+    in.corners.blob.cut_by_border = true;
+    in.corners.blob.centroid_px = Eigen::Vector2d(side == 0 ? 620.0 : 20.0, 300.0);
+    const GraspStageOutput out = stage.update(in);
+    EXPECT_EQ(out.step, GraspStageStep::kSearch);
+    EXPECT_EQ(out.failure, GraspFailure::kNone);
+    ASSERT_FALSE(out.velocity_mode);
+    tcp[side] = arm.base_T_tcp(out.value).translation();
+    const Eigen::Vector3d p = point_on_plane(arm.base_T_camera(q), k, in.corners.blob.centroid_px, 0.14);
+    ASSERT_TRUE(p.allFinite());
+    const double r = std::clamp(p.head<2>().norm(), cfg.search_min_radius_m, cfg.search_max_radius_m);
+    const Eigen::Vector2d want = p.head<2>().normalized() * r;
+    EXPECT_LT((tcp[side].head<2>() - want).norm(), 1e-3) << side;
+    EXPECT_NEAR(tcp[side].z(), cfg.search_face_z_m + cfg.approach_height_m, 1e-3) << side;
+  }
+  // right of the image = -y side of the camera's view, left = +y (camera looks outward along +x at home)
+  const Eigen::Vector3d right = arm.base_T_camera(q).linear().col(0);  // image u axis in the base frame
+  EXPECT_GT((tcp[0] - tcp[1]).dot(right), 0.05);
+  // without any blob the first frame goes to the survey pose (radius search_radius_m, search_height_m)
+  GraspStage stage(arm, k, cube, cfg, IbvsConfig{});
+  ControllerInput in;
+  in.joints = {0.0, q, Vector5d::Zero()};
+  const GraspStageOutput out = stage.update(in);
+  const Eigen::Vector3d survey = arm.base_T_tcp(out.value).translation();
+  EXPECT_NEAR(survey.head<2>().norm(), cfg.search_radius_m, 1e-3);
+  EXPECT_NEAR(survey.z(), cfg.search_height_m, 1e-3);
 }
 
 TEST(GraspStage, NoCubeIsTargetLostAndAnUnreachableCubeIsUnreachable) {
