@@ -42,7 +42,7 @@ double median(std::vector<double> v) {
 }
 
 nlohmann::ordered_json summarise(const Scenario& scenario, const RunArgs& args,
-                                 const std::vector<EpisodeResult>& results, double wall_s) {
+                                 const std::vector<EpisodeResult>& results) {
   int successes = 0;
   double sim_s = 0;
   std::map<std::string, int> outcomes;
@@ -80,7 +80,7 @@ nlohmann::ordered_json summarise(const Scenario& scenario, const RunArgs& args,
     j["median_tracking_err_px"] = med(tracking_errs);
   }
   j["sim_time_s"] = sim_s;
-  (void)wall_s;  // wall time goes to stderr and timing.json, so summary.json is reproducible byte for byte
+  // no wall time here: it goes to stderr and timing.json, so summary.json is reproducible byte for byte
   return j;
 }
 
@@ -132,7 +132,7 @@ void run(const RunArgs& args) {
   }
   results_file.close();
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  const auto summary = summarise(scenario, args, results, wall_s);
+  const auto summary = summarise(scenario, args, results);
   write_file_atomically(output.staging_dir() / "summary.json", summary.dump(2) + "\n");
   nlohmann::ordered_json timing;
   timing["wall_s"] = wall_s;
