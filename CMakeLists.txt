@@ -37,7 +37,7 @@ target_link_libraries(vsgrasp_opencv INTERFACE ${OPENCV_core_LIBRARY} ${OPENCV_i
 
 # Where the assets live, for tests and the CLI's defaults.
 set(VSGRASP_ASSETS_DIR "${CMAKE_SOURCE_DIR}/assets")
-add_compile_definitions(VSGRASP_ASSETS_DIR="${VSGRASP_ASSETS_DIR}")
+add_compile_definitions(VSGRASP_ASSETS_DIR="${VSGRASP_ASSETS_DIR}" VSGRASP_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
 enable_testing()
 include(GoogleTest)

@@ -63,6 +63,8 @@ std::string to_string(GraspFailure f) {
       return "unreachable";
     case GraspFailure::kJointLimit:
       return "joint_limit";
+    case GraspFailure::kLearnerDiverged:
+      return "learner_diverged";
   }
   return "?";
 }
@@ -188,6 +190,13 @@ Eigen::Vector3d GraspStage::blob_target(const perception::FaceBlob& blob, const 
   return Eigen::Vector3d(xy.x(), xy.y(), face_z + cfg_.approach_height_m);
 }
 
+ServoCommand GraspStage::servo_command(const GraspStageOutput& out, double t) {
+  if (servo_law_) return servo_law_->command(out.ibvs, t);
+  ServoCommand c;
+  c.qdot_radps = out.ibvs.qdot_radps;
+  return c;
+}
+
 Eigen::Vector3d GraspStage::predicted_centre(double t) const {
   return centre_m_ + velocity_mps_ * (t - centre_t_s_);
 }
@@ -266,6 +275,7 @@ GraspStageOutput GraspStage::update(const ControllerInput& in) {
   };
 
   const Eigen::Vector3d ahead = predicted_centre(t + cfg_.lead_s);
+  out.servo_step = step_ == GraspStageStep::kTrack || step_ == GraspStageStep::kDescendVisual;
   switch (step_) {
     case GraspStageStep::kSearch: {
       if (have_face_) {  // a full view this frame: hand over to the coarse approach at once
@@ -334,9 +344,17 @@ GraspStageOutput GraspStage::update(const ControllerInput& in) {
         position(Eigen::Vector3d(ahead.x(), ahead.y(), top_z_m_ + cfg_.approach_height_m));
         break;
       }
+      const ServoCommand c = servo_command(out, t);
+      if (c.kind == ServoCommand::Kind::kDiverged) return fail(GraspFailure::kLearnerDiverged, c.reason);
+      if (c.kind == ServoCommand::Kind::kFallback) {
+        enter(GraspStageStep::kCoarse, t);
+        position(Eigen::Vector3d(ahead.x(), ahead.y(), top_z_m_ + cfg_.approach_height_m));
+        break;
+      }
       out.velocity_mode = true;
-      out.value = out.ibvs.qdot_radps;
+      out.value = c.qdot_radps;
       out.servoing = true;
+      out.from_servo_law = servo_law_ != nullptr;
       const bool small = full_view && out.measured_err_px < cfg_.align_err_px;
       if (small) converged_once_ = true;
       out.tracking_sample = converged_once_ && full_view;
@@ -355,9 +373,18 @@ GraspStageOutput GraspStage::update(const ControllerInput& in) {
         position(Eigen::Vector3d(ahead.x(), ahead.y(), z_cmd_m_));
         break;
       }
+      const ServoCommand c = servo_command(out, t);
+      if (c.kind == ServoCommand::Kind::kDiverged) return fail(GraspFailure::kLearnerDiverged, c.reason);
+      if (c.kind == ServoCommand::Kind::kFallback) {  // back to the pre-grasp height, then track again
+        ibvs_.set_reference(ref_approach_);
+        enter(GraspStageStep::kCoarse, t);
+        position(Eigen::Vector3d(ahead.x(), ahead.y(), top_z_m_ + cfg_.approach_height_m));
+        break;
+      }
       out.velocity_mode = true;
-      out.value = out.ibvs.qdot_radps;
+      out.value = c.qdot_radps;
       out.servoing = true;
+      out.from_servo_law = servo_law_ != nullptr;
       out.tracking_sample = full_view;
       // next frame's reference: s*(h) at the height the descent will have reached, with its image velocity
       const double dt = std::max(1e-3, ibvs_.config().kalman.ts_s);
@@ -417,6 +444,7 @@ GraspStageOutput GraspStage::update(const ControllerInput& in) {
       break;
     }
   }
+  if (servo_law_ && !out.from_servo_law) servo_law_->pause(t);
   out.phase = phase();
   out.step = step_;
   return out;

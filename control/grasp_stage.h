@@ -31,6 +31,7 @@
 #include "control/grasp_phase.h"
 #include "control/ibvs_controller.h"
 #include "control/pregrasp.h"
+#include "control/servo_law.h"
 #include "control/top_down_ik.h"
 
 namespace vsgrasp::control {
@@ -48,7 +49,7 @@ enum class GraspStageStep {
 };
 std::string to_string(GraspStageStep s);
 
-enum class GraspFailure { kNone, kTargetLost, kUnreachable, kJointLimit };
+enum class GraspFailure { kNone, kTargetLost, kUnreachable, kJointLimit, kLearnerDiverged };
 std::string to_string(GraspFailure f);
 
 struct GraspStageConfig {
@@ -97,7 +98,9 @@ struct GraspStageOutput {
   GraspFailure failure = GraspFailure::kNone;
   std::string failure_reason;
   IbvsOutput ibvs;               // this frame's servo figures (features, s*, errors)
-  bool servoing = false;         // the IBVS command was used this frame (track / visual descent)
+  bool servoing = false;         // the servo command was used this frame (track / visual descent)
+  bool servo_step = false;       // the stage was in track or visual descent when the frame began
+  bool from_servo_law = false;   // the command came from the ServoLaw (the learned net), not from IBVS
   bool tracking_sample = false;  // servoing after the first convergence: counts for the median
   double measured_err_px = std::numeric_limits<double>::quiet_NaN();  // eq. (14), measured corners vs s*
 };
@@ -107,6 +110,9 @@ class GraspStage {
   /// reference_features must be valid at cfg.approach_height_m (throws std::invalid_argument otherwise).
   GraspStage(const ArmKinematics& arm, const render::Intrinsics& intrinsics, const CubeModel& cube,
              const GraspStageConfig& config, const IbvsConfig& ibvs);
+
+  /// Replaces the IBVS command in track and visual descent by `law` (not owned; nullptr: IBVS).
+  void set_servo_law(ServoLaw* law) { servo_law_ = law; }
 
   /// One camera frame (perception output + joint readings only).
   GraspStageOutput update(const ControllerInput& input);
@@ -133,6 +139,10 @@ class GraspStage {
   /// Search: TCP target over the partial face blob (NaN vector when the ray misses the plane).
   Eigen::Vector3d blob_target(const perception::FaceBlob& blob, const Vector5d& q) const;
 
+  /// The servo command of a track / visual-descent frame: IBVS's, or the servo law's.
+  ServoCommand servo_command(const GraspStageOutput& out, double t);
+
+  ServoLaw* servo_law_ = nullptr;
   ArmKinematics arm_;
   TopDownIk ik_;
   render::Intrinsics k_;

@@ -115,6 +115,8 @@ IbvsOutput IbvsController::step(const ControllerInput& in) {
   }
   if (order_valid_)
     for (int k = 0; k < kNumCorners; ++k) out.reference_px[order_[k]] = reference_.px[k];
+  out.reference_order = order_;
+  out.order_valid = order_valid_;
 
   // depth estimate per corner (reference depths of the matched corners as the fallback)
   std::array<double, kNumCorners> zs;

@@ -2,6 +2,8 @@
 # Depends on Eigen and fuzzylite only (DESIGN.md section 2): no simulator, no OpenCV.
 add_library(vsgrasp_learning STATIC
   checkpoint.cpp
+  hex_text.cpp
+  weights_file.cpp
   drnn.cpp
   firl_learner.cpp
   fuzzy_critic.cpp
@@ -21,4 +23,5 @@ vsgrasp_add_unit_tests(learning_tests
     test/fuzzy_critic_test.cpp
     test/sigma_schedule_test.cpp
     test/toy_learning_test.cpp
+    test/weights_file_test.cpp
     ${CMAKE_SOURCE_DIR}/runs/critic_command.cpp)

@@ -94,7 +94,7 @@ FirlStepResult FirlLearner::step(const Eigen::Ref<const Eigen::VectorXd>& x, dou
   }
 
   // update: credit the previous action (its outputs y and sensitivities z are still in drnn_)
-  if (has_previous_action_) {
+  if (has_previous_action_ && !config_.frozen) {
     if (config_.rule == LearningRule::kPaper) {
       paper_weight_change(drnn_, r, config_.learning_rate, delta_w_);  // eq. (10), (13)
     } else if (last_sigma_ > 0.0) {
@@ -135,9 +135,9 @@ FirlStepResult FirlLearner::step(const Eigen::Ref<const Eigen::VectorXd>& x, dou
   }
 
   // σ(t): eq. (8), or constant for SRV
-  const double sigma = (config_.rule == LearningRule::kPaper || config_.sigma_from_eq8)
-                           ? sigma_schedule_.update(r)
-                           : config_.constant_sigma;
+  double sigma = (config_.rule == LearningRule::kPaper || config_.sigma_from_eq8) ? sigma_schedule_.update(r)
+                                                                                  : config_.constant_sigma;
+  if (config_.frozen) sigma = 0.0;
 
   // forward: eq. (7) and RTRL eq. (12)
   drnn_.step(x, sigma, rng, config_.noise_on_outputs_only);

@@ -58,6 +58,7 @@ struct FirlConfig {
   double max_abs_weight = 100.0;                                     ///< |w| above this → kDiverged
   double initial_weight_stddev = 0.1;                                ///< W ~ N(0, s²) at construction
   bool zero_output_rows = false;                                     ///< output units' weights start at 0
+  bool frozen = false;  ///< no weight updates and no exploration noise (σ = 0): the net's mean action
 };
 
 struct FirlStepResult {

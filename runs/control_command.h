@@ -32,6 +32,7 @@ struct ControlCommand {
   std::array<Eigen::Vector2d, 4> predicted_px{};  // predictor output used as the measurement
   std::array<Eigen::Vector2d, 4> reference_px{};  // s*
   bool has_features = false;
+  bool servoing = false;  // the command came from the servo (track / visual descent)
 };
 
 /// A closed-loop grasping controller (IBVS, FIRL): camera-rate updates from perception only.

@@ -13,6 +13,7 @@
 #include "runs/closed_loop_factory.h"
 #include "runs/csv_writer.h"
 #include "runs/episode_setup.h"
+#include "runs/fig7.h"
 #include "runs/frame_export.h"
 #include "runs/judge.h"
 #include "runs/oracle_controller.h"
@@ -165,8 +166,8 @@ EpisodeResult run_episode(const Scenario& scenario, const RunOptions& options,
   if (options.controller == "oracle") {
     oracle.emplace(arm, scenario.grasp);
   } else {
-    closed_loop =
-        make_closed_loop_controller(options.controller, scenario, options, arm, camera.intrinsics());
+    closed_loop = make_closed_loop_controller(options.controller, scenario, options, arm, camera.intrinsics(),
+                                              resources.firl, seed);
   }
   const auto phase = [&] { return oracle ? oracle->phase() : closed_loop->phase(); };
   const auto grasp_time = [&] { return oracle ? oracle->grasp_time_s() : closed_loop->grasp_time_s(); };
@@ -177,7 +178,9 @@ EpisodeResult run_episode(const Scenario& scenario, const RunOptions& options,
   const std::filesystem::path frames_dir = episode_dir / "frames";
   if (options.frames_every > 0) std::filesystem::create_directories(frames_dir);
 
-  CsvWriter log(episode_dir / "trajectory.csv", trajectory_columns());
+  std::optional<CsvWriter> log;
+  if (options.write_trajectory) log.emplace(episode_dir / "trajectory.csv", trajectory_columns());
+  Fig7Recorder fig7;
   std::optional<HoldJudge> judge;
   double lift_start_cube_z = 0;
   ControlCommand cmd;
@@ -195,6 +198,12 @@ EpisodeResult run_episode(const Scenario& scenario, const RunOptions& options,
     result.extra["camera_frames"] = frame_index;
     result.extra["frames_with_face"] = detected_frames;
     result.extra["mean_detection_error_px"] = det_err_count ? det_err_sum / det_err_count : kNaN;
+    if (options.fig7 && fig7.ready()) {
+      const auto te = Clock::now();
+      fig7.write(episode_dir / "fig7.png",
+                 scenario.name + ", " + options.controller + ", episode " + std::to_string(episode));
+      timing.export_s += seconds_since(te);
+    }
     if (closed_loop) {
       const nlohmann::ordered_json metrics = closed_loop->metrics();  // keep alive through the loop
       for (const auto& [key, value] : metrics.items()) result.extra[key] = value;
@@ -273,6 +282,7 @@ EpisodeResult run_episode(const Scenario& scenario, const RunOptions& options,
         lift_start_cube_z = cube_pose.translation().z();
       if (phase() == GraspPhase::kHold && !judge) judge.emplace(scenario.judge, scenario.grasp.lift_m);
 
+      if (options.fig7) fig7.observe(*shot, cmd);
       if (shot->detection.complete) ++detected_frames;
       if (const auto err = detection_error_px(*shot)) {
         det_err_sum += *err;
@@ -286,35 +296,35 @@ EpisodeResult run_episode(const Scenario& scenario, const RunOptions& options,
       }
       ++frame_index;
     }
-    if (frame || options.log_steps) {
+    if (log && (frame || options.log_steps)) {
       const auto tl = Clock::now();
       const CameraFrame& shot = camera.last();
       const Eigen::VectorXd q = world.joint_positions(), qd = world.joint_velocities();
       const Eigen::Quaterniond rot(cube_pose.linear());
-      log.add(world.time_s()).add(to_string(phase()));
-      for (int j = 0; j < 5; ++j) log.add(q(j));
-      for (int j = 0; j < 5; ++j) log.add(qd(j));
-      for (int j = 0; j < 5; ++j) log.add(cmd.value(j));
-      log.add(world.gripper_opening_m());
-      for (int k = 0; k < 3; ++k) log.add(cube_pose.translation()(k));
-      log.add(rot.w()).add(rot.x()).add(rot.y()).add(rot.z());
-      for (int k = 0; k < 3; ++k) log.add(tcp_pose.translation()(k));
-      log.add(left.normal_force_n).add(right.normal_force_n).add(face_status_name(shot.detection));
+      log->add(world.time_s()).add(to_string(phase()));
+      for (int j = 0; j < 5; ++j) log->add(q(j));
+      for (int j = 0; j < 5; ++j) log->add(qd(j));
+      for (int j = 0; j < 5; ++j) log->add(cmd.value(j));
+      log->add(world.gripper_opening_m());
+      for (int k = 0; k < 3; ++k) log->add(cube_pose.translation()(k));
+      log->add(rot.w()).add(rot.x()).add(rot.y()).add(rot.z());
+      for (int k = 0; k < 3; ++k) log->add(tcp_pose.translation()(k));
+      log->add(left.normal_force_n).add(right.normal_force_n).add(face_status_name(shot.detection));
       for (int i = 0; i < 4; ++i) {
         const bool ok = shot.detection.complete;
-        log.add(ok ? shot.detection.px[i].x() : kNaN).add(ok ? shot.detection.px[i].y() : kNaN);
+        log->add(ok ? shot.detection.px[i].x() : kNaN).add(ok ? shot.detection.px[i].y() : kNaN);
       }
       for (int i = 0; i < 4; ++i) {
         const auto& t = shot.true_px[i];
-        log.add(t ? t->x() : kNaN).add(t ? t->y() : kNaN);
+        log->add(t ? t->x() : kNaN).add(t ? t->y() : kNaN);
       }
       for (const auto* pts : {&cmd.predicted_px, &cmd.reference_px}) {
         for (int i = 0; i < 4; ++i) {
-          log.add(cmd.has_features ? (*pts)[i].x() : kNaN).add(cmd.has_features ? (*pts)[i].y() : kNaN);
+          log->add(cmd.has_features ? (*pts)[i].x() : kNaN).add(cmd.has_features ? (*pts)[i].y() : kNaN);
         }
       }
-      log.add(detection_error_px(shot).value_or(kNaN)).add(cmd.image_error_px);
-      log.end_row();
+      log->add(detection_error_px(shot).value_or(kNaN)).add(cmd.image_error_px);
+      log->end_row();
       timing.logging_s += seconds_since(tl);
     }
 

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "runs/episode_result.h"
+#include "runs/firl_episode_controller.h"
 #include "runs/run_options.h"
 #include "runs/scenario.h"
 #include "sim/render/renderer.h"
@@ -24,7 +25,8 @@ void check_run_options(const RunOptions& options);
 /// What episodes of one run share: the renderer (one EGL context per run) and the robot description.
 struct EpisodeResources {
   render::Renderer* renderer = nullptr;
-  std::string urdf_path;  // empty: assets/rvm2/rvm2.urdf
+  std::string urdf_path;                // empty: assets/rvm2/rvm2.urdf
+  const FirlResources* firl = nullptr;  // --controller firl: the weights its episodes start from
 };
 
 /// Runs episode `episode` with `seed`; writes trajectory.csv (and frames/) into `episode_dir`.

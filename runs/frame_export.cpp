@@ -9,13 +9,6 @@
 namespace vsgrasp::runs {
 namespace {
 
-cv::Mat to_bgr(const render::RenderResult& image) {
-  cv::Mat rgb(image.height, image.width, CV_8UC3, const_cast<std::uint8_t*>(image.rgb.data()));
-  cv::Mat bgr;
-  cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
-  return bgr;
-}
-
 std::filesystem::path frame_path(const std::filesystem::path& dir, const char* prefix, int index) {
   char name[64];
   std::snprintf(name, sizeof name, "%s_%06d.png", prefix, index);
@@ -26,17 +19,24 @@ void write_png(const std::filesystem::path& path, const cv::Mat& image) {
   if (!cv::imwrite(path.string(), image)) throw std::runtime_error("cannot write " + path.string());
 }
 
-void label(cv::Mat& image, const std::string& text, int row) {
+}  // namespace
+
+cv::Mat to_bgr_image(const render::RenderResult& image) {
+  cv::Mat rgb(image.height, image.width, CV_8UC3, const_cast<std::uint8_t*>(image.rgb.data()));
+  cv::Mat bgr;
+  cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
+  return bgr;
+}
+
+void draw_label(cv::Mat& image, const std::string& text, int row) {
   const cv::Point at(8, 20 + 20 * row);
   cv::putText(image, text, at, cv::FONT_HERSHEY_SIMPLEX, 0.5, cv::Scalar(0, 0, 0), 3, cv::LINE_AA);
   cv::putText(image, text, at, cv::FONT_HERSHEY_SIMPLEX, 0.5, cv::Scalar(255, 255, 255), 1, cv::LINE_AA);
 }
 
-}  // namespace
-
 void write_eye_frame(const std::filesystem::path& dir, int frame_index, const CameraFrame& frame,
                      const std::string& phase, const ControlCommand* command) {
-  cv::Mat image = to_bgr(frame.image);
+  cv::Mat image = to_bgr_image(frame.image);
   const bool features = command && command->has_features;
   if (features) {
     // reference s*: cyan quad; prediction used by the controller: orange diamonds
@@ -65,23 +65,24 @@ void write_eye_frame(const std::filesystem::path& dir, int frame_index, const Ca
   }
   char text[128];
   std::snprintf(text, sizeof text, "t=%.2f s  phase %s", frame.time_s, phase.c_str());
-  label(image, text, 0);
-  label(image, "corners: " + std::string(frame.detection.reason.empty() ? "found" : frame.detection.reason),
-        1);
+  draw_label(image, text, 0);
+  draw_label(image,
+             "corners: " + std::string(frame.detection.reason.empty() ? "found" : frame.detection.reason), 1);
   if (features && std::isfinite(command->image_error_px)) {
     std::snprintf(text, sizeof text, "image error e = %.2f px (eq. 14)", command->image_error_px);
-    label(image, text, 2);
+    draw_label(image, text, 2);
   }
-  label(image,
-        features ? "o detected  + true  <> predicted  [] reference" : "o detected   + true (ground truth)",
-        features ? 3 : 2);
+  draw_label(
+      image,
+      features ? "o detected  + true  <> predicted  [] reference" : "o detected   + true (ground truth)",
+      features ? 3 : 2);
   write_png(frame_path(dir, "eye", frame_index), image);
 }
 
 void write_overview_frame(const std::filesystem::path& dir, int frame_index,
                           const render::RenderResult& image, const std::string& phase) {
-  cv::Mat bgr = to_bgr(image);
-  label(bgr, "overview   phase " + phase, 0);
+  cv::Mat bgr = to_bgr_image(image);
+  draw_label(bgr, "overview   phase " + phase, 0);
   write_png(frame_path(dir, "overview", frame_index), bgr);
 }
 

@@ -4,12 +4,18 @@
 #pragma once
 
 #include <filesystem>
+#include <opencv2/core.hpp>
 #include <string>
 
 #include "runs/camera_rig.h"
 #include "runs/control_command.h"
 
 namespace vsgrasp::runs {
+
+/// The eye-in-hand image as an OpenCV BGR image (a copy).
+cv::Mat to_bgr_image(const render::RenderResult& image);
+/// White text with a dark outline at text row `row` (20 px rows from the top).
+void draw_label(cv::Mat& image, const std::string& text, int row);
 
 /// Writes `dir`/eye_NNNNNN.png with overlays. `frame_index` numbers the camera frames of the episode;
 /// `command` (closed-loop controllers) adds the predicted and reference corners and the image error.

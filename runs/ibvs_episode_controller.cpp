@@ -17,10 +17,12 @@ control::CubeModel cube_model(const Scenario& s) {
 }
 
 control::GraspStage make_stage(const Scenario& s, const RunOptions& o, const control::ArmKinematics& arm,
-                               const render::Intrinsics& k) {
+                               const render::Intrinsics& k, std::optional<control::IbvsVariant> variant) {
   const double ts = camera_frame_period_s(s.camera);
+  control::IbvsConfig ibvs = ibvs_config(s, o, ts);
+  if (variant) ibvs.variant = *variant;
   try {
-    return control::GraspStage(arm, k, cube_model(s), grasp_stage_config(s), ibvs_config(s, o, ts));
+    return control::GraspStage(arm, k, cube_model(s), grasp_stage_config(s), ibvs);
   } catch (const std::invalid_argument& e) {
     throw ScenarioError((s.file.empty() ? std::string("built-in scenario") : s.file) +
                         ": the ibvs controller refuses these settings: " + e.what());
@@ -72,23 +74,28 @@ control::GraspStageConfig grasp_stage_config(const Scenario& s) {
 
 IbvsEpisodeController::IbvsEpisodeController(const Scenario& scenario, const RunOptions& options,
                                              const control::ArmKinematics& arm,
-                                             const render::Intrinsics& intrinsics)
-    : stage_(make_stage(scenario, options, arm, intrinsics)),
+                                             const render::Intrinsics& intrinsics,
+                                             std::optional<control::IbvsVariant> variant)
+    : stage_(make_stage(scenario, options, arm, intrinsics, variant)),
       variant_(control::to_string(stage_.ibvs().config().variant)) {}
 
 ControlCommand IbvsEpisodeController::update(const control::ControllerInput& input) {
   const control::GraspStageOutput out = stage_.update(input);
   ++frames_per_step_[control::to_string(out.step)];
+  servo_frames_ += out.servo_step ? 1 : 0;
+  law_frames_ += out.from_servo_law ? 1 : 0;
   if (out.tracking_sample && std::isfinite(out.measured_err_px))
     tracking_err_px_.push_back(out.measured_err_px);
   ControlCommand cmd;
   cmd.mode = out.velocity_mode ? ControlCommand::Mode::kVelocity : ControlCommand::Mode::kPosition;
   cmd.value = out.value;
   cmd.close_gripper = out.close_gripper;
+  cmd.servoing = out.servoing;
   if (out.failure != control::GraspFailure::kNone) {
-    cmd.failure = out.failure == control::GraspFailure::kTargetLost   ? EpisodeOutcome::kTargetLost
-                  : out.failure == control::GraspFailure::kJointLimit ? EpisodeOutcome::kJointLimit
-                                                                      : EpisodeOutcome::kUnreachable;
+    cmd.failure = out.failure == control::GraspFailure::kTargetLost        ? EpisodeOutcome::kTargetLost
+                  : out.failure == control::GraspFailure::kJointLimit      ? EpisodeOutcome::kJointLimit
+                  : out.failure == control::GraspFailure::kLearnerDiverged ? EpisodeOutcome::kLearnerDiverged
+                                                                           : EpisodeOutcome::kUnreachable;
     cmd.failure_reason = out.failure_reason;
   }
   bool any = false;
@@ -125,6 +132,11 @@ nlohmann::ordered_json IbvsEpisodeController::metrics() const {
   }
   j["tracking_frames"] = tracking_err_px_.size();
   j["frames_per_stage"] = frames_per_step_;
+  if (has_law_) {
+    j["servo_frames"] = servo_frames_;
+    j["net_frames"] = law_frames_;
+    j["net_share"] = servo_frames_ ? static_cast<double>(law_frames_) / servo_frames_ : 0.0;
+  }
   return j;
 }
 

@@ -7,6 +7,7 @@
 
 #include <map>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -24,8 +25,15 @@ control::GraspStageConfig grasp_stage_config(const Scenario& scenario);
 
 class IbvsEpisodeController : public EpisodeController {
  public:
+  /// variant: the IBVS variant to run (default: the scenario's / --predictor's). A servo law set later
+  /// (set_servo_law) replaces the IBVS command in track and visual descent.
   IbvsEpisodeController(const Scenario& scenario, const RunOptions& options,
-                        const control::ArmKinematics& arm, const render::Intrinsics& intrinsics);
+                        const control::ArmKinematics& arm, const render::Intrinsics& intrinsics,
+                        std::optional<control::IbvsVariant> variant = std::nullopt);
+  void set_servo_law(control::ServoLaw* law) {
+    stage_.set_servo_law(law);
+    has_law_ = law != nullptr;
+  }
 
   ControlCommand update(const control::ControllerInput& input) override;
   GraspPhase phase() const override { return stage_.phase(); }
@@ -41,6 +49,9 @@ class IbvsEpisodeController : public EpisodeController {
   std::string variant_;
   std::vector<double> tracking_err_px_;
   std::map<std::string, int> frames_per_step_;
+  bool has_law_ = false;
+  int servo_frames_ = 0;  // frames begun in track / visual descent
+  int law_frames_ = 0;    // of those, frames whose command came from the servo law (the net)
 };
 
 }  // namespace vsgrasp::runs

@@ -5,8 +5,10 @@
 #include <iostream>
 
 #include "control/arm_types.h"
+#include "runs/provenance.h"
 #include "runs/run_command.h"
 #include "runs/scenario_error.h"
+#include "runs/train_command.h"
 #include "sim/urdf_model.h"
 
 #if __has_include("runs/critic_command.h")
@@ -17,7 +19,9 @@
 int main(int argc, char** argv) {
   CLI::App app{"vsgrasp: visual servoing and grasping of a moving cube with a simulated RV-M2"};
   app.require_subcommand(1);
+  vsgrasp::runs::remember_command_line(argc, argv);
   vsgrasp::runs::add_run_command(app);
+  vsgrasp::runs::add_train_command(app);
 #ifdef VSGRASP_HAS_CRITIC
   vsgrasp::runs::add_critic_command(app);
 #endif

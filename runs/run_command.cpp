@@ -9,11 +9,13 @@
 #include <map>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
 
 #include "control/arm_kinematics.h"
 #include "runs/episode_plot.h"
 #include "runs/episode_runner.h"
 #include "runs/episode_setup.h"
+#include "runs/firl_settings.h"
 #include "runs/run_output.h"
 #include "runs/scenario.h"
 #include "runs/seeding.h"
@@ -79,6 +81,18 @@ nlohmann::ordered_json summarise(const Scenario& scenario, const RunArgs& args,
     j["median_final_image_err_px"] = med(final_errs);
     j["median_tracking_err_px"] = med(tracking_errs);
   }
+  if (args.options.controller == "firl") {
+    std::vector<double> shares;
+    for (const auto& r : results)
+      if (r.extra.contains("net_share") && r.extra.value("servo_frames", 0) > 0)
+        shares.push_back(r.extra["net_share"].get<double>());
+    j["rule"] = firl_rule(scenario, args.options);
+    j["weights"] = args.options.weights.empty() ? default_weights_path(firl_rule(scenario, args.options))
+                                                : args.options.weights;
+    j["frozen"] = args.options.freeze;
+    j["median_net_share"] =
+        shares.empty() ? nlohmann::ordered_json() : nlohmann::ordered_json(median(shares));
+  }
   j["sim_time_s"] = sim_s;
   // no wall time here: it goes to stderr and timing.json, so summary.json is reproducible byte for byte
   return j;
@@ -95,9 +109,17 @@ void run(const RunArgs& args) {
     sim::load_urdf(args.urdf_path);  // throws UrdfError naming the file and the problem
     control::ArmKinematics::from_urdf_file(args.urdf_path);
   }
+  std::optional<FirlResources> firl;
+  if (args.options.controller == "firl") {
+    firl.emplace();
+    firl->initial = initial_firl_weights(scenario, args.options, args.seed);  // exit 2 on a bad file
+  } else if (!args.options.weights.empty() || args.options.freeze || !args.options.rule.empty()) {
+    throw ScenarioError("--weights, --freeze and --rule apply to --controller firl only (got --controller " +
+                        args.options.controller + ")");
+  }
   // one EGL context for the whole run; throws render::EglError (what to install or set) if none works
   auto renderer = render::Renderer::create();
-  EpisodeResources resources{renderer.get(), args.urdf_path};
+  EpisodeResources resources{renderer.get(), args.urdf_path, firl ? &*firl : nullptr};
 
   // every episode's draws must succeed before anything is written
   for (int i = 0; i < args.episodes; ++i)
@@ -190,6 +212,14 @@ void add_run_command(CLI::App& app) {
   cmd->add_option("--frames", args->options.frames_every, "export every K-th camera frame as PNG (0: none)")
       ->check(CLI::Range(0, 1000000));
   cmd->add_flag("--log-steps", args->options.log_steps, "log every physics step in trajectory.csv");
+  cmd->add_flag("--fig7", args->options.fig7,
+                "write episode_NNNN/fig7.png: first and last servoing frame (the paper's Fig. 7)");
+  cmd->add_option("--rule", args->options.rule, "firl: learning rule (default: controller.firl.rule)")
+      ->check(CLI::IsMember({"paper", "srv"}));
+  cmd->add_option("--weights", args->options.weights,
+                  "firl: weights file every episode starts from (default assets/firl/<rule>.weights; "
+                  "'untrained': a fresh random net)");
+  cmd->add_flag("--freeze", args->options.freeze, "firl: no weight updates and no exploration noise");
   cmd->callback([args] { run(*args); });
 }
 

@@ -81,6 +81,23 @@ void read_controller(YamlMap m, ControllerSpec& c) {
   c.kalman_measurement_std_px = k.number("measurement_std_px", c.kalman_measurement_std_px, 1e-3, 100.0);
   c.kalman_max_missed_frames = k.integer("max_missed_frames", c.kalman_max_missed_frames, 0, 1000);
   k.finish();
+  YamlMap f = m.map("firl");
+  FirlSpec& l = c.firl;
+  l.rule = f.choice("rule", l.rule, {"paper", "srv"});
+  l.n_units = f.integer("n_units", l.n_units, 5, 200);
+  l.input_scale_px = f.number("input_scale_px", l.input_scale_px, 0.1, 1000.0);
+  l.output_speed_fraction = f.number("output_speed_fraction", l.output_speed_fraction, 0.01, 1.0);
+  l.learning_rate = f.number("learning_rate", l.learning_rate, 1e-9, 1.0);
+  l.sigma_schedule = f.choice("sigma_schedule", l.sigma_schedule, {"eq8", "constant"});
+  l.sigma = f.number("sigma", l.sigma, 0.0, 1.0);
+  l.sigma_min = f.number("sigma_min", l.sigma_min, 0.0, 1.0);
+  l.sigma_max = f.number("sigma_max", l.sigma_max, 0.0, 10.0);
+  l.baseline_rate = f.number("baseline_rate", l.baseline_rate, 1e-6, 1.0);
+  if (f.has("max_update_norm")) l.max_update_norm = f.number("max_update_norm", l.max_update_norm, 1e-9, 1e6);
+  l.max_abs_weight = f.number("max_abs_weight", l.max_abs_weight, 1e-3, 1e6);
+  l.init_weight_std = f.number("init_weight_std", l.init_weight_std, 0.0, 10.0);
+  l.fallback_err_px = f.number("fallback_err_px", l.fallback_err_px, 1.0, 1000.0);
+  f.finish();
   m.finish();
 }
 
@@ -125,6 +142,17 @@ void validate(const Scenario& s) {
                         std::to_string(s.controller.visual_min_height_m) +
                         ") must be below 'grasp.approach_height_m' (" +
                         std::to_string(s.grasp.approach_height_m) + ")");
+  }
+  if (s.controller.firl.sigma_schedule == "constant" && s.controller.firl.rule == "paper") {
+    throw ScenarioError(where +
+                        ": key 'controller.firl.sigma_schedule' is 'constant', but the paper rule's "
+                        "sigma is eq. (8) by definition (use sigma_schedule: eq8, or rule: srv)");
+  }
+  if (s.controller.firl.sigma_min > s.controller.firl.sigma_max) {
+    throw ScenarioError(where + ": key 'controller.firl.sigma_min' (" +
+                        std::to_string(s.controller.firl.sigma_min) +
+                        ") must not exceed 'controller.firl.sigma_max' (" +
+                        std::to_string(s.controller.firl.sigma_max) + ")");
   }
   const auto& w = s.workspace;
   if (w.start_radius_m.min < w.reach_radius_m.min || w.start_radius_m.max > w.reach_radius_m.max) {

@@ -62,6 +62,25 @@ struct JudgeSpec {
   double max_slip_m = 0.005;        // cube vs TCP motion during the hold
 };
 
+/// The FIRL-DRNN learner's settings (`controller.firl:`, docs/firl.md). Keys a weights file fixes (rule,
+/// n_units) must match the file's.
+struct FirlSpec {
+  std::string rule = "srv";     // paper (eq. 7-13 verbatim) | srv (Gullapalli's stochastic real-valued rule)
+  int n_units = 30;             // N (paper: 30); 8 inputs and 5 outputs are fixed by the task
+  double input_scale_px = 2.0;  // net input = (s - s*) / this, per corner coordinate
+  double output_speed_fraction = 0.25;  // output 1 = this fraction of each joint's Table 1 speed
+  double learning_rate = 1e-3;          // eta of eq. (13) / the SRV update
+  std::string sigma_schedule = "eq8";   // eq8: sigma of eq. (8), clipped to [sigma_min, sigma_max] | constant
+  double sigma = 0.1;                   // sigma_schedule constant (srv only): the noise sigma
+  double sigma_min = 0.01;              // eq. (8) sigma clipped to [sigma_min, sigma_max] (output units)
+  double sigma_max = 0.1;
+  double baseline_rate = 0.05;    // srv: rate of the reinforcement baseline
+  double max_update_norm = -1.0;  // clip of |dW|; -1: the rule's default (srv 0.05, paper none)
+  double max_abs_weight = 100.0;  // |w| above this: learner_diverged
+  double init_weight_std = 0.1;   // W ~ N(0, s^2), output rows 0 (`vsgrasp train` without --init)
+  double fallback_err_px = 60.0;  // eq. (14) above this while the net servoes: re-approach (coarse)
+};
+
 /// The closed-loop controllers' settings (`controller:`; IBVS and its grasp stage). The oracle ignores them.
 struct ControllerSpec {
   std::string variant = "feedforward";  // plain | kalman | feedforward (IBVS law, docs/control.md)
@@ -80,6 +99,7 @@ struct ControllerSpec {
   double kalman_process_std_pxps2 = 2.0;
   double kalman_measurement_std_px = 0.5;
   int kalman_max_missed_frames = 10;
+  FirlSpec firl;  // --controller firl
 };
 
 struct Scenario {

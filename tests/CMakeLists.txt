@@ -24,7 +24,8 @@ if(TARGET vsgrasp_runs AND TARGET vsgrasp)
     cli/input_errors_test.cpp
     cli/critic_test.cpp
     cli/oracle_test.cpp
-    cli/ibvs_test.cpp)
+    cli/ibvs_test.cpp
+    cli/firl_test.cpp)
   add_dependencies(cli_tests vsgrasp)
 
   vsgrasp_add_unit_tests(golden_tests LIBS vsgrasp_cli_test_support SOURCES golden/trajectory_golden_test.cpp)

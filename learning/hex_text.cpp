@@ -1,0 +1,125 @@
+#include "learning/hex_text.h"
+
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+namespace vsgrasp::learning::text {
+
+std::string hex(double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof(buf), "%a", v);
+  return buf;
+}
+
+void write_matrix(std::ostream& out, const char* name, const Eigen::MatrixXd& m) {
+  out << name << ' ' << m.rows() << ' ' << m.cols() << '\n';
+  for (Eigen::Index i = 0; i < m.rows(); ++i) {
+    for (Eigen::Index j = 0; j < m.cols(); ++j) out << (j ? " " : "") << hex(m(i, j));
+    out << '\n';
+  }
+}
+
+void write_vector(std::ostream& out, const char* name, const Eigen::VectorXd& v) {
+  out << name << ' ' << v.size() << '\n';
+  for (Eigen::Index i = 0; i < v.size(); ++i) out << (i ? " " : "") << hex(v(i));
+  out << '\n';
+}
+
+void Reader::fail(const std::string& reason) const {
+  throw std::runtime_error(path_ + ":" + std::to_string(line_no_) + ": " + reason);
+}
+
+std::string Reader::next_line() {
+  std::string line;
+  if (!std::getline(in_, line)) {
+    ++line_no_;
+    fail("unexpected end of file (truncated checkpoint?)");
+  }
+  ++line_no_;
+  return line;
+}
+
+std::string Reader::field(const std::string& key) {
+  const std::string line = next_line();
+  const auto space = line.find(' ');
+  const std::string got = line.substr(0, space);
+  if (got != key) fail("expected '" + key + "', got '" + got + "'");
+  return space == std::string::npos ? "" : line.substr(space + 1);
+}
+
+long long Reader::integer(const std::string& key) {
+  const std::string text = field(key);
+  char* end = nullptr;
+  const long long v = std::strtoll(text.c_str(), &end, 10);
+  if (text.empty() || *end != '\0') fail("'" + key + "' needs an integer, got '" + text + "'");
+  return v;
+}
+
+double Reader::number(const std::string& key) {
+  const std::string text = field(key);
+  return parse_double(text, key);
+}
+
+double Reader::parse_double(const std::string& text, const std::string& what) {
+  char* end = nullptr;
+  const double v = std::strtod(text.c_str(), &end);
+  if (text.empty() || *end != '\0') fail("'" + what + "' needs a number, got '" + text + "'");
+  return v;
+}
+
+std::vector<double> Reader::values(Eigen::Index expected, const std::string& what) {
+  const std::string line = next_line();
+  std::istringstream s(line);
+  std::vector<double> out;
+  out.reserve(static_cast<std::size_t>(expected));
+  for (std::string token; s >> token;) out.push_back(parse_double(token, what));
+  if (static_cast<Eigen::Index>(out.size()) != expected)
+    fail(what + ": expected " + std::to_string(expected) + " values, got " + std::to_string(out.size()));
+  return out;
+}
+
+Eigen::MatrixXd Reader::matrix(const std::string& key, Eigen::Index rows, Eigen::Index cols) {
+  std::istringstream s(field(key));
+  Eigen::Index r = -1, c = -1;
+  s >> r >> c;
+  if (r != rows || c != cols) {
+    fail(key + ": expected " + std::to_string(rows) + "x" + std::to_string(cols) + ", got " +
+         std::to_string(r) + "x" + std::to_string(c));
+  }
+  Eigen::MatrixXd m(rows, cols);
+  for (Eigen::Index i = 0; i < rows; ++i) {
+    const std::vector<double> row = values(cols, key);
+    for (Eigen::Index j = 0; j < cols; ++j) m(i, j) = row[static_cast<std::size_t>(j)];
+  }
+  return m;
+}
+
+Eigen::VectorXd Reader::vector(const std::string& key, Eigen::Index size) {
+  const long long n = std::strtoll(field(key).c_str(), nullptr, 10);
+  if (n != size) fail(key + ": expected " + std::to_string(size) + " values, got " + std::to_string(n));
+  const std::vector<double> v = values(size, key);
+  return Eigen::Map<const Eigen::VectorXd>(v.data(), size);
+}
+
+void write_atomically(const std::string& path, const std::string& content, const char* who) {
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream file(tmp, std::ios::binary | std::ios::trunc);
+    file << content;
+    file.flush();
+    if (!file) {
+      std::remove(tmp.c_str());
+      throw std::runtime_error(std::string(who) + ": cannot write " + tmp +
+                               " (check the folder exists and is writable)");
+    }
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+    std::remove(tmp.c_str());
+    throw std::runtime_error(std::string(who) + ": cannot rename " + tmp + " to " + path);
+  }
+}
+
+}  // namespace vsgrasp::learning::text

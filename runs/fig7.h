@@ -1,0 +1,27 @@
+// The paper's Fig. 7 for one episode: the eye-in-hand image when the servo took over (initial) and at the
+// last servoing frame with a full view (final), side by side, each with the four detected corners, the
+// reference features s* and e (eq. 14) written under it.
+#pragma once
+
+#include <filesystem>
+#include <opencv2/core.hpp>
+
+#include "runs/camera_rig.h"
+#include "runs/control_command.h"
+
+namespace vsgrasp::runs {
+
+class Fig7Recorder {
+ public:
+  /// Call every camera frame; keeps the first and the latest servoing frame with all four corners found.
+  void observe(const CameraFrame& frame, const ControlCommand& command);
+  bool ready() const { return !initial_.empty(); }
+  /// Writes the figure (throws std::runtime_error if it cannot); nothing when no frame qualified.
+  void write(const std::filesystem::path& path, const std::string& title) const;
+
+ private:
+  cv::Mat initial_, final_;
+  double initial_err_ = 0, final_err_ = 0, initial_t_ = 0, final_t_ = 0;
+};
+
+}  // namespace vsgrasp::runs

@@ -1,0 +1,88 @@
+#include "runs/firl_settings.h"
+
+#include <filesystem>
+
+#include "learning/fuzzy_critic.h"
+#include "runs/scenario_error.h"
+
+namespace vsgrasp::runs {
+namespace {
+
+std::string where(const Scenario& s) { return s.file.empty() ? std::string("built-in scenario") : s.file; }
+
+}  // namespace
+
+std::string firl_rule(const Scenario& scenario, const RunOptions& options) {
+  return options.rule.empty() ? scenario.controller.firl.rule : options.rule;
+}
+
+learning::FirlConfig firl_config(const Scenario& scenario, const RunOptions& options) {
+  const FirlSpec& f = scenario.controller.firl;
+  learning::FirlConfig c;
+  c.net.n_units = f.n_units;
+  c.net.n_inputs = 8;   // x, y error of the 4 corners
+  c.net.n_outputs = 5;  // the RV-M2's 5 joints
+  c.rule = learning::learning_rule_from_string(firl_rule(scenario, options));
+  c.learning_rate = f.learning_rate;
+  c.initial_weight_stddev = f.init_weight_std;
+  c.zero_output_rows = true;  // outputs start at 0: an untrained net does not throw the cube out of view
+  c.max_abs_weight = f.max_abs_weight;
+  c.frozen = options.freeze;
+  if (c.rule == learning::LearningRule::kSrv) {
+    // DESIGN.md section 8's recipe: noise on the output units, running baseline, clipped updates; sigma of
+    // eq. (8) (shrinking as positive reinforcement accumulates in a servo segment) or constant
+    c.sigma_from_eq8 = f.sigma_schedule == "eq8";
+    c.constant_sigma = f.sigma;
+    c.sigma_schedule.sigma_min = f.sigma_min;
+    c.sigma_schedule.sigma_max = f.sigma_max;
+    c.noise_on_outputs_only = true;
+    c.baseline_rate = f.baseline_rate;
+    c.max_update_norm = f.max_update_norm > 0 ? f.max_update_norm : 0.05;
+  } else {
+    // eq. (8) on every unit (eq. 7), clipped to [sigma_min, sigma_max]; eq. (13) unclipped unless asked
+    c.sigma_schedule.sigma_min = f.sigma_min;
+    c.sigma_schedule.sigma_max = f.sigma_max;
+    c.noise_on_outputs_only = false;
+    if (f.max_update_norm > 0) c.max_update_norm = f.max_update_norm;
+  }
+  return c;
+}
+
+std::string firl_critic_path() { return std::string(VSGRASP_ASSETS_DIR) + "/critic/firl_critic.fll"; }
+
+std::string default_weights_path(const std::string& rule) {
+  return std::string(VSGRASP_ASSETS_DIR) + "/firl/" + rule + ".weights";
+}
+
+control::Vector5d firl_output_speed_radps(const Scenario& scenario, const control::ArmKinematics& arm) {
+  return scenario.controller.firl.output_speed_fraction * arm.max_speed_radps();
+}
+
+std::unique_ptr<learning::FirlLearner> make_firl_learner(const Scenario& scenario, const RunOptions& options,
+                                                         std::uint64_t init_seed) {
+  std::mt19937_64 rng(init_seed);
+  try {
+    return std::make_unique<learning::FirlLearner>(firl_config(scenario, options),
+                                                   learning::FuzzyCritic::from_file(firl_critic_path()), rng);
+  } catch (const std::invalid_argument& e) {
+    throw ScenarioError(where(scenario) +
+                        ": controller.firl: the learner refuses these settings: " + e.what());
+  }
+}
+
+learning::FirlWeights initial_firl_weights(const Scenario& scenario, const RunOptions& options,
+                                           std::uint64_t seed) {
+  auto learner = make_firl_learner(scenario, options, seed);
+  if (options.weights == "untrained") return learning::weights_of(*learner);
+  const std::string path =
+      options.weights.empty() ? default_weights_path(firl_rule(scenario, options)) : options.weights;
+  try {
+    const learning::FirlWeights w = learning::load_weights(path);
+    learning::apply_weights(w, *learner, path);  // checks the shape
+    return w;
+  } catch (const learning::WeightsFileError& e) {
+    throw ScenarioError(std::string("--weights: ") + e.what());
+  }
+}
+
+}  // namespace vsgrasp::runs

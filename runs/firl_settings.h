@@ -1,0 +1,39 @@
+// The FIRL controller's settings from a scenario and the run options: the learner's FirlConfig, the servo
+// adapter's scaling, the critic and the weights it starts from (docs/firl.md).
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "control/arm_kinematics.h"
+#include "learning/firl_learner.h"
+#include "learning/weights_file.h"
+#include "runs/run_options.h"
+#include "runs/scenario.h"
+
+namespace vsgrasp::runs {
+
+/// The rule in force: --rule, else controller.firl.rule.
+std::string firl_rule(const Scenario& scenario, const RunOptions& options);
+/// The learner configuration (8 inputs, 5 outputs, the rule's recipe; docs/firl.md). frozen = --freeze.
+learning::FirlConfig firl_config(const Scenario& scenario, const RunOptions& options);
+/// assets/critic/firl_critic.fll.
+std::string firl_critic_path();
+/// assets/firl/<rule>.weights.
+std::string default_weights_path(const std::string& rule);
+
+/// The per-joint speed that a net output of 1 commands [rad/s].
+control::Vector5d firl_output_speed_radps(const Scenario& scenario, const control::ArmKinematics& arm);
+
+/// A learner built from the scenario (initial weights drawn from `init_seed`), checked and ready.
+/// Throws ScenarioError naming the scenario file and the key for values the learner refuses.
+std::unique_ptr<learning::FirlLearner> make_firl_learner(const Scenario& scenario, const RunOptions& options,
+                                                         std::uint64_t init_seed);
+
+/// The weights a run's episodes start from: the --weights file (default: the shipped file of the rule),
+/// or a fresh net for "untrained". Loads and checks the file against the scenario's net; throws
+/// ScenarioError (exit 2) naming the file and both shapes on a mismatch or a bad file.
+learning::FirlWeights initial_firl_weights(const Scenario& scenario, const RunOptions& options,
+                                           std::uint64_t seed);
+
+}  // namespace vsgrasp::runs

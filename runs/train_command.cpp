@@ -1,0 +1,238 @@
+#include "runs/train_command.h"
+
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <optional>
+
+#include "runs/episode_runner.h"
+#include "runs/episode_setup.h"
+#include "runs/firl_settings.h"
+#include "runs/learning_curve.h"
+#include "runs/provenance.h"
+#include "runs/run_output.h"
+#include "runs/scenario.h"
+#include "runs/scenario_error.h"
+#include "runs/seeding.h"
+#include "sim/render/renderer.h"
+#include "sim/urdf_model.h"
+
+namespace vsgrasp::runs {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct TrainArgs {
+  std::string scenario_file;
+  std::string rule;  // empty: the scenario's controller.firl.rule
+  int episodes = 100;
+  std::uint64_t seed = 1;
+  std::string out_dir;
+  std::string init_weights;
+  bool resume = false;
+  bool overwrite = false;
+};
+
+// Files of a training folder (written to DIR.partial/ until the last episode, then renamed to DIR/).
+constexpr const char* kState = "train_state.json";  // the checkpoint: episode, file sizes, weights file
+constexpr const char* kCurve = "learning_curve.csv";
+constexpr const char* kResults = "results.jsonl";
+
+/// What identifies a training: resuming with other settings would silently mix two configurations.
+nlohmann::ordered_json identity(const TrainArgs& a, const Scenario& s, const std::string& rule) {
+  return {{"scenario_file", s.file},
+          {"scenario_hash", file_hash(s.file)},
+          {"rule", rule},
+          {"episodes", a.episodes},
+          {"seed", a.seed},
+          {"init", a.init_weights},
+          {"init_hash", file_hash(a.init_weights)}};
+}
+
+void append_and_sync(const fs::path& path, const std::string& text) {
+  std::FILE* f = std::fopen(path.c_str(), "ab");
+  if (!f) throw std::runtime_error("cannot append to " + path.string());
+  const bool ok = std::fwrite(text.data(), 1, text.size(), f) == text.size() && std::fflush(f) == 0;
+  std::fclose(f);
+  if (!ok) throw std::runtime_error("cannot append to " + path.string());
+}
+
+std::string clock_text(double s) {
+  char buf[32];
+  const long t = static_cast<long>(s + 0.5);
+  std::snprintf(buf, sizeof buf, "%ldm%02lds", t / 60, t % 60);
+  return buf;
+}
+
+void train(const TrainArgs& args) {
+  // everything is checked before any output exists
+  Scenario scenario = args.scenario_file.empty() ? default_scenario() : load_scenario(args.scenario_file);
+  validate(scenario);
+  RunOptions options;
+  options.controller = "firl";
+  options.rule = args.rule;
+  options.write_trajectory = false;
+  const std::string rule = firl_rule(scenario, options);
+  const fs::path final_dir = args.out_dir.empty() ? fs::path("out/train_" + rule) : fs::path(args.out_dir);
+  const fs::path dir = final_dir.string() + ".partial";
+  const nlohmann::ordered_json id = identity(args, scenario, rule);
+
+  std::unique_ptr<learning::FirlLearner> learner = make_firl_learner(scenario, options, args.seed);
+  if (!args.init_weights.empty()) {
+    try {
+      learning::apply_weights(learning::load_weights(args.init_weights), *learner, args.init_weights);
+    } catch (const learning::WeightsFileError& e) {
+      throw ScenarioError(std::string("--init: ") + e.what());
+    }
+  }
+  for (int i = 0; i < args.episodes; ++i) draw_episode_setup(scenario, episode_seed(args.seed, i));
+
+  int first = 0;
+  double wall_before = 0;
+  std::vector<CurveRow> curve;
+  if (args.resume) {
+    if (!fs::exists(dir / kState))
+      throw ScenarioError("--resume: no checkpoint " + (dir / kState).string() +
+                          (fs::exists(final_dir)
+                               ? " (that training already finished: " + final_dir.string() + ")"
+                               : " (start the training without --resume)"));
+    nlohmann::ordered_json st;
+    try {
+      st = nlohmann::ordered_json::parse(std::ifstream(dir / kState));
+    } catch (const std::exception& e) {
+      throw ScenarioError("--resume: " + (dir / kState).string() + " is not valid JSON: " + e.what());
+    }
+    if (st["identity"] != id)
+      throw ScenarioError("--resume: " + dir.string() + " was started with other settings (" +
+                          st["identity"].dump() + "); this command has " + id.dump());
+    first = st["next_episode"].get<int>();
+    wall_before = st["wall_s"].get<double>();
+    fs::resize_file(dir / kCurve, st["curve_bytes"].get<std::uintmax_t>());
+    fs::resize_file(dir / kResults, st["results_bytes"].get<std::uintmax_t>());
+    const std::string weights = (dir / st["weights_file"].get<std::string>()).string();
+    learning::apply_weights(learning::load_weights(weights), *learner, weights);
+    curve = read_learning_curve(dir / kCurve);
+    std::cerr << "vsgrasp train: resuming " << dir.string() << " at episode " << first << "\n";
+  } else {
+    if (fs::exists(final_dir) && !args.overwrite)
+      throw ScenarioError("output folder " + final_dir.string() + " exists (use --overwrite to replace it)");
+    if (fs::exists(dir) && !args.overwrite)
+      throw ScenarioError(dir.string() +
+                          " holds an unfinished training (continue it with --resume, or "
+                          "start afresh with --overwrite)");
+  }
+  auto renderer = render::Renderer::create();
+  if (!args.resume) {
+    fs::remove_all(dir);
+    fs::create_directories(dir / "checkpoints");
+    append_and_sync(dir / kCurve, learning_curve_header());
+    append_and_sync(dir / kResults, "");
+  }
+
+  std::vector<LearningSample> samples;
+  FirlResources firl;
+  firl.shared = learner.get();
+  firl.curve = &samples;
+  EpisodeResources resources{renderer.get(), "", &firl};
+  const auto start = std::chrono::steady_clock::now();
+  int successes = 0;
+  for (int ep = first; ep < args.episodes; ++ep) {
+    const learning::FirlWeights good = learning::weights_of(*learner);
+    samples.clear();
+    EpisodeResult r =
+        run_episode(scenario, options, resources, ep, episode_seed(args.seed, ep), dir / "scratch");
+    if (r.outcome == EpisodeOutcome::kLearnerDiverged)  // go on from the last good weights
+      learning::apply_weights(good, *learner, "(last good weights)");
+    successes += r.success();
+    std::vector<CurveRow> rows;
+    for (const auto& s : samples) rows.push_back({ep, s});
+    curve.insert(curve.end(), rows.begin(), rows.end());
+    append_and_sync(dir / kCurve, learning_curve_rows(rows));
+    append_and_sync(dir / kResults, to_json(r).dump() + "\n");
+    // checkpoint: the weights under a new name, then the state that points to them (atomic rename)
+    char name[64];
+    std::snprintf(name, sizeof name, "checkpoints/after_episode_%04d.weights", ep);
+    learning::save_weights(learning::weights_of(*learner), (dir / name).string());
+    const double wall =
+        wall_before + std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    nlohmann::ordered_json st;
+    st["identity"] = id;
+    st["next_episode"] = ep + 1;
+    st["curve_bytes"] = fs::file_size(dir / kCurve);
+    st["results_bytes"] = fs::file_size(dir / kResults);
+    st["weights_file"] = name;
+    st["wall_s"] = wall;
+    const std::string old =
+        fs::exists(dir / kState)
+            ? nlohmann::ordered_json::parse(std::ifstream(dir / kState))["weights_file"].get<std::string>()
+            : "";
+    write_file_atomically(dir / kState, st.dump(2) + "\n");
+    if (!old.empty() && old != name) fs::remove(dir / old);
+    // progress
+    const int done = ep + 1 - first;
+    const double per = (wall - wall_before) / done;
+    double recent = 0;
+    for (const auto& s : samples) recent += s.err_px;
+    std::cerr << "train " << rule << " episode " << std::setw(4) << ep + 1 << "/" << args.episodes << "  "
+              << std::setw(16) << std::left << to_string(r.outcome) << std::right << "  steps "
+              << learner->step_count() << "  mean e " << std::fixed << std::setprecision(2)
+              << (samples.empty() ? 0.0 : recent / samples.size()) << " px  net share "
+              << r.extra.value("net_share", 0.0) << "  elapsed " << clock_text(wall) << "  ETA "
+              << clock_text(per * (args.episodes - ep - 1)) << std::defaultfloat << "\n";
+  }
+  // final artefacts, then the folder takes its final name
+  learning::save_weights(learning::weights_of(*learner), (dir / "weights.ckpt").string());
+  write_fig6(curve, dir / "fig6.png",
+             "FIRL-DRNN training, rule " + rule + ", " + scenario.name + ", seed " +
+                 std::to_string(args.seed) + " (paper Fig. 6)");
+  const CurveFigures f = curve_figures(curve);
+  const double wall =
+      wall_before + std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  nlohmann::ordered_json summary;
+  summary["command"] = remembered_command_line();
+  summary["commit"] = source_commit();
+  summary["identity"] = id;
+  summary["scenario"] = scenario.name;
+  summary["wall_s"] = wall;
+  summary["learning_steps"] = f.steps;
+  summary["mean_err_first_10pct_px"] = f.first_mean_err_px;
+  summary["mean_err_last_10pct_px"] = f.last_mean_err_px;
+  summary["last_over_first"] = f.ratio;
+  summary["final_max_abs_weight"] = learner->drnn().weights().cwiseAbs().maxCoeff();
+  summary["successes_in_training_this_process"] = successes;
+  write_file_atomically(dir / "summary.json", summary.dump(2) + "\n");
+  fs::remove(dir / kState);
+  fs::remove_all(dir / "checkpoints");
+  fs::remove_all(dir / "scratch");
+  if (fs::exists(final_dir)) fs::remove_all(final_dir);
+  fs::rename(dir, final_dir);
+  std::cerr << "vsgrasp train: " << f.steps << " learning steps, mean e first 10 % " << f.first_mean_err_px
+            << " px -> last 10 % " << f.last_mean_err_px << " px (ratio " << f.ratio << "), wall "
+            << clock_text(wall) << " -> " << final_dir.string() << "\n";
+}
+
+}  // namespace
+
+void add_train_command(CLI::App& app) {
+  auto args = std::make_shared<TrainArgs>();
+  CLI::App* cmd = app.add_subcommand("train", "train the FIRL-DRNN learner over a batch of episodes");
+  cmd->add_option("--scenario", args->scenario_file, "scenario YAML (default: built-in paper set-up)");
+  cmd->add_option("--rule", args->rule, "learning rule (default: the scenario's controller.firl.rule)")
+      ->check(CLI::IsMember({"paper", "srv"}));
+  cmd->add_option("--episodes", args->episodes, "episodes")
+      ->check(CLI::Range(1, 100000))
+      ->capture_default_str();
+  cmd->add_option("--seed", args->seed, "base seed (episode draws, initial weights, exploration noise)")
+      ->capture_default_str();
+  cmd->add_option("--out", args->out_dir, "output folder (default out/train_<rule>)");
+  cmd->add_option("--init", args->init_weights, "start from this weights file instead of a fresh net");
+  cmd->add_flag("--resume", args->resume, "continue the unfinished training in OUT.partial");
+  cmd->add_flag("--overwrite", args->overwrite, "replace an existing output folder");
+  cmd->callback([args] { train(*args); });
+}
+
+}  // namespace vsgrasp::runs

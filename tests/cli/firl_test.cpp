@@ -1,0 +1,151 @@
+// `vsgrasp train` and `vsgrasp run --controller firl` end to end: training is reproducible byte for byte,
+// a training killed with SIGKILL resumes to the same weights, the net does the servoing (net_share in
+// results.jsonl), Fig. 7 is written, and bad weights files, rules and controller.firl values exit 2
+// naming the file or key with nothing written. Short episodes (episode_timeout_s 6) keep CI fast.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "tests/support/cli_runner.h"
+
+namespace vsgrasp::tests {
+namespace {
+namespace fs = std::filesystem;
+
+void write(const fs::path& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary);
+  out << text;
+  ASSERT_TRUE(out.good()) << "cannot write " << path;
+}
+
+/// paper.yaml's motion with short episodes.
+fs::path short_scenario(const ScratchDir& dir, const std::string& extra = "") {
+  const fs::path p = dir / "short.yaml";
+  write(p, "name: short\nepisode_timeout_s: 6\nmotion: {speed_mps: 0.01}\n" + extra);
+  return p;
+}
+
+std::vector<std::string> train_args(const fs::path& scenario, const std::string& out, int episodes) {
+  return {"train",  "--scenario", scenario.string(), "--rule", "srv", "--episodes", std::to_string(episodes),
+          "--seed", "3",          "--out",           out};
+}
+
+TEST(CliFirl, TrainIsReproducibleAndResumesAfterKillToTheSameWeights) {
+  ScratchDir dir("firl_train");
+  const fs::path scenario = short_scenario(dir);
+  for (const char* out : {"a", "b"}) {
+    const CliResult r = run_cli(dir.path(), train_args(scenario, out, 3));
+    ASSERT_EQ(r.exit_code, 0) << r.describe();
+    EXPECT_NE(r.err.find("ETA"), std::string::npos) << "no progress with ETA on stderr\n" << r.err;
+  }
+  for (const char* f : {"weights.ckpt", "learning_curve.csv", "results.jsonl", "fig6.png", "summary.json"})
+    ASSERT_TRUE(fs::exists(dir / "a" / f)) << f;
+  EXPECT_EQ(read_file(dir / "a" / "weights.ckpt"), read_file(dir / "b" / "weights.ckpt"));
+  EXPECT_EQ(read_file(dir / "a" / "learning_curve.csv"), read_file(dir / "b" / "learning_curve.csv"));
+  const auto curve = read_lines(dir / "a" / "learning_curve.csv");
+  EXPECT_EQ(curve.at(0), "step,episode,time_s,e_px,de_px,r,sigma,max_abs_w");
+  EXPECT_GT(curve.size(), 50u);
+
+  // kill -9 once the first checkpoint exists, then resume
+  std::string cmd = "cd ";
+  cmd += shell_quote(dir.path().string());
+  cmd += " && (";
+  cmd += shell_quote(cli_path());
+  for (const auto& a : train_args(scenario, "c", 3)) {
+    cmd += ' ';
+    cmd += shell_quote(a);
+  }
+  cmd +=
+      " 2>/dev/null & pid=$!; for i in $(seq 600); do [ -f c.partial/train_state.json ] && break; "
+      "sleep 0.05; done; kill -9 $pid; wait $pid) >/dev/null 2>&1";
+  std::system(cmd.c_str());
+  ASSERT_TRUE(fs::exists(dir / "c.partial" / "train_state.json")) << "the training was not interrupted";
+  ASSERT_FALSE(fs::exists(dir / "c")) << "the training finished before the kill";
+  const auto state = nlohmann::json::parse(read_file(dir / "c.partial" / "train_state.json"));
+  EXPECT_LT(state["next_episode"].get<int>(), 3);
+  std::vector<std::string> resume = train_args(scenario, "c", 3);
+  resume.push_back("--resume");
+  const CliResult r = run_cli(dir.path(), resume);
+  ASSERT_EQ(r.exit_code, 0) << r.describe();
+  EXPECT_EQ(read_file(dir / "a" / "weights.ckpt"), read_file(dir / "c" / "weights.ckpt"));
+  EXPECT_EQ(read_file(dir / "a" / "learning_curve.csv"), read_file(dir / "c" / "learning_curve.csv"));
+  EXPECT_EQ(read_file(dir / "a" / "results.jsonl"), read_file(dir / "c" / "results.jsonl"));
+
+  // the trained weights drive `run`; the net does the servoing; Fig. 7 is written
+  const CliResult run =
+      run_cli(dir.path(), {"run", "--controller", "firl", "--weights", "a/weights.ckpt", "--scenario",
+                           scenario.string(), "--episodes", "1", "--seed", "9", "--fig7", "--out", "run"});
+  ASSERT_EQ(run.exit_code, 0) << run.describe();
+  const auto line = nlohmann::json::parse(read_lines(dir / "run" / "results.jsonl").at(0));
+  ASSERT_TRUE(line.contains("net_share")) << line.dump();
+  EXPECT_GT(line["servo_frames"].get<int>(), 0) << line.dump();
+  EXPECT_GT(line["net_share"].get<double>(), 0.5) << line.dump();
+  EXPECT_EQ(line["rule"], "srv");
+  EXPECT_TRUE(fs::exists(dir / "run" / "episode_0000" / "fig7.png"));
+}
+
+struct BadFirl {
+  std::string name;
+  std::vector<std::string> args;  // after "run --controller firl --episodes 1" unless train
+  std::string yaml_extra;         // appended to the short scenario
+  std::vector<std::string> must_name;
+  bool train = false;
+};
+void PrintTo(const BadFirl& c, std::ostream* os) { *os << c.name; }
+
+class CliFirlBadInput : public ::testing::TestWithParam<BadFirl> {};
+
+TEST_P(CliFirlBadInput, ExitsTwoNamingTheProblemAndWritesNothing) {
+  const BadFirl& c = GetParam();
+  ScratchDir dir("firl_bad");
+  const fs::path scenario = short_scenario(dir, c.yaml_extra);
+  // a weights file of another shape: 6 units
+  std::string small =
+      "vsgrasp-firl-weights 1\nrule srv\nactivation tanh\ninput_coupling weighted\n"
+      "n_units 6\nn_inputs 8\nn_outputs 5\nstep_count 0\nbaseline 0x0p+0\nweights 6 14\n";
+  for (int i = 0; i < 6; ++i) {
+    for (int j = 0; j < 14; ++j) small += j ? " 0x0p+0" : "0x0p+0";
+    small += "\n";
+  }
+  write(dir / "small.weights", small + "end\n");
+  std::vector<std::string> args;
+  if (c.train) {
+    args = {"train", "--scenario", scenario.string(), "--episodes", "1", "--out", "out"};
+  } else {
+    args = {"run", "--scenario", scenario.string(), "--episodes", "1", "--out", "out"};
+    if (std::find(c.args.begin(), c.args.end(), "--controller") == c.args.end()) {
+      args.push_back("--controller");
+      args.push_back("firl");
+    }
+  }
+  args.insert(args.end(), c.args.begin(), c.args.end());
+  const CliResult r = run_cli(dir.path(), args);
+  EXPECT_EQ(r.exit_code, 2) << r.describe();
+  for (const auto& s : c.must_name) EXPECT_NE(r.err.find(s), std::string::npos) << s << "\n" << r.describe();
+  EXPECT_FALSE(fs::exists(dir / "out")) << r.describe();
+  EXPECT_FALSE(fs::exists(dir / "out.partial")) << r.describe();
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Cases, CliFirlBadInput,
+    ::testing::Values(
+        BadFirl{"MissingWeights", {"--weights", "nope.weights"}, "", {"nope.weights", "cannot open"}},
+        BadFirl{"OtherShape", {"--weights", "small.weights"}, "", {"small.weights", "6 units", "30 units"}},
+        BadFirl{"UnknownRule", {"--rule", "adam"}, "", {"--rule", "adam"}},
+        BadFirl{"RuleInScenario", {}, "controller: {firl: {rule: adam}}\n", {"controller.firl.rule", "srv"}},
+        BadFirl{"NegativeLearningRate",
+                {"--weights", "untrained"},
+                "controller: {firl: {learning_rate: -1}}\n",
+                {"controller.firl.learning_rate"}},
+        BadFirl{"SigmaBounds",
+                {"--weights", "untrained"},
+                "controller: {firl: {sigma_min: 0.5, sigma_max: 0.1}}\n",
+                {"controller.firl.sigma_min"}},
+        BadFirl{"WeightsWithIbvs", {"--controller", "ibvs", "--weights", "untrained"}, "", {"--weights"}},
+        BadFirl{"TrainInitMissing", {"--init", "nope.weights"}, "", {"nope.weights"}, true},
+        BadFirl{"TrainResumeWithoutCheckpoint", {"--resume"}, "", {"--resume", "out.partial"}, true}));
+
+}  // namespace
+}  // namespace vsgrasp::tests
