@@ -37,7 +37,7 @@ learning::FirlConfig firl_config(const Scenario& scenario, const RunOptions& opt
     c.sigma_schedule.sigma_max = f.sigma_max;
     c.noise_on_outputs_only = true;
     c.baseline_rate = f.baseline_rate;
-    c.max_update_norm = f.max_update_norm > 0 ? f.max_update_norm : 0.05;
+    c.max_update_norm = f.max_update_norm > 0 ? f.max_update_norm : 0.01;
   } else {
     // eq. (8) on every unit (eq. 7), clipped to [sigma_min, sigma_max]; eq. (13) unclipped unless asked
     c.sigma_schedule.sigma_min = f.sigma_min;

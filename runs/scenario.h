@@ -75,7 +75,7 @@ struct FirlSpec {
   double sigma_min = 0.01;              // eq. (8) sigma clipped to [sigma_min, sigma_max] (output units)
   double sigma_max = 0.1;
   double baseline_rate = 0.05;    // srv: rate of the reinforcement baseline
-  double max_update_norm = -1.0;  // clip of |dW|; -1: the rule's default (srv 0.05, paper none)
+  double max_update_norm = -1.0;  // clip of |dW|; -1: the rule's default (srv 0.01, paper none)
   double max_abs_weight = 100.0;  // |w| above this: learner_diverged
   double init_weight_std = 0.1;   // W ~ N(0, s^2), output rows 0 (`vsgrasp train` without --init)
   double fallback_err_px = 60.0;  // eq. (14) above this while the net servoes: re-approach (coarse)
