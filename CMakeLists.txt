@@ -11,6 +11,14 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 add_compile_options(-Wall -Wextra)
+# Determinism (same scenario + seed -> bit-identical trajectory) and the goldens need IEEE arithmetic:
+# refuse flags that let the compiler reassociate or drop NaN/Inf handling.
+foreach(flags_var CMAKE_CXX_FLAGS CMAKE_CXX_FLAGS_RELEASE CMAKE_CXX_FLAGS_RELWITHDEBINFO CMAKE_CXX_FLAGS_DEBUG)
+  if("${${flags_var}}" MATCHES "(-ffast-math|-Ofast|-funsafe-math-optimizations|-ffinite-math-only|-fassociative-math)")
+    message(FATAL_ERROR "${flags_var} contains '${CMAKE_MATCH_1}': vsgrasp's results must be bit-reproducible "
+                        "and its tests compare against goldens; build without it")
+  endif()
+endforeach()
 
 find_package(PkgConfig REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)

@@ -59,9 +59,7 @@ void Fig7Recorder::write(const std::filesystem::path& path, const std::string& t
   row.copyTo(fig(cv::Rect(0, 30, row.cols, row.rows)));
   cv::putText(fig, title + "   o detected corners   [] reference s*", cv::Point(10, 21),
               cv::FONT_HERSHEY_SIMPLEX, 0.6, cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
-  const std::filesystem::path tmp = path.string() + ".tmp.png";
-  if (!cv::imwrite(tmp.string(), fig)) throw std::runtime_error("cannot write " + tmp.string());
-  std::filesystem::rename(tmp, path);
+  write_png_atomically(path, fig);
 }
 
 }  // namespace vsgrasp::runs

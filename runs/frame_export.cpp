@@ -28,6 +28,12 @@ cv::Mat to_bgr_image(const render::RenderResult& image) {
   return bgr;
 }
 
+void write_png_atomically(const std::filesystem::path& path, const cv::Mat& image) {
+  const std::filesystem::path tmp = path.string() + ".tmp.png";
+  if (!cv::imwrite(tmp.string(), image)) throw std::runtime_error("cannot write " + tmp.string());
+  std::filesystem::rename(tmp, path);
+}
+
 void draw_label(cv::Mat& image, const std::string& text, int row) {
   const cv::Point at(8, 20 + 20 * row);
   cv::putText(image, text, at, cv::FONT_HERSHEY_SIMPLEX, 0.5, cv::Scalar(0, 0, 0), 3, cv::LINE_AA);

@@ -8,6 +8,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "runs/frame_export.h"
 #include "runs/line_chart.h"
 
 namespace vsgrasp::runs {
@@ -86,20 +87,20 @@ CurveFigures curve_figures(const std::vector<CurveRow>& rows) {
   return f;
 }
 
-void write_fig6(const std::vector<CurveRow>& rows, const std::filesystem::path& png, const std::string& title,
-                int window) {
+namespace {
+
+/// e per learning step of rows [0, n) (thinned to ~4000 points) and its moving median over `window`.
+cv::Mat fig6_panel(const std::vector<CurveRow>& rows, std::size_t n, int window, const std::string& title) {
   Series raw{"e per learning step", {}, {}, cv::Scalar(200, 200, 200)};
   Series med{"moving median (" + std::to_string(window) + " steps)", {}, {}, cv::Scalar(160, 60, 0)};
-  // thin the raw points to at most ~4000 so the chart stays readable and small
-  const std::size_t stride = std::max<std::size_t>(1, rows.size() / 4000);
+  const std::size_t stride = std::max<std::size_t>(1, n / 4000);
+  const std::size_t half = static_cast<std::size_t>(window / 2);
   std::vector<double> win;
-  for (std::size_t i = 0; i < rows.size(); ++i) {
-    if (i % stride) continue;
+  for (std::size_t i = 0; i < n; i += stride) {
     const double x = static_cast<double>(i + 1);
     raw.x.push_back(x);
     raw.y.push_back(rows[i].sample.err_px);
-    const std::size_t half = static_cast<std::size_t>(window / 2);
-    const std::size_t a = i > half ? i - half : 0, b = std::min(rows.size(), i + half + 1);
+    const std::size_t a = i > half ? i - half : 0, b = std::min(n, i + half + 1);
     win.clear();
     for (std::size_t k = a; k < b; ++k) win.push_back(rows[k].sample.err_px);
     std::nth_element(win.begin(), win.begin() + static_cast<std::ptrdiff_t>(win.size() / 2), win.end());
@@ -111,11 +112,24 @@ void write_fig6(const std::vector<CurveRow>& rows, const std::filesystem::path& 
   spec.x_label = "learning step";
   spec.y_label = "image error e (eq. 14) [px]";
   spec.width = 1000;
-  spec.height = 420;
-  const cv::Mat chart = draw_line_chart(spec, {raw, med}, {});
-  const std::filesystem::path tmp = png.string() + ".tmp.png";
-  if (!cv::imwrite(tmp.string(), chart)) throw std::runtime_error("cannot write " + tmp.string());
-  std::filesystem::rename(tmp, png);
+  spec.height = 360;
+  return draw_line_chart(spec, {raw, med}, {});
+}
+
+}  // namespace
+
+void write_fig6(const std::vector<CurveRow>& rows, const std::filesystem::path& png, const std::string& title,
+                int window) {
+  if (rows.empty()) throw std::runtime_error("write_fig6: no learning steps to plot");
+  // top: the first steps, where the learning shows; bottom: the whole training
+  const std::size_t zoom = std::min<std::size_t>(rows.size(), 5000);
+  cv::Mat chart;
+  cv::vconcat(
+      fig6_panel(rows, zoom, std::max(11, window / 5) | 1,
+                 title + ": first " + std::to_string(zoom) + " steps"),
+      fig6_panel(rows, rows.size(), window, "the whole training, " + std::to_string(rows.size()) + " steps"),
+      chart);
+  write_png_atomically(png, chart);
 }
 
 }  // namespace vsgrasp::runs

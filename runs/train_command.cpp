@@ -138,6 +138,7 @@ void train(const TrainArgs& args) {
   firl.shared = learner.get();
   firl.curve = &samples;
   EpisodeResources resources{renderer.get(), "", &firl};
+  const std::string commit = source_commit();  // at the start: the code that produces the weights
   const auto start = std::chrono::steady_clock::now();
   int successes = 0;
   for (int ep = first; ep < args.episodes; ++ep) {
@@ -194,7 +195,7 @@ void train(const TrainArgs& args) {
       wall_before + std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   nlohmann::ordered_json summary;
   summary["command"] = remembered_command_line();
-  summary["commit"] = source_commit();
+  summary["commit"] = commit;
   summary["identity"] = id;
   summary["scenario"] = scenario.name;
   summary["wall_s"] = wall;
@@ -233,6 +234,30 @@ void add_train_command(CLI::App& app) {
   cmd->add_flag("--resume", args->resume, "continue the unfinished training in OUT.partial");
   cmd->add_flag("--overwrite", args->overwrite, "replace an existing output folder");
   cmd->callback([args] { train(*args); });
+
+  // re-draws Fig. 6 from an existing learning_curve.csv (e.g. of a shipped training)
+  auto plot = std::make_shared<std::pair<std::string, std::string>>();
+  auto title = std::make_shared<std::string>("FIRL-DRNN training (paper Fig. 6)");
+  CLI::App* fig6 = app.add_subcommand("fig6", "draw the paper's Fig. 6 from a training's learning_curve.csv");
+  fig6->add_option("--curve", plot->first, "learning_curve.csv of `vsgrasp train`")
+      ->required()
+      ->check(CLI::ExistingFile);
+  fig6->add_option("--out", plot->second, "PNG to write")->required();
+  fig6->add_option("--title", *title, "chart title")->capture_default_str();
+  fig6->callback([plot, title] {
+    std::vector<CurveRow> rows;
+    try {
+      rows = read_learning_curve(plot->first);
+    } catch (const std::runtime_error& e) {
+      throw ScenarioError(e.what());
+    }
+    if (rows.empty()) throw ScenarioError(plot->first + ": no learning steps in it");
+    write_fig6(rows, plot->second, *title);
+    const CurveFigures f = curve_figures(rows);
+    std::cerr << "vsgrasp fig6: " << f.steps << " steps, mean e first 10 % " << f.first_mean_err_px
+              << " px, last 10 % " << f.last_mean_err_px << " px (ratio " << f.ratio << ") -> "
+              << plot->second << "\n";
+  });
 }
 
 }  // namespace vsgrasp::runs

@@ -28,8 +28,9 @@ if(TARGET vsgrasp_runs AND TARGET vsgrasp)
     cli/firl_test.cpp)
   add_dependencies(cli_tests vsgrasp)
 
-  vsgrasp_add_unit_tests(golden_tests LIBS vsgrasp_cli_test_support SOURCES golden/trajectory_golden_test.cpp)
-  target_compile_definitions(golden_tests PRIVATE
-                             VSGRASP_GOLDEN_FILE="${CMAKE_CURRENT_SOURCE_DIR}/golden/oracle_seed1_episode0.csv")
+  vsgrasp_add_unit_tests(golden_tests LIBS vsgrasp_cli_test_support vsgrasp_runs SOURCES
+                         golden/trajectory_golden_test.cpp golden/golden_table.cpp)
+  target_compile_definitions(golden_tests PRIVATE VSGRASP_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
+                             VSGRASP_GOLDEN_COMPILER="${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}")
   add_dependencies(golden_tests vsgrasp)
 endif()

@@ -97,5 +97,38 @@ TEST(CliDeterminism, SplitOverProcessesMatchesOneRun) {
   EXPECT_EQ(summary["episodes"], 1);
 }
 
+// Image-driven controllers (ibvs; firl learning on-line with its exploration noise): two runs give
+// byte-identical outputs, and splitting the run over processes gives the same result lines and logs.
+class CliClosedLoopDeterminism : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(CliClosedLoopDeterminism, TwoRunsAndASplitAreByteIdentical) {
+  ScratchDir dir("cl_determinism");
+  const auto run = [&](const std::string& out, int episodes, int first) {
+    const CliResult r = run_cli(dir.path(), {"run", "--controller", GetParam(), "--scenario",
+                                             std::string(VSGRASP_ASSETS_DIR) + "/scenarios/fast.yaml",
+                                             "--episodes", std::to_string(episodes), "--first-episode",
+                                             std::to_string(first), "--seed", "7", "--out", out});
+    EXPECT_EQ(r.exit_code, 0) << r.describe();
+    return dir / out;
+  };
+  const fs::path a = run("a", 2, 0), b = run("b", 2, 0), second = run("second", 1, 1);
+  ASSERT_FALSE(HasFailure());
+  int compared = 0;
+  for (const auto& f : list_files(a)) {
+    if (fs::path(f).filename() == "timing.json" || fs::path(f).extension() == ".png") continue;
+    EXPECT_TRUE(read_file(a / f) == read_file(b / f))
+        << f << " differs between two " << GetParam() << " runs";
+    ++compared;
+  }
+  EXPECT_GE(compared, 4);
+  EXPECT_EQ(read_lines(a / "results.jsonl").at(1), read_lines(second / "results.jsonl").at(0))
+      << "episode 1's result depends on the split";
+  EXPECT_TRUE(read_file(a / "episode_0001/trajectory.csv") ==
+              read_file(second / "episode_0001/trajectory.csv"))
+      << "episode 1's trajectory depends on the split";
+}
+
+INSTANTIATE_TEST_SUITE_P(Controllers, CliClosedLoopDeterminism, ::testing::Values("ibvs", "firl"));
+
 }  // namespace
 }  // namespace vsgrasp::tests
