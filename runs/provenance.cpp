@@ -39,7 +39,7 @@ std::string command_line(int argc, const char* const* argv) {
 void remember_command_line(int argc, const char* const* argv) { stored() = command_line(argc, argv); }
 const std::string& remembered_command_line() { return stored(); }
 
-std::string source_commit() {
+std::string source_commit(const std::string& exclude) {
   const std::string dir = VSGRASP_SOURCE_DIR;
   const std::string head = shell_output("git -C '" + dir + "' rev-parse HEAD 2>/dev/null");
   if (head.empty()) return "unknown";

@@ -14,8 +14,9 @@ void remember_command_line(int argc, const char* const* argv);
 const std::string& remembered_command_line();
 
 /// `git rev-parse HEAD` of the source tree (VSGRASP_SOURCE_DIR), with "-dirty" when `git status
-/// --porcelain` lists changes; "unknown" when git or the repository is not there.
-std::string source_commit();
+/// --porcelain` lists changes to tracked files (outside `exclude`, a path relative to the source tree, when
+/// given); "unknown" when git or the repository is not there.
+std::string source_commit(const std::string& exclude = "");
 
 /// FNV-1a 64-bit hash of a file's bytes, as 16 hex digits ("" for an empty path).
 std::string file_hash(const std::filesystem::path& path);
