@@ -43,8 +43,9 @@ std::string source_commit(const std::string& exclude) {
   const std::string dir = VSGRASP_SOURCE_DIR;
   const std::string head = shell_output("git -C '" + dir + "' rev-parse HEAD 2>/dev/null");
   if (head.empty()) return "unknown";
-  const std::string status =
-      shell_output("git -C '" + dir + "' status --porcelain --untracked-files=no 2>/dev/null");
+  std::string status_cmd = "git -C '" + dir + "' status --porcelain --untracked-files=no";
+  if (!exclude.empty()) status_cmd += " -- . ':(exclude)" + exclude + "'";
+  const std::string status = shell_output(status_cmd + " 2>/dev/null");
   return status.empty() ? head : head + "-dirty";
 }
 
