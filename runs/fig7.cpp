@@ -35,26 +35,29 @@ cv::Mat captioned(const cv::Mat& image, const std::string& caption) {
 }  // namespace
 
 void Fig7Recorder::observe(const CameraFrame& frame, const ControlCommand& cmd) {
-  if (!cmd.servoing || !cmd.has_features || !frame.detection.complete || !std::isfinite(cmd.image_error_px))
-    return;
-  cv::Mat image = annotated(frame, cmd);
-  if (initial_.empty()) {
-    initial_ = image;
+  if (!cmd.has_features || !frame.detection.complete || !std::isfinite(cmd.image_error_px)) return;
+  if (initial_.empty()) {  // the first full view: where the visual servoing starts from
+    initial_ = annotated(frame, cmd);
     initial_err_ = cmd.image_error_px;
     initial_t_ = frame.time_s;
   }
-  final_ = image;
+  if (!cmd.servoing) return;
+  final_ = annotated(frame, cmd);
   final_err_ = cmd.image_error_px;
   final_t_ = frame.time_s;
 }
 
 void Fig7Recorder::write(const std::filesystem::path& path, const std::string& title) const {
   if (!ready()) return;
+  const cv::Mat& last = final_.empty() ? initial_ : final_;
   char a[128], b[128];
-  std::snprintf(a, sizeof a, "initial (t = %.2f s): e = %.2f px", initial_t_, initial_err_);
-  std::snprintf(b, sizeof b, "final (t = %.2f s): e = %.2f px", final_t_, final_err_);
+  std::snprintf(a, sizeof a, "initial: first full view, t = %.2f s, e = %.2f px", initial_t_, initial_err_);
+  if (final_.empty())
+    std::snprintf(b, sizeof b, "final: the net never servoed in this episode");
+  else
+    std::snprintf(b, sizeof b, "final: last servoing frame, t = %.2f s, e = %.2f px", final_t_, final_err_);
   cv::Mat row;
-  cv::hconcat(captioned(initial_, a), captioned(final_, b), row);
+  cv::hconcat(captioned(initial_, a), captioned(last, b), row);
   cv::Mat fig(row.rows + 30, row.cols, CV_8UC3, cv::Scalar(255, 255, 255));
   row.copyTo(fig(cv::Rect(0, 30, row.cols, row.rows)));
   cv::putText(fig, title + "   o detected corners   [] reference s*", cv::Point(10, 21),

@@ -1,6 +1,6 @@
-// The paper's Fig. 7 for one episode: the eye-in-hand image when the servo took over (initial) and at the
-// last servoing frame with a full view (final), side by side, each with the four detected corners, the
-// reference features s* and e (eq. 14) written under it.
+// The paper's Fig. 7 for one episode: the eye-in-hand image at the first full view of the face (initial:
+// where the visual servoing starts from) and at the last servoing frame with a full view (final), side by
+// side, each with the four detected corners, the reference features s* and e (eq. 14) written under it.
 #pragma once
 
 #include <filesystem>
@@ -13,7 +13,8 @@ namespace vsgrasp::runs {
 
 class Fig7Recorder {
  public:
-  /// Call every camera frame; keeps the first and the latest servoing frame with all four corners found.
+  /// Call every camera frame; keeps the first frame with all four corners found and matched to s*, and the
+  /// latest such servoing frame.
   void observe(const CameraFrame& frame, const ControlCommand& command);
   bool ready() const { return !initial_.empty(); }
   /// Writes the figure (throws std::runtime_error if it cannot); nothing when no frame qualified.
