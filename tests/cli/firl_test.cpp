@@ -14,16 +14,10 @@ namespace vsgrasp::tests {
 namespace {
 namespace fs = std::filesystem;
 
-void write(const fs::path& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary);
-  out << text;
-  ASSERT_TRUE(out.good()) << "cannot write " << path;
-}
-
 /// paper.yaml's motion with short episodes.
 fs::path short_scenario(const ScratchDir& dir, const std::string& extra = "") {
   const fs::path p = dir / "short.yaml";
-  write(p, "name: short\nepisode_timeout_s: 6\nmotion: {speed_mps: 0.01}\n" + extra);
+  write_file(p, "name: short\nepisode_timeout_s: 6\nmotion: {speed_mps: 0.01}\n" + extra);
   return p;
 }
 
@@ -86,6 +80,23 @@ TEST(CliFirl, TrainIsReproducibleAndResumesAfterKillToTheSameWeights) {
   EXPECT_TRUE(fs::exists(dir / "run" / "episode_0000" / "fig7.png"));
 }
 
+// A learner that diverges ends its episode `learner_diverged` with the reason; the run goes on.
+TEST(CliFirl, DivergedLearnerEndsTheEpisodeAndTheRunGoesOn) {
+  ScratchDir dir("firl_diverge");
+  const fs::path scenario = short_scenario(dir, "controller: {firl: {max_abs_weight: 0.001}}\n");
+  const CliResult r =
+      run_cli(dir.path(), {"run", "--controller", "firl", "--weights", "untrained", "--scenario",
+                           scenario.string(), "--episodes", "2", "--seed", "4", "--out", "out"});
+  ASSERT_EQ(r.exit_code, 0) << r.describe();
+  const auto lines = read_lines(dir / "out" / "results.jsonl");
+  ASSERT_EQ(lines.size(), 2u);
+  for (const auto& l : lines) {
+    const auto j = nlohmann::json::parse(l);
+    EXPECT_EQ(j["outcome"], "learner_diverged") << l;
+    EXPECT_NE(j["reason"].get<std::string>().find("max_abs_weight"), std::string::npos) << l;
+  }
+}
+
 struct BadFirl {
   std::string name;
   std::vector<std::string> args;  // after "run --controller firl --episodes 1" unless train
@@ -109,7 +120,7 @@ TEST_P(CliFirlBadInput, ExitsTwoNamingTheProblemAndWritesNothing) {
     for (int j = 0; j < 14; ++j) small += j ? " 0x0p+0" : "0x0p+0";
     small += "\n";
   }
-  write(dir / "small.weights", small + "end\n");
+  write_file(dir / "small.weights", small + "end\n");
   std::vector<std::string> args;
   if (c.train) {
     args = {"train", "--scenario", scenario.string(), "--episodes", "1", "--out", "out"};

@@ -15,12 +15,6 @@ namespace vsgrasp::tests {
 namespace {
 namespace fs = std::filesystem;
 
-void write(const fs::path& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary);
-  out << text;
-  ASSERT_TRUE(out.good()) << "cannot write " << path;
-}
-
 std::string lower(std::string s) {
   std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
   return s;
@@ -65,7 +59,7 @@ TEST_P(CliBadScenario, ExitsTwoNamingFileAndKeyAndCreatesNoOutput) {
   const BadScenario& c = GetParam();
   ScratchDir dir("scenario_" + c.name);
   const std::string file = "bad_" + c.name + ".yaml";
-  if (!c.missing) write(dir / file, c.yaml);
+  if (!c.missing) write_file(dir / file, c.yaml);
   const CliResult r = run_cli(dir.path(), {"run", "--scenario", file, "--episodes", "1", "--out", "out"});
   expect_no_crash(r);
   EXPECT_EQ(r.exit_code, 2) << r.describe();
@@ -95,8 +89,8 @@ INSTANTIATE_TEST_SUITE_P(
 TEST(CliOutputFolder, ExistingFolderWithoutOverwriteExitsTwoAndIsUntouched) {
   ScratchDir dir("existing_out");
   fs::create_directories(dir / "out" / "episode_0000");
-  write(dir / "out" / "results.jsonl", "previous run\n");
-  write(dir / "out" / "episode_0000" / "trajectory.csv", "old,data\n");
+  write_file(dir / "out" / "results.jsonl", "previous run\n");
+  write_file(dir / "out" / "episode_0000" / "trajectory.csv", "old,data\n");
   const auto before = list_files(dir / "out");
   const auto time_before = fs::last_write_time(dir / "out" / "results.jsonl");
   const CliResult r = run_cli(dir.path(), {"run", "--episodes", "1", "--out", "out"});
@@ -160,7 +154,7 @@ TEST_P(CliBadUrdf, FailsNamingFileAndProblemAndCreatesNoOutput) {
   const std::string file = "bad_" + c.name + ".urdf";
   if (!c.missing) {
     ASSERT_FALSE(c.xml.empty()) << "the project URDF no longer has the element this case edits";
-    write(dir / file, c.xml);
+    write_file(dir / file, c.xml);
   }
   const CliResult r = run_cli(dir.path(), {"run", "--urdf", file, "--episodes", "1", "--out", "out"});
   expect_no_crash(r);

@@ -112,4 +112,10 @@ std::vector<std::string> list_files(const fs::path& root) {
   return files;
 }
 
+void write_file(const std::filesystem::path& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  out << text;
+  if (!out.good()) throw std::runtime_error("cannot write " + path.string());
+}
+
 }  // namespace vsgrasp::tests

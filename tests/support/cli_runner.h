@@ -47,6 +47,9 @@ CliResult run_cli(const std::filesystem::path& cwd, const std::vector<std::strin
 /// Whole file as bytes; throws std::runtime_error naming the file if it cannot be read.
 std::string read_file(const std::filesystem::path& path);
 
+/// Writes `text` to `path` (replacing it); throws std::runtime_error naming the file if it cannot.
+void write_file(const std::filesystem::path& path, const std::string& text);
+
 /// Lines of a text file (without the '\n').
 std::vector<std::string> read_lines(const std::filesystem::path& path);
 
