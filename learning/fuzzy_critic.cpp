@@ -2,7 +2,9 @@
 
 #include <fl/Headers.h>
 
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 #include <utility>
@@ -85,6 +87,43 @@ FuzzyCritic& FuzzyCritic::operator=(const FuzzyCritic& other) {
   return *this;
 }
 
+namespace {
+
+/// fuzzylite accepts "nan" and "inf" as numbers: every range and term parameter must be finite.
+void check_finite(const fl::Engine& engine, const std::string& source) {
+  std::vector<const fl::Variable*> vars;
+  for (std::size_t i = 0; i < engine.numberOfInputVariables(); ++i)
+    vars.push_back(engine.getInputVariable(i));
+  for (std::size_t i = 0; i < engine.numberOfOutputVariables(); ++i)
+    vars.push_back(engine.getOutputVariable(i));
+  for (const fl::Variable* v : vars) {
+    if (!(std::isfinite(v->getMinimum()) && std::isfinite(v->getMaximum()) &&
+          v->getMinimum() < v->getMaximum()))
+      throw FllError(source, 0, "variable " + v->getName() + ": range must be finite with min < max");
+    if (const auto* out = dynamic_cast<const fl::OutputVariable*>(v)) {
+      const auto* integral = dynamic_cast<const fl::IntegralDefuzzifier*>(out->getDefuzzifier());
+      if (integral && !(integral->getResolution() >= 2 && integral->getResolution() <= 1e6))
+        throw FllError(source, 0,
+                       "variable " + v->getName() + ": defuzzifier resolution " +
+                           std::to_string(integral->getResolution()) + " must be an integer in 2..1000000");
+    }
+    for (std::size_t t = 0; t < v->numberOfTerms(); ++t) {
+      const fl::Term* term = v->getTerm(t);
+      std::istringstream params(term->parameters());
+      for (std::string token; params >> token;) {
+        char* end = nullptr;
+        const double x = std::strtod(token.c_str(), &end);
+        if (*end != '\0' || !std::isfinite(x) || std::abs(x) > 1e6)
+          throw FllError(source, 0,
+                         "variable " + v->getName() + ", term " + term->getName() + ": parameter '" + token +
+                             "' must be a finite number within +-1e6");
+      }
+    }
+  }
+}
+
+}  // namespace
+
 FuzzyCritic FuzzyCritic::from_string(const std::string& fll, const std::string& source_name) {
   fl::fuzzylite::setLogging(false);  // we report problems ourselves, with line numbers
   const std::vector<std::string> lines = split_lines(fll);
@@ -131,7 +170,23 @@ FuzzyCritic FuzzyCritic::from_string(const std::string& fll, const std::string& 
     throw FllError(source_name, 0, "the file has no rules (add a RuleBlock with rule: lines)");
   std::string status;
   if (!engine->isReady(&status)) throw FllError(source_name, 0, "engine not ready: " + clean_reason(status));
-  return FuzzyCritic(std::move(engine));
+  check_finite(*engine, source_name);
+  FuzzyCritic critic(std::move(engine));
+  // the whole input box must give a finite reinforcement (a 9-point grid per input, corners included)
+  if (critic.inputs().size() == 2) {
+    const auto& a = critic.inputs()[0];
+    const auto& b = critic.inputs()[1];
+    for (int i = 0; i <= 8; ++i)
+      for (int k = 0; k <= 8; ++k) {
+        const double x = a.minimum + (a.maximum - a.minimum) * i / 8.0,
+                     y = b.minimum + (b.maximum - b.minimum) * k / 8.0;
+        if (!std::isfinite(critic.evaluate(x, y)))
+          throw FllError(source_name, 0,
+                         "the rules give a non-finite output at (" + std::to_string(x) + ", " +
+                             std::to_string(y) + "): check the terms and the defuzzifier");
+      }
+  }
+  return critic;
 }
 
 FuzzyCritic FuzzyCritic::from_file(const std::string& path) {

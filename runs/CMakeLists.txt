@@ -20,4 +20,4 @@ target_link_libraries(vsgrasp PRIVATE vsgrasp_runs)
 
 vsgrasp_add_unit_tests(runs_tests LIBS vsgrasp_runs SOURCES
   test/scenario_test.cpp test/judge_test.cpp test/seeding_test.cpp test/episode_setup_test.cpp
-  test/firl_servo_test.cpp)
+  test/firl_servo_test.cpp test/judge_decides_test.cpp)

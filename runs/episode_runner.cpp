@@ -166,8 +166,10 @@ EpisodeResult run_episode(const Scenario& scenario, const RunOptions& options,
   if (options.controller == "oracle") {
     oracle.emplace(arm, scenario.grasp);
   } else {
-    closed_loop = make_closed_loop_controller(options.controller, scenario, options, arm, camera.intrinsics(),
-                                              resources.firl, seed);
+    closed_loop = resources.controller_override
+                      ? resources.controller_override()
+                      : make_closed_loop_controller(options.controller, scenario, options, arm,
+                                                    camera.intrinsics(), resources.firl, seed);
   }
   const auto phase = [&] { return oracle ? oracle->phase() : closed_loop->phase(); };
   const auto grasp_time = [&] { return oracle ? oracle->grasp_time_s() : closed_loop->grasp_time_s(); };
@@ -280,7 +282,8 @@ EpisodeResult run_episode(const Scenario& scenario, const RunOptions& options,
       timing.control_s += seconds_since(t0);
       if (before != GraspPhase::kLift && phase() == GraspPhase::kLift)
         lift_start_cube_z = cube_pose.translation().z();
-      if (phase() == GraspPhase::kHold && !judge) judge.emplace(scenario.judge, scenario.grasp.lift_m);
+      if (phase() == GraspPhase::kHold && !judge)
+        judge.emplace(scenario.judge, scenario.grasp.lift_m, scenario.grasp.hold_s);
 
       if (options.fig7) fig7.observe(*shot, cmd);
       if (shot->detection.complete) ++detected_frames;
@@ -328,8 +331,10 @@ EpisodeResult run_episode(const Scenario& scenario, const RunOptions& options,
       timing.logging_s += seconds_since(tl);
     }
 
-    // judge every physics step of the hold
-    if (judge && phase() == GraspPhase::kHold) {
+    // judge every physics step from the start of the hold; only the judge declares success, after watching
+    // the whole hold (the controller may reach Done first: the judge keeps watching)
+    const bool holding = phase() == GraspPhase::kHold || phase() == GraspPhase::kDone;
+    if (judge && holding) {
       JudgeSample s;
       s.time_s = world.time_s();
       s.left_force_n = left.normal_force_n;
@@ -340,8 +345,11 @@ EpisodeResult run_episode(const Scenario& scenario, const RunOptions& options,
       s.cube_rise_m = cube_pose.translation().z() - lift_start_cube_z;
       s.cube_in_tcp_m = tcp_pose.inverse() * cube_pose.translation();
       if (auto f = judge->observe(s)) return finish(f->outcome, f->reason);
+      if (judge->succeeded()) return finish(EpisodeOutcome::kSuccess, "");
     }
-    if (phase() == GraspPhase::kDone) return finish(EpisodeOutcome::kSuccess, "");
+    if (phase() == GraspPhase::kDone && !judge)
+      return finish(EpisodeOutcome::kMissed,
+                    "the controller ended the episode without a hold for the judge to watch");
     if (phase() == GraspPhase::kApproach || phase() == GraspPhase::kDescend) {
       if (auto hit = arm_collision(world)) return finish(EpisodeOutcome::kCollision, *hit);
     }

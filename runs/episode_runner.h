@@ -5,6 +5,8 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -27,6 +29,8 @@ struct EpisodeResources {
   render::Renderer* renderer = nullptr;
   std::string urdf_path;                // empty: assets/rvm2/rvm2.urdf
   const FirlResources* firl = nullptr;  // --controller firl: the weights its episodes start from
+  /// Tests only: builds the closed-loop controller instead of the factory (e.g. a fake that misbehaves).
+  std::function<std::unique_ptr<EpisodeController>()> controller_override;
 };
 
 /// Runs episode `episode` with `seed`; writes trajectory.csv (and frames/) into `episode_dir`.

@@ -1,14 +1,24 @@
 #include "runs/judge.h"
 
 #include <sstream>
+#include <stdexcept>
+#include <string>
 
 namespace vsgrasp::runs {
 
-HoldJudge::HoldJudge(const JudgeSpec& spec, double lift_m) : spec_(spec), lift_m_(lift_m) {}
+HoldJudge::HoldJudge(const JudgeSpec& spec, double lift_m, double hold_s)
+    : spec_(spec), lift_m_(lift_m), hold_s_(hold_s) {
+  if (!(hold_s > 0.0))
+    throw std::invalid_argument("HoldJudge: hold_s must be > 0, got " + std::to_string(hold_s));
+}
 
 std::optional<JudgeFailure> HoldJudge::observe(const JudgeSample& s) {
   if (failure_) return failure_;
-  if (samples_++ == 0) cube_in_tcp_at_start_ = s.cube_in_tcp_m;
+  if (samples_++ == 0) {
+    cube_in_tcp_at_start_ = s.cube_in_tcp_m;
+    first_t_ = s.time_s;
+  }
+  last_t_ = s.time_s;
   const auto fail = [&](EpisodeOutcome outcome, const std::string& why) {
     std::ostringstream text;
     text << why << " at t=" << s.time_s << " s";

@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "control/arm_types.h"
+#include "learning/fuzzy_critic.h"
 #include "runs/provenance.h"
 #include "runs/run_command.h"
 #include "runs/scenario_error.h"
@@ -33,6 +34,9 @@ int main(int argc, char** argv) {
     std::cerr << "vsgrasp: " << e.what() << "\n";
     return 2;
   } catch (const vsgrasp::control::KinematicsError& e) {
+    std::cerr << "vsgrasp: " << e.what() << "\n";
+    return 2;
+  } catch (const vsgrasp::learning::FllError& e) {  // a bad --rules file
     std::cerr << "vsgrasp: " << e.what() << "\n";
     return 2;
   } catch (const vsgrasp::runs::ScenarioError& e) {

@@ -12,6 +12,7 @@
 #include <optional>
 
 #include "control/arm_kinematics.h"
+#include "runs/cli_checks.h"
 #include "runs/episode_plot.h"
 #include "runs/episode_runner.h"
 #include "runs/episode_setup.h"
@@ -119,7 +120,10 @@ void run(const RunArgs& args) {
   }
   // one EGL context for the whole run; throws render::EglError (what to install or set) if none works
   auto renderer = render::Renderer::create();
-  EpisodeResources resources{renderer.get(), args.urdf_path, firl ? &*firl : nullptr};
+  EpisodeResources resources;
+  resources.renderer = renderer.get();
+  resources.urdf_path = args.urdf_path;
+  resources.firl = firl ? &*firl : nullptr;
 
   // every episode's draws must succeed before anything is written
   for (int i = 0; i < args.episodes; ++i)
@@ -203,12 +207,13 @@ void add_run_command(CLI::App& app) {
       ->check(CLI::Range(0, 100000000))
       ->capture_default_str();
   cmd->add_option("--seed", args->seed, "base seed; episode seeds derive from (seed, index)")
+      ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
   cmd->add_option("--out", args->out_dir, "output folder (default out/<scenario name>)");
   cmd->add_option("--urdf", args->urdf_path, "robot description (default assets/rvm2/rvm2.urdf)");
   cmd->add_flag("--overwrite", args->overwrite, "replace an existing output folder");
   cmd->add_option("--speed-mps", args->speed_mps, "override the cube speed (motion.speed_mps), m/s")
-      ->check(CLI::Range(0.0, 0.2));
+      ->check(kFiniteNumber & CLI::Range(0.0, 0.2));
   cmd->add_option("--frames", args->options.frames_every, "export every K-th camera frame as PNG (0: none)")
       ->check(CLI::Range(0, 1000000));
   cmd->add_flag("--log-steps", args->options.log_steps, "log every physics step in trajectory.csv");

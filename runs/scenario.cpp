@@ -50,7 +50,7 @@ void read_grasp(YamlMap m, GraspSpec& g) {
   g.approach_height_m = m.number("approach_height_m", g.approach_height_m, 0.02, 0.3);
   g.descend_speed_mps = m.number("descend_speed_mps", g.descend_speed_mps, 0.005, 0.3);
   g.lift_m = m.number("lift_m", g.lift_m, 0.01, 0.2);
-  g.hold_s = m.number("hold_s", g.hold_s, 0.0, 30.0);
+  g.hold_s = m.number("hold_s", g.hold_s, 0.5, 30.0);  // the judge must watch a hold
   g.close_force_n = m.number("close_force_n", g.close_force_n, 1.0, 40.0);
   g.close_time_s = m.number("close_time_s", g.close_time_s, 0.1, 10.0);
   m.finish();

@@ -137,7 +137,9 @@ void train(const TrainArgs& args) {
   FirlResources firl;
   firl.shared = learner.get();
   firl.curve = &samples;
-  EpisodeResources resources{renderer.get(), "", &firl};
+  EpisodeResources resources;
+  resources.renderer = renderer.get();
+  resources.firl = &firl;
   const std::string commit = source_commit();  // at the start: the code that produces the weights
   const auto start = std::chrono::steady_clock::now();
   int successes = 0;
@@ -228,6 +230,7 @@ void add_train_command(CLI::App& app) {
       ->check(CLI::Range(1, 100000))
       ->capture_default_str();
   cmd->add_option("--seed", args->seed, "base seed (episode draws, initial weights, exploration noise)")
+      ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
   cmd->add_option("--out", args->out_dir, "output folder (default out/train_<rule>)");
   cmd->add_option("--init", args->init_weights, "start from this weights file instead of a fresh net");

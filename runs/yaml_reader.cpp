@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <map>
 #include <sstream>
 
 namespace vsgrasp::runs {
@@ -23,7 +24,22 @@ std::string describe(const YAML::Node& value) {
 }  // namespace
 
 YamlMap::YamlMap(YAML::Node node, std::string key_path, std::shared_ptr<const std::string> file)
-    : node_(std::move(node)), key_path_(std::move(key_path)), file_(std::move(file)) {}
+    : node_(std::move(node)), key_path_(std::move(key_path)), file_(std::move(file)) {
+  // yaml-cpp keeps both entries of a duplicated key and lookups see the first: refuse it
+  if (!node_.IsMap()) return;
+  std::map<std::string, int> line_of;
+  for (const auto& kv : node_) {
+    const std::string key = kv.first.IsScalar() ? kv.first.Scalar() : std::string("?");
+    const int line = kv.first.Mark().line + 1;
+    const auto [it, fresh] = line_of.emplace(key, line);
+    if (!fresh) {
+      std::ostringstream m;
+      m << *file_ << ":" << line << ": key '" << full_key(key) << "' appears twice (lines " << it->second
+        << " and " << line << "): keep one";
+      throw ScenarioError(m.str());
+    }
+  }
+}
 
 YamlMap YamlMap::load_file(const std::string& path) {
   auto file = std::make_shared<const std::string>(path);

@@ -5,6 +5,7 @@ find_library(TINYXML_LIBRARY tinyxml REQUIRED)
 
 add_library(vsgrasp_sim STATIC
   ${CMAKE_CURRENT_LIST_DIR}/urdf_model.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/urdf_strict.cpp
   ${CMAKE_CURRENT_LIST_DIR}/tray_motion.cpp
   ${CMAKE_CURRENT_LIST_DIR}/joint_reference.cpp
   ${CMAKE_CURRENT_LIST_DIR}/multibody_builder.cpp

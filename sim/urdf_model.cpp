@@ -1,5 +1,7 @@
 #include "sim/urdf_model.h"
 
+#include "sim/urdf_strict.h"
+
 #include <tinyxml.h>
 #include <urdf_parser/urdf_parser.h>
 
@@ -230,9 +232,18 @@ Eigen::Isometry3d RobotModel::parent_T_link(int link, double q) const {
 
 RobotModel parse_urdf_string(const std::string& xml, const std::string& source) {
   const Structure st = check_structure(xml, source);
-  const urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(xml);
+  urdf::ModelInterfaceSharedPtr model;
+  {
+    UrdfdomErrorCapture capture;  // urdfdom logs (and drops) what it cannot parse: each is an error here
+    model = urdf::parseURDF(xml);
+    if (!capture.errors().empty()) {
+      std::string all;
+      for (const auto& e : capture.errors()) all += (all.empty() ? "" : "; ") + e;
+      fail(source, 0, "urdfdom could not parse part of it (it would drop that element and go on): " + all);
+    }
+  }
   if (!model) {
-    fail(source, 0, "urdfdom rejected the file (its console_bridge message above says why)");
+    fail(source, 0, "urdfdom rejected the file");
   }
 
   RobotModel out;
@@ -338,6 +349,7 @@ RobotModel parse_urdf_string(const std::string& xml, const std::string& source) 
     const auto& cj = child_joints[it.link];
     for (auto j = cj.rbegin(); j != cj.rend(); ++j) stack.push_back({(*j)->child_link_name, index, *j});
   }
+  check_model_values(out, source);
   return out;
 }
 

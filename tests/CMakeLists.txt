@@ -14,6 +14,10 @@ if(TARGET vsgrasp_runs AND TARGET vsgrasp)
     cross/kinematics_cross_test.cpp
     cross/projection_cross_test.cpp)
 
+  # mutation/: seeded mutants of the shipped URDF, scenarios and rule base through their loaders
+  vsgrasp_add_unit_tests(mutation_tests LIBS vsgrasp_runs vsgrasp_sim vsgrasp_learning vsgrasp_cli_test_support
+                         SOURCES mutation/mutation_test.cpp)
+
   # cli/ and golden/: the real vsgrasp binary in scratch folders
   add_library(vsgrasp_cli_test_support STATIC support/cli_runner.cpp)
   target_include_directories(vsgrasp_cli_test_support PUBLIC ${CMAKE_SOURCE_DIR})

@@ -117,6 +117,15 @@ std::string project_urdf() {
   }
 }
 
+/// The project's URDF with the first `from` after `anchor` replaced by `to` ("" if not found).
+std::string urdf_edit(const std::string& anchor, const std::string& from, const std::string& to) {
+  std::string s = project_urdf();
+  const size_t a = s.find(anchor);
+  const size_t at = a == std::string::npos ? a : s.find(from, a);
+  if (at == std::string::npos) return "";
+  return s.replace(at, from.size(), to);
+}
+
 /// The project's URDF without the <limit .../> of joint3_elbow.
 std::string urdf_without_elbow_limit() {
   std::string s = project_urdf();
@@ -175,7 +184,79 @@ INSTANTIATE_TEST_SUITE_P(
                 false,
                 {"xml"}},
         BadUrdf{"revolute_without_limit", urdf_without_elbow_limit(), false, {"<limit>", "limit"}},
-        BadUrdf{"not_a_tree", urdf_with_loop(), false, {"not a tree", "two parent"}}));
+        BadUrdf{"not_a_tree", urdf_with_loop(), false, {"not a tree", "two parent"}},
+        // urdfdom cannot parse it, logs, drops the collision element and goes on: an error here
+        BadUrdf{"collision_box_inf",
+                urdf_edit("<link name=\"hand_link\">", "0.09 0.04\"/></geometry>\n    </collision>",
+                          "inf 0.04\"/></geometry>\n    </collision>"),
+                false,
+                {"could not parse", "collision"}},
+        BadUrdf{"origin_3e39",
+                urdf_edit("<joint name=\"joint3_elbow\"", "<origin xyz=\"", "<origin xyz=\"3.4e39 "),
+                false,
+                {"joint3_elbow", "xyz"}},
+        BadUrdf{"negative_damping",
+                urdf_edit("<joint name=\"joint3_elbow\"", "damping=\"", "damping=\"-1e308 "),
+                false,
+                {"damping"}},
+        BadUrdf{"upper_limit_1e308",
+                urdf_edit("<joint name=\"joint3_elbow\"", "upper=\"", "upper=\"1e308"),
+                false,
+                {"upper"}}));
+
+// --- strict flags and scenario keys ----------------------------------------------------------------------
+
+struct BadArgs {
+  std::string name;
+  std::vector<std::string> args;
+  std::string yaml;  // written to s.yaml when not empty (pass "s.yaml" in args)
+  std::vector<std::string> must_name;
+};
+void PrintTo(const BadArgs& c, std::ostream* os) { *os << c.name; }
+
+class CliStrictInput : public ::testing::TestWithParam<BadArgs> {};
+
+TEST_P(CliStrictInput, ExitsTwoNamingTheProblem) {
+  const BadArgs& c = GetParam();
+  ScratchDir dir("strict_" + c.name);
+  if (!c.yaml.empty()) write_file(dir / "s.yaml", c.yaml);
+  const CliResult r = run_cli(dir.path(), c.args);
+  expect_no_crash(r);
+  EXPECT_EQ(r.exit_code, 2) << r.describe();
+  for (const auto& s : c.must_name)
+    EXPECT_NE(r.err.find(s), std::string::npos) << "stderr lacks '" << s << "'\n" << r.describe();
+  EXPECT_FALSE(fs::exists(dir / "out")) << r.describe();
+  EXPECT_FALSE(fs::exists(dir / "out.partial")) << r.describe();
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Cli, CliStrictInput,
+    ::testing::Values(
+        BadArgs{"hold_s_zero",
+                {"run", "--scenario", "s.yaml", "--episodes", "1", "--out", "out"},
+                "grasp:\n  hold_s: 0\n",
+                {"grasp.hold_s", "[0.5, 30]"}},
+        BadArgs{"duplicate_key",
+                {"run", "--scenario", "s.yaml", "--episodes", "1", "--out", "out"},
+                "motion: {speed_mps: 0.01, speed_mps: 0.02}\n",
+                {"motion.speed_mps", "appears twice", "lines 1 and 1"}},
+        BadArgs{"duplicate_section",
+                {"run", "--scenario", "s.yaml", "--episodes", "1", "--out", "out"},
+                "cube:\n  mass_kg: 0.1\ncube:\n  mass_kg: 0.2\n",
+                {"'cube' appears twice (lines 1 and 3)"}},
+        BadArgs{"speed_nan",
+                {"run", "--speed-mps", "nan", "--episodes", "1", "--out", "out"},
+                "",
+                {"--speed-mps", "nan"}},
+        BadArgs{"speed_inf",
+                {"run", "--speed-mps", "inf", "--episodes", "1", "--out", "out"},
+                "",
+                {"--speed-mps"}},
+        BadArgs{"negative_seed", {"run", "--seed", "-5", "--episodes", "1", "--out", "out"}, "", {"--seed"}},
+        BadArgs{"critic_bad_rules",
+                {"critic", "--rules", "s.yaml", "--out", "out/c.csv"},
+                "Engine: broken\nInputVariable: e\n  range: 0 nan\n",
+                {"s.yaml"}}));
 
 // --- no usable EGL -----------------------------------------------------------------------------------
 
