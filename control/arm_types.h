@@ -3,6 +3,7 @@
 
 #include <Eigen/Core>
 #include <stdexcept>
+#include "common/user_input_error.h"
 
 namespace vsgrasp::control {
 
@@ -16,7 +17,7 @@ using Matrix6d = Eigen::Matrix<double, 6, 6>;
 
 /// A bad or unsuitable URDF (missing file, joint or frame, wrong joint type). The message names the file
 /// and the item.
-class KinematicsError : public std::runtime_error {
+class KinematicsError : public std::runtime_error, public UserInputError {
  public:
   using std::runtime_error::runtime_error;
 };

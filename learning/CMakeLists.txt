@@ -12,16 +12,13 @@ add_library(vsgrasp_learning STATIC
 target_include_directories(vsgrasp_learning PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(vsgrasp_learning PUBLIC Eigen3::Eigen PkgConfig::FUZZYLITE)
 
-# The critic command's tests compile runs/critic_command.cpp directly (the vsgrasp CLI target is the lead's).
 vsgrasp_add_unit_tests(learning_tests
-  LIBS vsgrasp_learning vsgrasp_opencv CLI11::CLI11
+  LIBS vsgrasp_learning
   SOURCES
     test/checkpoint_test.cpp
-    test/critic_command_test.cpp
     test/drnn_rtrl_test.cpp
     test/firl_update_test.cpp
     test/fuzzy_critic_test.cpp
     test/sigma_schedule_test.cpp
     test/toy_learning_test.cpp
-    test/weights_file_test.cpp
-    ${CMAKE_SOURCE_DIR}/runs/critic_command.cpp)
+    test/weights_file_test.cpp)

@@ -13,6 +13,7 @@
 #include <stdexcept>
 #include <string>
 #include <vector>
+#include "common/user_input_error.h"
 
 namespace fl {
 class Engine;
@@ -22,7 +23,7 @@ namespace vsgrasp::learning {
 
 /// Thrown for an FLL text that cannot be loaded. what() reads "<source>:<line>: <reason>" when a line
 /// is known (line() > 0), otherwise "<source>: <reason>".
-class FllError : public std::runtime_error {
+class FllError : public std::runtime_error, public UserInputError {
  public:
   FllError(std::string source, int line, std::string reason);
   /// Name of the file (or "<string>") the text came from.

@@ -18,6 +18,7 @@
 ///   weights N Q        then N lines of Q values
 ///   end
 #include <string>
+#include "common/user_input_error.h"
 
 #include "learning/firl_learner.h"
 
@@ -42,7 +43,7 @@ struct FirlWeights {
 };
 
 /// Thrown for a missing, malformed or mismatched weights file; what() names the file (and line).
-class WeightsFileError : public std::runtime_error {
+class WeightsFileError : public std::runtime_error, public UserInputError {
  public:
   using std::runtime_error::runtime_error;
 };

@@ -2,8 +2,8 @@
 # Each part lists its sources and tests in its own .cmake file; OpenCV and Eigen only (DESIGN.md section 2).
 set(PERCEPTION_SOURCES "")
 set(PERCEPTION_TEST_SOURCES "")
-include(${CMAKE_CURRENT_SOURCE_DIR}/corners.cmake OPTIONAL)
-include(${CMAKE_CURRENT_SOURCE_DIR}/kalman.cmake OPTIONAL)
+include(${CMAKE_CURRENT_SOURCE_DIR}/corners.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/kalman.cmake)
 if(PERCEPTION_SOURCES)
   add_library(vsgrasp_perception STATIC ${PERCEPTION_SOURCES})
   target_include_directories(vsgrasp_perception PUBLIC ${CMAKE_SOURCE_DIR})

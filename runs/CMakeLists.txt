@@ -1,23 +1,20 @@
-# runs: the episode runner and the vsgrasp CLI (sees every module). Parts owned by other modules add
-# their sources and libraries through their own .cmake file (critic.cmake: the learning library's CLI).
+# runs: the episode runner and the vsgrasp CLI (sees every module).
 set(RUNS_SOURCES
   yaml_reader.cpp scenario.cpp outcome.cpp judge.cpp run_output.cpp episode_setup.cpp episode_result.cpp csv_writer.cpp
   oracle_controller.cpp episode_runner.cpp run_command.cpp camera_rig.cpp frame_export.cpp
   closed_loop_factory.cpp ibvs_episode_controller.cpp line_chart.cpp episode_plot.cpp
   firl_settings.cpp firl_servo.cpp firl_episode_controller.cpp fig7.cpp train_command.cpp learning_curve.cpp
-  provenance.cpp)
-set(RUNS_LIBS "")
-include(${CMAKE_CURRENT_SOURCE_DIR}/critic.cmake OPTIONAL)
+  provenance.cpp critic_command.cpp)
 
 add_library(vsgrasp_runs STATIC ${RUNS_SOURCES})
 target_include_directories(vsgrasp_runs PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(vsgrasp_runs PUBLIC Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json CLI11::CLI11
                                           vsgrasp_sim vsgrasp_render vsgrasp_control vsgrasp_perception
-                                          vsgrasp_opencv vsgrasp_learning ${RUNS_LIBS})
+                                          vsgrasp_opencv vsgrasp_learning)
 
 add_executable(vsgrasp main.cpp)
 target_link_libraries(vsgrasp PRIVATE vsgrasp_runs)
 
 vsgrasp_add_unit_tests(runs_tests LIBS vsgrasp_runs SOURCES
   test/scenario_test.cpp test/judge_test.cpp test/seeding_test.cpp test/episode_setup_test.cpp
-  test/firl_servo_test.cpp test/judge_decides_test.cpp)
+  test/firl_servo_test.cpp test/judge_decides_test.cpp test/critic_command_test.cpp)

@@ -8,12 +8,13 @@
 #include <stdexcept>
 #include <string>
 #include <vector>
+#include "common/user_input_error.h"
 
 namespace vsgrasp::sim {
 
 /// A URDF that cannot be loaded. The message names the file (and the line where one is known), the
 /// problem and the remedy, e.g. "URDF '/x/r.urdf' line 12: revolute joint 'j1' has no <limit> ...".
-class UrdfError : public std::runtime_error {
+class UrdfError : public std::runtime_error, public UserInputError {
  public:
   using std::runtime_error::runtime_error;
 };
