@@ -60,6 +60,7 @@ endfunction()
 
 # VSGRASP_SKIP_MODULES: a list of module folders to leave out (for work on one module at a time).
 set(VSGRASP_SKIP_MODULES "" CACHE STRING "module folders to leave out of the build")
+add_subdirectory(common)  # always: every module may use it
 foreach(module learning sim perception control runs tests)
   if(NOT module IN_LIST VSGRASP_SKIP_MODULES)
     add_subdirectory(${module})

@@ -1,5 +1,5 @@
 # learning: fuzzy critic (fuzzylite, FLL), DRNN with RTRL (Eigen), FIRL learner, checkpoints.
-# Depends on Eigen and fuzzylite only (DESIGN.md section 2): no simulator, no OpenCV.
+# Depends on Eigen, fuzzylite and common/ only (DESIGN.md section 2): no simulator, no OpenCV.
 add_library(vsgrasp_learning STATIC
   checkpoint.cpp
   hex_text.cpp
@@ -10,7 +10,7 @@ add_library(vsgrasp_learning STATIC
   image_error.cpp
   sigma_schedule.cpp)
 target_include_directories(vsgrasp_learning PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(vsgrasp_learning PUBLIC Eigen3::Eigen PkgConfig::FUZZYLITE)
+target_link_libraries(vsgrasp_learning PUBLIC Eigen3::Eigen PkgConfig::FUZZYLITE vsgrasp_common)
 
 vsgrasp_add_unit_tests(learning_tests
   LIBS vsgrasp_learning

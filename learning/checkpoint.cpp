@@ -1,5 +1,6 @@
 #include "learning/checkpoint.h"
 
+#include "common/atomic_file.h"
 #include "learning/hex_text.h"
 
 #include <cstdio>
@@ -51,7 +52,11 @@ void save_checkpoint(const FirlLearner& learner, const std::string& path) {
   write_matrix(out, "sensitivities", s.sensitivities);
   out << "end\n";
 
-  text::write_atomically(path, out.str(), "save_checkpoint");
+  try {
+    write_file_atomically(path, out.str());
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error(std::string("save_checkpoint: ") + e.what());
+  }
 }
 
 void load_checkpoint(FirlLearner& learner, const std::string& path) {

@@ -1,5 +1,7 @@
 #include "learning/fuzzy_critic.h"
 
+#include "common/atomic_file.h"
+
 #include <fl/Headers.h>
 
 #include <cmath>
@@ -253,20 +255,10 @@ std::string FuzzyCritic::to_fll() const {
 
 void FuzzyCritic::save(const std::string& path) const {
   const std::string text = to_fll();
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    out << text;
-    out.flush();
-    if (!out) {
-      std::remove(tmp.c_str());
-      throw std::runtime_error("FuzzyCritic::save: cannot write " + tmp +
-                               " (check the folder exists and is writable)");
-    }
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    std::remove(tmp.c_str());
-    throw std::runtime_error("FuzzyCritic::save: cannot rename " + tmp + " to " + path);
+  try {
+    write_file_atomically(path, text);
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error(std::string("FuzzyCritic::save: ") + e.what());
   }
 }
 

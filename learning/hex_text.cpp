@@ -104,22 +104,4 @@ Eigen::VectorXd Reader::vector(const std::string& key, Eigen::Index size) {
   return Eigen::Map<const Eigen::VectorXd>(v.data(), size);
 }
 
-void write_atomically(const std::string& path, const std::string& content, const char* who) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream file(tmp, std::ios::binary | std::ios::trunc);
-    file << content;
-    file.flush();
-    if (!file) {
-      std::remove(tmp.c_str());
-      throw std::runtime_error(std::string(who) + ": cannot write " + tmp +
-                               " (check the folder exists and is writable)");
-    }
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    std::remove(tmp.c_str());
-    throw std::runtime_error(std::string(who) + ": cannot rename " + tmp + " to " + path);
-  }
-}
-
 }  // namespace vsgrasp::learning::text

@@ -14,8 +14,6 @@ namespace vsgrasp::learning::text {
 std::string hex(double v);
 void write_matrix(std::ostream& out, const char* name, const Eigen::MatrixXd& m);
 void write_vector(std::ostream& out, const char* name, const Eigen::VectorXd& v);
-/// Writes `content` to `path` through `path`.tmp + rename; throws std::runtime_error naming the path.
-void write_atomically(const std::string& path, const std::string& content, const char* who);
 
 class Reader {
  public:

@@ -4,6 +4,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "common/atomic_file.h"
 #include "learning/hex_text.h"
 
 namespace vsgrasp::learning {
@@ -48,9 +49,9 @@ void save_weights(const FirlWeights& w, const std::string& path) {
   text::write_matrix(out, "weights", w.weights);
   out << "end\n";
   try {
-    text::write_atomically(path, out.str(), "save_weights");
+    write_file_atomically(path, out.str());
   } catch (const std::runtime_error& e) {
-    throw WeightsFileError(e.what());
+    throw WeightsFileError(std::string("save_weights: ") + e.what());
   }
 }
 

@@ -10,7 +10,7 @@ add_library(vsgrasp_runs STATIC ${RUNS_SOURCES})
 target_include_directories(vsgrasp_runs PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(vsgrasp_runs PUBLIC Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json CLI11::CLI11
                                           vsgrasp_sim vsgrasp_render vsgrasp_control vsgrasp_perception
-                                          vsgrasp_opencv vsgrasp_learning)
+                                          vsgrasp_opencv vsgrasp_learning vsgrasp_common)
 
 add_executable(vsgrasp main.cpp)
 target_link_libraries(vsgrasp PRIVATE vsgrasp_runs)

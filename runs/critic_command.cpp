@@ -1,5 +1,7 @@
 #include "runs/critic_command.h"
 
+#include "common/atomic_file.h"
+
 #include <CLI/CLI.hpp>
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
@@ -103,17 +105,6 @@ cv::Mat render_png(const std::vector<double>& values, int n, const learning::Fuz
   return img;
 }
 
-void write_file(const std::string& path, const std::string& bytes) {
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-  out.flush();
-  if (!out) {
-    std::remove(path.c_str());
-    throw std::runtime_error("vsgrasp critic: cannot write " + path +
-                             " (check the folder exists and is writable)");
-  }
-}
-
 }  // namespace
 
 std::string critic_png_path(const std::string& out_csv) {
@@ -158,23 +149,16 @@ void write_critic_surface(const CriticSurfaceOptions& options) {
   if (!cv::imencode(".png", img, png)) throw std::runtime_error("vsgrasp critic: PNG encoding failed");
 
   const std::string png_path = critic_png_path(options.out_csv);
-  const std::string csv_tmp = options.out_csv + ".tmp", png_tmp = png_path + ".tmp";
   const std::filesystem::path parent = std::filesystem::path(options.out_csv).parent_path();
   std::error_code ec;
-  if (!parent.empty()) std::filesystem::create_directories(parent, ec);  // a failure shows in write_file
-  write_file(csv_tmp, csv.str());
+  if (!parent.empty()) std::filesystem::create_directories(parent, ec);  // a failure shows in the write
+  // the picture first: if either write fails, neither output is left behind
+  write_file_atomically(png_path, std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
   try {
-    write_file(png_tmp, std::string(png.begin(), png.end()));
+    write_file_atomically(options.out_csv, csv.str());
   } catch (...) {
-    std::remove(csv_tmp.c_str());
+    std::filesystem::remove(png_path, ec);
     throw;
-  }
-  if (std::rename(csv_tmp.c_str(), options.out_csv.c_str()) != 0 ||
-      std::rename(png_tmp.c_str(), png_path.c_str()) != 0) {
-    std::remove(csv_tmp.c_str());
-    std::remove(png_tmp.c_str());
-    throw std::runtime_error("vsgrasp critic: cannot rename the outputs to " + options.out_csv + " / " +
-                             png_path);
   }
 }
 

@@ -1,5 +1,7 @@
 #include "runs/frame_export.h"
 
+#include "common/atomic_file.h"
+
 #include <cmath>
 #include <cstdio>
 #include <opencv2/imgcodecs.hpp>
@@ -29,9 +31,9 @@ cv::Mat to_bgr_image(const render::RenderResult& image) {
 }
 
 void write_png_atomically(const std::filesystem::path& path, const cv::Mat& image) {
-  const std::filesystem::path tmp = path.string() + ".tmp.png";
-  if (!cv::imwrite(tmp.string(), image)) throw std::runtime_error("cannot write " + tmp.string());
-  std::filesystem::rename(tmp, path);
+  std::vector<uchar> png;
+  if (!cv::imencode(".png", image, png)) throw std::runtime_error("PNG encoding failed for " + path.string());
+  write_file_atomically(path, std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
 }
 
 void draw_label(cv::Mat& image, const std::string& text, int row) {

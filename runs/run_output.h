@@ -6,6 +6,8 @@
 #include <fstream>
 #include <string>
 
+#include "common/atomic_file.h"
+
 namespace vsgrasp::runs {
 
 class RunOutput {
@@ -31,7 +33,7 @@ class RunOutput {
   bool overwrite_;
 };
 
-/// Writes `text` to `path` through a temporary file and a rename.
-void write_file_atomically(const std::filesystem::path& path, const std::string& text);
+/// Writes through a temporary file and a rename (common/atomic_file.h).
+using vsgrasp::write_file_atomically;
 
 }  // namespace vsgrasp::runs
