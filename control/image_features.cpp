@@ -1,5 +1,7 @@
 #include "control/image_features.h"
 
+#include <limits>
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -53,7 +55,7 @@ double mean_corner_error_px(const Corners2d& s, const Corners2d& ref,
     sum += (s[i] - ref[i]).norm();
     ++n;
   }
-  return n > 0 ? sum / n : 0.0;
+  return n > 0 ? sum / n : std::numeric_limits<double>::quiet_NaN();  // no point: undefined
 }
 
 std::array<int, kNumCorners> clockwise_order(const Corners2d& px) {

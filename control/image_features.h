@@ -41,7 +41,8 @@ PointInteraction point_interaction(double x, double y, double z_m);
 /// The same in pixels: diag(fx, fy) L(x, y, Z) with (x, y) = normalised(px). Rows are d(u, v)/dt (px/s).
 PointInteraction point_interaction_px(const render::Intrinsics& k, const Eigen::Vector2d& px, double z_m);
 
-/// Eq. (14): e = (1/N) sum_i |s_i - s*_i| over the N corners with use[i] (px); 0 when N = 0.
+/// Eq. (14), the one implementation (ibvs, the FIRL adapter, the logs): e = (1/N) sum_i |s_i - s*_i| over
+/// the N corners with use[i] (px); NaN when N = 0 (undefined).
 double mean_corner_error_px(const Corners2d& s_px, const Corners2d& s_ref_px,
                             const std::array<bool, kNumCorners>& use = {true, true, true, true});
 

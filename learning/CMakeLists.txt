@@ -7,7 +7,6 @@ add_library(vsgrasp_learning STATIC
   drnn.cpp
   firl_learner.cpp
   fuzzy_critic.cpp
-  image_error.cpp
   sigma_schedule.cpp)
 target_include_directories(vsgrasp_learning PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(vsgrasp_learning PUBLIC Eigen3::Eigen PkgConfig::FUZZYLITE vsgrasp_common)

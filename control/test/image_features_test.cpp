@@ -3,6 +3,8 @@
 // corner order, the depth estimate, the damped pseudo-inverse and whole-vector saturation.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include <Eigen/SVD>
 #include <random>
 
@@ -88,7 +90,7 @@ TEST(ImageFeatures, MeanCornerErrorIsEq14OverTheUsedCorners) {
                     Eigen::Vector2d(1, 1)};
   EXPECT_DOUBLE_EQ(mean_corner_error_px(s, r), (5.0 + 0.0 + 10.0 + 0.0) / 4);
   EXPECT_DOUBLE_EQ(mean_corner_error_px(s, r, {true, false, true, false}), 7.5);
-  EXPECT_DOUBLE_EQ(mean_corner_error_px(s, r, {false, false, false, false}), 0.0);
+  EXPECT_TRUE(std::isnan(mean_corner_error_px(s, r, {false, false, false, false})));  // undefined
 }
 
 TEST(ImageFeatures, ClockwiseOrderStartsTopLeft) {
