@@ -90,6 +90,13 @@ void validate(const GraspStageConfig& c) {
   require(c.search_min_radius_m > 0 && c.search_min_radius_m < c.search_max_radius_m, "search_min_radius_m",
           c.search_min_radius_m, "in (0, search_max_radius_m)");
   require(c.search_blob_hold_s >= 0, "search_blob_hold_s", c.search_blob_hold_s, ">= 0");
+  require(c.joint_limit_margin_deg >= 0 && c.joint_limit_margin_deg < 10, "joint_limit_margin_deg",
+          c.joint_limit_margin_deg, "in [0, 10)");
+  require(c.settle_tolerance_m > 0, "settle_tolerance_m", c.settle_tolerance_m, "> 0");
+  require(c.blind_xy_tolerance_m > 0, "blind_xy_tolerance_m", c.blind_xy_tolerance_m, "> 0");
+  require(c.blind_settle_frames >= 1, "blind_settle_frames", c.blind_settle_frames, ">= 1");
+  require(c.blind_max_s > 0, "blind_max_s", c.blind_max_s, "> 0");
+  require(c.lift_settle_frames >= 1, "lift_settle_frames", c.lift_settle_frames, ">= 1");
 }
 
 GraspPhase GraspStage::phase_of(GraspStageStep s) {
@@ -201,6 +208,234 @@ Eigen::Vector3d GraspStage::predicted_centre(double t) const {
   return centre_m_ + velocity_mps_ * (t - centre_t_s_);
 }
 
+bool GraspStage::fail(Frame& f, GraspFailure failure, const std::string& why) {
+  f.out.failure = failure;
+  f.out.failure_reason = why;
+  f.out.value = f.q;
+  f.out.phase = phase();
+  f.out.step = step_;
+  return true;
+}
+
+// position target: top-down IK, on failure hold the current joints (the timers in check_failures decide)
+IkResult GraspStage::position(Frame& f, const Eigen::Vector3d& target) {
+  const IkResult r = ik(target, f.q);
+  f.out.velocity_mode = false;
+  f.out.value = r.ok() ? r.q_rad : f.q;
+  return r;
+}
+
+// failures before the descent: no face found or face lost too long, pre-grasp without an IK solution, a joint
+// at its range while servoing
+bool GraspStage::check_failures(Frame& f) {
+  if (step_ == GraspStageStep::kSearch && f.t - start_s_ > cfg_.search_timeout_s)
+    return fail(f, GraspFailure::kTargetLost,
+                "no cube face found within " + std::to_string(cfg_.search_timeout_s) + " s of search");
+  if ((step_ == GraspStageStep::kCoarse || step_ == GraspStageStep::kTrack ||
+       step_ == GraspStageStep::kDescendVisual) &&
+      f.t - last_face_s_ > cfg_.target_lost_s)
+    return fail(f, GraspFailure::kTargetLost,
+                "cube face not seen for " + std::to_string(f.t - last_face_s_) + " s in " + to_string(step_));
+  if (have_face_ && step_ <= GraspStageStep::kDescendVisual) {
+    const Eigen::Vector3d c = predicted_centre(f.t);
+    const IkResult pre = ik(Eigen::Vector3d(c.x(), c.y(), top_z_m_ + cfg_.approach_height_m), f.q);
+    const IkResult low = ik(Eigen::Vector3d(c.x(), c.y(), f.grasp_z), f.q);
+    const IkResult& bad = pre.ok() ? low : pre;
+    if (bad.ok()) {
+      ik_bad_since_s_ = kNaN;
+    } else {
+      if (std::isnan(ik_bad_since_s_)) ik_bad_since_s_ = f.t;
+      if (f.t - ik_bad_since_s_ > cfg_.unreachable_s)
+        return fail(f, failure_of(bad.status),
+                    "estimated cube position has no top-down grasp: " + bad.message);
+    }
+  }
+  if (step_ == GraspStageStep::kTrack || step_ == GraspStageStep::kDescendVisual) {
+    const Vector5d lo = arm_.lower_rad(), hi = arm_.upper_rad();
+    const double tol = cfg_.joint_limit_margin_deg * kPi / 180.0;
+    for (int j = 0; j < kNumArmJoints; ++j)
+      if (f.q(j) < lo(j) + tol || f.q(j) > hi(j) - tol)
+        return fail(f, GraspFailure::kJointLimit,
+                    "joint " + std::to_string(j + 1) + " at its range limit while servoing");
+  }
+  return false;
+}
+
+bool GraspStage::step_search(Frame& f) {
+  if (have_face_) {  // a full view this frame: hand over to the coarse approach at once
+    enter(GraspStageStep::kCoarse, f.t);
+    position(f, Eigen::Vector3d(f.ahead.x(), f.ahead.y(), top_z_m_ + cfg_.approach_height_m));
+    return false;
+  }
+  const double a = cfg_.search_sweep_deg * kPi / 180.0;
+  const double w = cfg_.search_sweep_degps * kPi / 180.0 / std::max(a, 1e-6);
+  double dt = 0.0;
+  if (std::isnan(search_last_s_)) {
+    // first frame: the sweep starts toward the side the current view does not cover (the azimuth of
+    // the image centre's ray on the expected face plane; + when that ray misses it)
+    const Eigen::Vector3d c =
+        point_on_plane(arm_.base_T_camera(f.q), k_, Eigen::Vector2d(k_.cx, k_.cy), cfg_.search_face_z_m);
+    search_phase_rad_ = c.allFinite() && std::atan2(c.y(), c.x()) > 0 ? kPi : 0.0;
+  } else {
+    dt = f.t - search_last_s_;
+  }
+  search_last_s_ = f.t;
+  // 1. a partial view (blob without four corners): steer over it
+  if (f.in.corners.blob.seen) {
+    const Eigen::Vector3d target = blob_target(f.in.corners.blob, f.q);
+    if (target.allFinite() && ik(target, f.q).ok()) {
+      blob_target_m_ = target;
+      blob_seen_s_ = f.t;
+    }
+  }
+  const bool steering = !std::isnan(blob_seen_s_) && f.t - blob_seen_s_ <= cfg_.search_blob_hold_s;
+  if (steering) {
+    const double az = std::atan2(blob_target_m_.y(), blob_target_m_.x());
+    jaw_yaw_rad_ = az + kPi / 2;
+    const IkResult r = position(f, blob_target_m_);
+    if (r.ok()) {
+      sweeping_ = false;
+      return false;
+    }
+  }
+  // 2. nothing in view: the survey pose, the waist sweeping +-A (a sinusoid whose peak rate is the sweep
+  // rate); after a blob it starts at the blob's azimuth, moving on toward that side
+  if (!sweeping_) {
+    const double az_b = std::atan2(blob_target_m_.y(), blob_target_m_.x());
+    const double s = std::asin(std::clamp(az_b / std::max(a, 1e-6), -1.0, 1.0));
+    search_phase_rad_ = az_b >= 0 ? s : kPi - s;
+    sweeping_ = true;
+  } else {
+    search_phase_rad_ += w * dt;
+  }
+  const double az = a * std::sin(search_phase_rad_);
+  jaw_yaw_rad_ = az + kPi / 2;
+  const IkResult r = position(f, Eigen::Vector3d(cfg_.search_radius_m * std::cos(az),
+                                                 cfg_.search_radius_m * std::sin(az), cfg_.search_height_m));
+  if (!r.ok()) return fail(f, failure_of(r.status), "search pose: " + r.message);
+  return false;
+}
+
+bool GraspStage::step_coarse(Frame& f) {
+  // position-based approach to the pre-grasp above the estimated (predicted) cube position
+  position(f, Eigen::Vector3d(f.ahead.x(), f.ahead.y(), top_z_m_ + cfg_.approach_height_m));
+  if (f.out.ibvs.status == ControlStatus::kOk && f.full_view &&
+      f.out.measured_err_px < cfg_.coarse_to_track_px)
+    enter(GraspStageStep::kTrack, f.t);
+  return false;
+}
+
+bool GraspStage::step_track(Frame& f) {
+  if (f.out.ibvs.status != ControlStatus::kOk) {
+    enter(GraspStageStep::kCoarse, f.t);
+    position(f, Eigen::Vector3d(f.ahead.x(), f.ahead.y(), top_z_m_ + cfg_.approach_height_m));
+    return false;
+  }
+  const ServoCommand c = servo_command(f.out, f.t);
+  if (c.kind == ServoCommand::Kind::kDiverged) return fail(f, GraspFailure::kLearnerDiverged, c.reason);
+  if (c.kind == ServoCommand::Kind::kFallback) {
+    enter(GraspStageStep::kCoarse, f.t);
+    position(f, Eigen::Vector3d(f.ahead.x(), f.ahead.y(), top_z_m_ + cfg_.approach_height_m));
+    return false;
+  }
+  f.out.velocity_mode = true;
+  f.out.value = c.qdot_radps;
+  f.out.servoing = true;
+  f.out.from_servo_law = servo_law_ != nullptr;
+  const bool small = f.full_view && f.out.measured_err_px < cfg_.align_err_px;
+  if (small) converged_once_ = true;
+  f.out.tracking_sample = converged_once_ && f.full_view;
+  aligned_frames_ = small ? aligned_frames_ + 1 : 0;
+  if (aligned_frames_ >= cfg_.align_frames) {
+    final_track_err_px_ = f.out.measured_err_px;
+    h_ref_m_ = cfg_.approach_height_m;
+    enter(GraspStageStep::kDescendVisual, f.t);
+  }
+  return false;
+}
+
+bool GraspStage::step_descend_visual(Frame& f) {
+  if (f.out.ibvs.status != ControlStatus::kOk) {  // face lost: finish the descent on the estimate
+    z_cmd_m_ = f.tcp.z();
+    enter(GraspStageStep::kDescendBlind, f.t);
+    position(f, Eigen::Vector3d(f.ahead.x(), f.ahead.y(), z_cmd_m_));
+    return false;
+  }
+  const ServoCommand c = servo_command(f.out, f.t);
+  if (c.kind == ServoCommand::Kind::kDiverged) return fail(f, GraspFailure::kLearnerDiverged, c.reason);
+  if (c.kind == ServoCommand::Kind::kFallback) {  // back to the pre-grasp height, then track again
+    ibvs_.set_reference(ref_approach_);
+    enter(GraspStageStep::kCoarse, f.t);
+    position(f, Eigen::Vector3d(f.ahead.x(), f.ahead.y(), top_z_m_ + cfg_.approach_height_m));
+    return false;
+  }
+  f.out.velocity_mode = true;
+  f.out.value = c.qdot_radps;
+  f.out.servoing = true;
+  f.out.from_servo_law = servo_law_ != nullptr;
+  f.out.tracking_sample = f.full_view;
+  // next frame's reference: s*(h) at the height the descent will have reached, with its image velocity
+  const double dt = std::max(1e-3, ibvs_.config().kalman.ts_s);
+  const double h_next = std::max(cfg_.visual_min_height_m, h_ref_m_ - cfg_.descend_speed_mps * dt);
+  const ReferenceFeatures prev = reference_features(arm_, k_, cube_, h_ref_m_);
+  const ReferenceFeatures next = reference_features(arm_, k_, cube_, h_next);
+  Corners2d vel;
+  for (int i = 0; i < kNumCorners; ++i) vel[i] = (next.px[i] - prev.px[i]) / dt;
+  ibvs_.set_reference(next, vel);
+  h_ref_m_ = h_next;
+  if (h_ref_m_ <= cfg_.visual_min_height_m) {
+    ibvs_.set_reference(next);
+    z_cmd_m_ = f.tcp.z();
+    enter(GraspStageStep::kDescendBlind, f.t);
+  }
+  return false;
+}
+
+bool GraspStage::step_descend_blind(Frame& f) {
+  const double dt = std::max(1e-3, ibvs_.config().kalman.ts_s);
+  z_cmd_m_ = std::max(f.grasp_z, z_cmd_m_ - cfg_.descend_speed_mps * dt);
+  const IkResult r = position(f, Eigen::Vector3d(f.ahead.x(), f.ahead.y(), z_cmd_m_));
+  if (!r.ok()) return fail(f, failure_of(r.status), "descent target: " + r.message);
+  const bool there = z_cmd_m_ == f.grasp_z && std::abs(f.tcp.z() - f.grasp_z) < cfg_.settle_tolerance_m &&
+                     (f.tcp.head<2>() - predicted_centre(f.t).head<2>()).norm() < cfg_.blind_xy_tolerance_m;
+  settled_frames_ = there ? settled_frames_ + 1 : 0;
+  if (settled_frames_ >= cfg_.blind_settle_frames || f.t - step_start_s_ > cfg_.blind_max_s)
+    enter(GraspStageStep::kClose, f.t);
+  return false;
+}
+
+bool GraspStage::step_close(Frame& f) {
+  f.out.close_gripper = true;
+  position(f, Eigen::Vector3d(f.ahead.x(), f.ahead.y(), z_cmd_m_));
+  if (f.t - step_start_s_ >= cfg_.close_time_s) {
+    grasp_time_s_ = f.t;
+    hold_xy_m_ = f.tcp.head<2>();
+    lift_from_z_m_ = f.tcp.z();
+    z_cmd_m_ = f.tcp.z();
+    enter(GraspStageStep::kLift, f.t);
+  }
+  return false;
+}
+
+bool GraspStage::step_lift(Frame& f) {
+  f.out.close_gripper = true;
+  const double dt = std::max(1e-3, ibvs_.config().kalman.ts_s);
+  z_cmd_m_ = std::min(lift_from_z_m_ + cfg_.lift_m, z_cmd_m_ + cfg_.lift_speed_mps * dt);
+  const IkResult r = position(f, Eigen::Vector3d(hold_xy_m_.x(), hold_xy_m_.y(), z_cmd_m_));
+  if (!r.ok()) return fail(f, failure_of(r.status), "lift target: " + r.message);
+  const bool up = std::abs(f.tcp.z() - (lift_from_z_m_ + cfg_.lift_m)) < cfg_.settle_tolerance_m;
+  settled_frames_ = up ? settled_frames_ + 1 : 0;
+  if (settled_frames_ >= cfg_.lift_settle_frames) enter(GraspStageStep::kHold, f.t);
+  return false;
+}
+
+bool GraspStage::step_hold(Frame& f) {
+  f.out.close_gripper = true;
+  position(f, Eigen::Vector3d(hold_xy_m_.x(), hold_xy_m_.y(), lift_from_z_m_ + cfg_.lift_m));
+  if (step_ == GraspStageStep::kHold && f.t - step_start_s_ >= cfg_.hold_s) enter(GraspStageStep::kDone, f.t);
+  return false;
+}
+
 GraspStageOutput GraspStage::update(const ControllerInput& in) {
   const double t = in.joints.time_s;
   const Vector5d& q = in.joints.q_rad;
@@ -227,223 +462,38 @@ GraspStageOutput GraspStage::update(const ControllerInput& in) {
   const double grasp_z =
       top_z_m_ - cube_.size_m.z() + cfg_.tip_clearance_m + cfg_.tcp_above_tips_m;  // TCP at the grasp
 
-  // failures before the descent: face lost too long, pre-grasp without an IK solution
-  const auto fail = [&](GraspFailure f, const std::string& why) {
-    out.failure = f;
-    out.failure_reason = why;
-    out.value = q;
-    out.phase = phase();
-    out.step = step_;
-    return out;
-  };
-  if (step_ == GraspStageStep::kSearch && t - start_s_ > cfg_.search_timeout_s)
-    return fail(GraspFailure::kTargetLost,
-                "no cube face found within " + std::to_string(cfg_.search_timeout_s) + " s of search");
-  if ((step_ == GraspStageStep::kCoarse || step_ == GraspStageStep::kTrack ||
-       step_ == GraspStageStep::kDescendVisual) &&
-      t - last_face_s_ > cfg_.target_lost_s)
-    return fail(GraspFailure::kTargetLost,
-                "cube face not seen for " + std::to_string(t - last_face_s_) + " s in " + to_string(step_));
-  if (have_face_ && step_ <= GraspStageStep::kDescendVisual) {
-    const Eigen::Vector3d c = predicted_centre(t);
-    const IkResult pre = ik(Eigen::Vector3d(c.x(), c.y(), top_z_m_ + cfg_.approach_height_m), q);
-    const IkResult low = ik(Eigen::Vector3d(c.x(), c.y(), grasp_z), q);
-    const IkResult& bad = pre.ok() ? low : pre;
-    if (bad.ok()) {
-      ik_bad_since_s_ = kNaN;
-    } else {
-      if (std::isnan(ik_bad_since_s_)) ik_bad_since_s_ = t;
-      if (t - ik_bad_since_s_ > cfg_.unreachable_s)
-        return fail(failure_of(bad.status), "estimated cube position has no top-down grasp: " + bad.message);
-    }
-  }
-  if (step_ == GraspStageStep::kTrack || step_ == GraspStageStep::kDescendVisual) {
-    const Vector5d lo = arm_.lower_rad(), hi = arm_.upper_rad();
-    const double tol = 0.2 * kPi / 180.0;
-    for (int j = 0; j < kNumArmJoints; ++j)
-      if (q(j) < lo(j) + tol || q(j) > hi(j) - tol)
-        return fail(GraspFailure::kJointLimit,
-                    "joint " + std::to_string(j + 1) + " at its range limit while servoing");
-  }
-
-  // position target helper: top-down IK, on failure hold the current joints (the timer above decides)
-  const auto position = [&](const Eigen::Vector3d& target) {
-    const IkResult r = ik(target, q);
-    out.velocity_mode = false;
-    out.value = r.ok() ? r.q_rad : q;
-    return r;
-  };
-
-  const Eigen::Vector3d ahead = predicted_centre(t + cfg_.lead_s);
+  Frame f{in, t, q, tcp, grasp_z, predicted_centre(t + cfg_.lead_s), full_view, out};
+  if (check_failures(f)) return out;
   out.servo_step = step_ == GraspStageStep::kTrack || step_ == GraspStageStep::kDescendVisual;
+  bool failed = false;
   switch (step_) {
-    case GraspStageStep::kSearch: {
-      if (have_face_) {  // a full view this frame: hand over to the coarse approach at once
-        enter(GraspStageStep::kCoarse, t);
-        position(Eigen::Vector3d(ahead.x(), ahead.y(), top_z_m_ + cfg_.approach_height_m));
-        break;
-      }
-      const double a = cfg_.search_sweep_deg * kPi / 180.0;
-      const double w = cfg_.search_sweep_degps * kPi / 180.0 / std::max(a, 1e-6);
-      double dt = 0.0;
-      if (std::isnan(search_last_s_)) {
-        // first frame: the sweep starts toward the side the current view does not cover (the azimuth of
-        // the image centre's ray on the expected face plane; + when that ray misses it)
-        const Eigen::Vector3d c =
-            point_on_plane(arm_.base_T_camera(q), k_, Eigen::Vector2d(k_.cx, k_.cy), cfg_.search_face_z_m);
-        search_phase_rad_ = c.allFinite() && std::atan2(c.y(), c.x()) > 0 ? kPi : 0.0;
-      } else {
-        dt = t - search_last_s_;
-      }
-      search_last_s_ = t;
-      // 1. a partial view (blob without four corners): steer over it
-      if (in.corners.blob.seen) {
-        const Eigen::Vector3d target = blob_target(in.corners.blob, q);
-        if (target.allFinite() && ik(target, q).ok()) {
-          blob_target_m_ = target;
-          blob_seen_s_ = t;
-        }
-      }
-      const bool steering = !std::isnan(blob_seen_s_) && t - blob_seen_s_ <= cfg_.search_blob_hold_s;
-      if (steering) {
-        const double az = std::atan2(blob_target_m_.y(), blob_target_m_.x());
-        jaw_yaw_rad_ = az + kPi / 2;
-        const IkResult r = position(blob_target_m_);
-        if (r.ok()) {
-          sweeping_ = false;
-          break;
-        }
-      }
-      // 2. nothing in view: the survey pose, the waist sweeping +-A (a sinusoid whose peak rate is the sweep
-      // rate); after a blob it starts at the blob's azimuth, moving on toward that side
-      if (!sweeping_) {
-        const double az_b = std::atan2(blob_target_m_.y(), blob_target_m_.x());
-        const double s = std::asin(std::clamp(az_b / std::max(a, 1e-6), -1.0, 1.0));
-        search_phase_rad_ = az_b >= 0 ? s : kPi - s;
-        sweeping_ = true;
-      } else {
-        search_phase_rad_ += w * dt;
-      }
-      const double az = a * std::sin(search_phase_rad_);
-      jaw_yaw_rad_ = az + kPi / 2;
-      const IkResult r = position(Eigen::Vector3d(cfg_.search_radius_m * std::cos(az),
-                                                  cfg_.search_radius_m * std::sin(az), cfg_.search_height_m));
-      if (!r.ok()) return fail(failure_of(r.status), "search pose: " + r.message);
+    case GraspStageStep::kSearch:
+      failed = step_search(f);
       break;
-    }
-    case GraspStageStep::kCoarse: {
-      // position-based approach to the pre-grasp above the estimated (predicted) cube position
-      position(Eigen::Vector3d(ahead.x(), ahead.y(), top_z_m_ + cfg_.approach_height_m));
-      if (out.ibvs.status == ControlStatus::kOk && full_view && out.measured_err_px < cfg_.coarse_to_track_px)
-        enter(GraspStageStep::kTrack, t);
+    case GraspStageStep::kCoarse:
+      failed = step_coarse(f);
       break;
-    }
-    case GraspStageStep::kTrack: {
-      if (out.ibvs.status != ControlStatus::kOk) {
-        enter(GraspStageStep::kCoarse, t);
-        position(Eigen::Vector3d(ahead.x(), ahead.y(), top_z_m_ + cfg_.approach_height_m));
-        break;
-      }
-      const ServoCommand c = servo_command(out, t);
-      if (c.kind == ServoCommand::Kind::kDiverged) return fail(GraspFailure::kLearnerDiverged, c.reason);
-      if (c.kind == ServoCommand::Kind::kFallback) {
-        enter(GraspStageStep::kCoarse, t);
-        position(Eigen::Vector3d(ahead.x(), ahead.y(), top_z_m_ + cfg_.approach_height_m));
-        break;
-      }
-      out.velocity_mode = true;
-      out.value = c.qdot_radps;
-      out.servoing = true;
-      out.from_servo_law = servo_law_ != nullptr;
-      const bool small = full_view && out.measured_err_px < cfg_.align_err_px;
-      if (small) converged_once_ = true;
-      out.tracking_sample = converged_once_ && full_view;
-      aligned_frames_ = small ? aligned_frames_ + 1 : 0;
-      if (aligned_frames_ >= cfg_.align_frames) {
-        final_track_err_px_ = out.measured_err_px;
-        h_ref_m_ = cfg_.approach_height_m;
-        enter(GraspStageStep::kDescendVisual, t);
-      }
+    case GraspStageStep::kTrack:
+      failed = step_track(f);
       break;
-    }
-    case GraspStageStep::kDescendVisual: {
-      if (out.ibvs.status != ControlStatus::kOk) {  // face lost: finish the descent on the estimate
-        z_cmd_m_ = tcp.z();
-        enter(GraspStageStep::kDescendBlind, t);
-        position(Eigen::Vector3d(ahead.x(), ahead.y(), z_cmd_m_));
-        break;
-      }
-      const ServoCommand c = servo_command(out, t);
-      if (c.kind == ServoCommand::Kind::kDiverged) return fail(GraspFailure::kLearnerDiverged, c.reason);
-      if (c.kind == ServoCommand::Kind::kFallback) {  // back to the pre-grasp height, then track again
-        ibvs_.set_reference(ref_approach_);
-        enter(GraspStageStep::kCoarse, t);
-        position(Eigen::Vector3d(ahead.x(), ahead.y(), top_z_m_ + cfg_.approach_height_m));
-        break;
-      }
-      out.velocity_mode = true;
-      out.value = c.qdot_radps;
-      out.servoing = true;
-      out.from_servo_law = servo_law_ != nullptr;
-      out.tracking_sample = full_view;
-      // next frame's reference: s*(h) at the height the descent will have reached, with its image velocity
-      const double dt = std::max(1e-3, ibvs_.config().kalman.ts_s);
-      const double h_next = std::max(cfg_.visual_min_height_m, h_ref_m_ - cfg_.descend_speed_mps * dt);
-      const ReferenceFeatures prev = reference_features(arm_, k_, cube_, h_ref_m_);
-      const ReferenceFeatures next = reference_features(arm_, k_, cube_, h_next);
-      Corners2d vel;
-      for (int i = 0; i < kNumCorners; ++i) vel[i] = (next.px[i] - prev.px[i]) / dt;
-      ibvs_.set_reference(next, vel);
-      h_ref_m_ = h_next;
-      if (h_ref_m_ <= cfg_.visual_min_height_m) {
-        ibvs_.set_reference(next);
-        z_cmd_m_ = tcp.z();
-        enter(GraspStageStep::kDescendBlind, t);
-      }
+    case GraspStageStep::kDescendVisual:
+      failed = step_descend_visual(f);
       break;
-    }
-    case GraspStageStep::kDescendBlind: {
-      const double dt = std::max(1e-3, ibvs_.config().kalman.ts_s);
-      z_cmd_m_ = std::max(grasp_z, z_cmd_m_ - cfg_.descend_speed_mps * dt);
-      const IkResult r = position(Eigen::Vector3d(ahead.x(), ahead.y(), z_cmd_m_));
-      if (!r.ok()) return fail(failure_of(r.status), "descent target: " + r.message);
-      const bool there = z_cmd_m_ == grasp_z && std::abs(tcp.z() - grasp_z) < 0.002 &&
-                         (tcp.head<2>() - predicted_centre(t).head<2>()).norm() < 0.004;
-      settled_frames_ = there ? settled_frames_ + 1 : 0;
-      if (settled_frames_ >= 3 || t - step_start_s_ > 3.0) enter(GraspStageStep::kClose, t);
+    case GraspStageStep::kDescendBlind:
+      failed = step_descend_blind(f);
       break;
-    }
-    case GraspStageStep::kClose: {
-      out.close_gripper = true;
-      position(Eigen::Vector3d(ahead.x(), ahead.y(), z_cmd_m_));
-      if (t - step_start_s_ >= cfg_.close_time_s) {
-        grasp_time_s_ = t;
-        hold_xy_m_ = tcp.head<2>();
-        lift_from_z_m_ = tcp.z();
-        z_cmd_m_ = tcp.z();
-        enter(GraspStageStep::kLift, t);
-      }
+    case GraspStageStep::kClose:
+      failed = step_close(f);
       break;
-    }
-    case GraspStageStep::kLift: {
-      out.close_gripper = true;
-      const double dt = std::max(1e-3, ibvs_.config().kalman.ts_s);
-      z_cmd_m_ = std::min(lift_from_z_m_ + cfg_.lift_m, z_cmd_m_ + cfg_.lift_speed_mps * dt);
-      const IkResult r = position(Eigen::Vector3d(hold_xy_m_.x(), hold_xy_m_.y(), z_cmd_m_));
-      if (!r.ok()) return fail(failure_of(r.status), "lift target: " + r.message);
-      const bool up = std::abs(tcp.z() - (lift_from_z_m_ + cfg_.lift_m)) < 0.002;
-      settled_frames_ = up ? settled_frames_ + 1 : 0;
-      if (settled_frames_ >= 5) enter(GraspStageStep::kHold, t);
+    case GraspStageStep::kLift:
+      failed = step_lift(f);
       break;
-    }
     case GraspStageStep::kHold:
-    case GraspStageStep::kDone: {
-      out.close_gripper = true;
-      position(Eigen::Vector3d(hold_xy_m_.x(), hold_xy_m_.y(), lift_from_z_m_ + cfg_.lift_m));
-      if (step_ == GraspStageStep::kHold && t - step_start_s_ >= cfg_.hold_s) enter(GraspStageStep::kDone, t);
+    case GraspStageStep::kDone:
+      failed = step_hold(f);
       break;
-    }
   }
+  if (failed) return out;
   if (servo_law_ && !out.from_servo_law) servo_law_->pause(t);
   out.phase = phase();
   out.step = step_;

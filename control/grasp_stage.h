@@ -84,6 +84,16 @@ struct GraspStageConfig {
   double search_min_radius_m = 0.36;
   double search_max_radius_m = 0.56;
   double search_blob_hold_s = 0.5;
+  // settling: servoing fails `joint_limit` within this margin of a joint's range; the blind descent is
+  // there when the TCP is within settle_tolerance_m of the grasp height and blind_xy_tolerance_m of the
+  // estimated centre for blind_settle_frames frames (or after blind_max_s); the lift is done within
+  // settle_tolerance_m of its height for lift_settle_frames frames
+  double joint_limit_margin_deg = 0.2;
+  double settle_tolerance_m = 0.002;
+  double blind_xy_tolerance_m = 0.004;
+  int blind_settle_frames = 3;
+  double blind_max_s = 3.0;
+  int lift_settle_frames = 5;
 };
 
 /// Throws std::invalid_argument naming the field.
@@ -139,6 +149,30 @@ class GraspStage {
   /// Search: TCP target over the partial face blob (NaN vector when the ray misses the plane).
   Eigen::Vector3d blob_target(const perception::FaceBlob& blob, const Vector5d& q) const;
 
+  /// What one frame's stage step needs (computed once in update()).
+  struct Frame {
+    const ControllerInput& in;
+    double t;
+    Vector5d q;
+    Eigen::Vector3d tcp;
+    double grasp_z;         // TCP height at the grasp
+    Eigen::Vector3d ahead;  // estimated cube centre lead_s ahead
+    bool full_view;
+    GraspStageOutput& out;
+  };
+  /// Fills the failure into f.out; returns true (the episode ends).
+  bool fail(Frame& f, GraspFailure failure, const std::string& why);
+  IkResult position(Frame& f, const Eigen::Vector3d& target);
+  bool check_failures(Frame& f);
+  // one per stage step; true when the episode fails this frame
+  bool step_search(Frame& f);
+  bool step_coarse(Frame& f);
+  bool step_track(Frame& f);
+  bool step_descend_visual(Frame& f);
+  bool step_descend_blind(Frame& f);
+  bool step_close(Frame& f);
+  bool step_lift(Frame& f);
+  bool step_hold(Frame& f);
   /// The servo command of a track / visual-descent frame: IBVS's, or the servo law's.
   ServoCommand servo_command(const GraspStageOutput& out, double t);
 
