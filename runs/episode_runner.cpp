@@ -126,6 +126,90 @@ struct EpisodeTiming {
   std::int64_t steps = 0;
 };
 
+/// Wall time per part of one episode (timing.json; not reproducible).
+nlohmann::ordered_json timing_json(const EpisodeResult& result, const EpisodeTiming& timing,
+                                   const CaptureTiming& rig) {
+  nlohmann::ordered_json t;
+  t["wall_s"] = result.wall_s;
+  t["sim_time_s"] = result.sim_time_s;
+  t["real_time_factor"] = result.wall_s > 0 ? result.sim_time_s / result.wall_s : 0.0;
+  t["physics_s"] = timing.physics_s;
+  t["render_s"] = rig.render_s;
+  t["perception_s"] = rig.perception_s;
+  t["control_s"] = timing.control_s;
+  t["logging_s"] = timing.logging_s;
+  t["export_s"] = timing.export_s;
+  t["ground_truth_s"] = rig.truth_s;
+  t["other_s"] = result.wall_s - timing.physics_s - timing.capture_s - timing.control_s - timing.logging_s -
+                 timing.export_s;
+  t["physics_steps"] = timing.steps;
+  t["camera_frames"] = rig.frames;
+  return t;
+}
+
+/// The ground truth of one physics step that logging, the judge and the oracle read.
+struct StepTruth {
+  sim::ContactSummary left, right;  // finger-cube contacts
+  Eigen::Isometry3d cube_pose, tcp_pose;
+};
+
+/// One trajectory.csv row (columns: trajectory_columns()).
+void write_trajectory_row(CsvWriter& log, const sim::World& world, const std::string& phase,
+                          const CameraFrame& shot, const ControlCommand& cmd, const StepTruth& truth) {
+  const Eigen::VectorXd q = world.joint_positions(), qd = world.joint_velocities();
+  const Eigen::Quaterniond rot(truth.cube_pose.linear());
+  log.add(world.time_s()).add(phase);
+  for (int j = 0; j < 5; ++j) log.add(q(j));
+  for (int j = 0; j < 5; ++j) log.add(qd(j));
+  for (int j = 0; j < 5; ++j) log.add(cmd.value(j));
+  log.add(world.gripper_opening_m());
+  for (int k = 0; k < 3; ++k) log.add(truth.cube_pose.translation()(k));
+  log.add(rot.w()).add(rot.x()).add(rot.y()).add(rot.z());
+  for (int k = 0; k < 3; ++k) log.add(truth.tcp_pose.translation()(k));
+  log.add(truth.left.normal_force_n).add(truth.right.normal_force_n).add(face_status_name(shot.detection));
+  for (int i = 0; i < 4; ++i) {
+    const bool ok = shot.detection.complete;
+    log.add(ok ? shot.detection.px[i].x() : kNaN).add(ok ? shot.detection.px[i].y() : kNaN);
+  }
+  for (int i = 0; i < 4; ++i) {
+    const auto& t = shot.true_px[i];
+    log.add(t ? t->x() : kNaN).add(t ? t->y() : kNaN);
+  }
+  for (const auto* pts : {&cmd.predicted_px, &cmd.reference_px}) {
+    for (int i = 0; i < 4; ++i) {
+      log.add(cmd.has_features ? (*pts)[i].x() : kNaN).add(cmd.has_features ? (*pts)[i].y() : kNaN);
+    }
+  }
+  log.add(detection_error_px(shot).value_or(kNaN)).add(cmd.image_error_px);
+}
+
+/// What the judge sees of one physics step (ground truth: judging only).
+JudgeSample judge_sample(const sim::World& world, const StepTruth& truth, double lift_start_cube_z) {
+  JudgeSample s;
+  s.time_s = world.time_s();
+  s.left_force_n = truth.left.normal_force_n;
+  s.right_force_n = truth.right.normal_force_n;
+  s.left_normal = truth.left.normal_on_b;
+  s.right_normal = truth.right.normal_on_b;
+  s.cube_touches_support = sim::summarize(world.cube_support_contacts()).points > 0;
+  s.cube_rise_m = truth.cube_pose.translation().z() - lift_start_cube_z;
+  s.cube_in_tcp_m = truth.tcp_pose.inverse() * truth.cube_pose.translation();
+  return s;
+}
+
+/// The oracle baseline's ground-truth observation (the only controller that gets one).
+OracleObservation oracle_observation(const sim::World& world, const StepTruth& truth, double cube_height_m) {
+  OracleObservation obs;
+  obs.time_s = world.time_s();
+  obs.cube_pose = truth.cube_pose;
+  obs.cube_velocity_mps = world.cube_linear_velocity();
+  obs.cube_height_m = cube_height_m;
+  obs.q_rad = world.joint_positions();
+  obs.left_force_n = truth.left.normal_force_n;
+  obs.right_force_n = truth.right.normal_force_n;
+  return obs;
+}
+
 }  // namespace
 
 std::vector<std::string> available_controllers() {
@@ -211,23 +295,7 @@ EpisodeResult run_episode(const Scenario& scenario, const RunOptions& options,
       for (const auto& [key, value] : metrics.items()) result.extra[key] = value;
     }
     result.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-    // wall time per part (not reproducible: timing.json only)
-    const CaptureTiming& rig = camera.timing();
-    nlohmann::ordered_json& t = result.timing;
-    t["wall_s"] = result.wall_s;
-    t["sim_time_s"] = result.sim_time_s;
-    t["real_time_factor"] = result.wall_s > 0 ? result.sim_time_s / result.wall_s : 0.0;
-    t["physics_s"] = timing.physics_s;
-    t["render_s"] = rig.render_s;
-    t["perception_s"] = rig.perception_s;
-    t["control_s"] = timing.control_s;
-    t["logging_s"] = timing.logging_s;
-    t["export_s"] = timing.export_s;
-    t["ground_truth_s"] = rig.truth_s;
-    t["other_s"] = result.wall_s - timing.physics_s - timing.capture_s - timing.control_s - timing.logging_s -
-                   timing.export_s;
-    t["physics_steps"] = timing.steps;
-    t["camera_frames"] = rig.frames;
+    result.timing = timing_json(result, timing, camera.timing());  // not reproducible: timing.json only
     return result;
   };
 
@@ -251,14 +319,8 @@ EpisodeResult run_episode(const Scenario& scenario, const RunOptions& options,
       t0 = Clock::now();
       const GraspPhase before = phase();
       if (oracle) {
-        OracleObservation obs;  // ground truth: the oracle baseline only
-        obs.time_s = world.time_s();
-        obs.cube_pose = cube_pose;
-        obs.cube_velocity_mps = world.cube_linear_velocity();
-        obs.cube_height_m = cube_height;
-        obs.q_rad = world.joint_positions();
-        obs.left_force_n = left.normal_force_n;
-        obs.right_force_n = right.normal_force_n;
+        const OracleObservation obs =
+            oracle_observation(world, {left, right, cube_pose, tcp_pose}, cube_height);
         const OracleCommand o = oracle->update(obs, frame_dt);
         if (o.ik_failed) return finish(EpisodeOutcome::kUnreachable, o.ik_message);
         cmd = ControlCommand{};
@@ -301,32 +363,8 @@ EpisodeResult run_episode(const Scenario& scenario, const RunOptions& options,
     }
     if (log && (frame || options.log_steps)) {
       const auto tl = Clock::now();
-      const CameraFrame& shot = camera.last();
-      const Eigen::VectorXd q = world.joint_positions(), qd = world.joint_velocities();
-      const Eigen::Quaterniond rot(cube_pose.linear());
-      log->add(world.time_s()).add(to_string(phase()));
-      for (int j = 0; j < 5; ++j) log->add(q(j));
-      for (int j = 0; j < 5; ++j) log->add(qd(j));
-      for (int j = 0; j < 5; ++j) log->add(cmd.value(j));
-      log->add(world.gripper_opening_m());
-      for (int k = 0; k < 3; ++k) log->add(cube_pose.translation()(k));
-      log->add(rot.w()).add(rot.x()).add(rot.y()).add(rot.z());
-      for (int k = 0; k < 3; ++k) log->add(tcp_pose.translation()(k));
-      log->add(left.normal_force_n).add(right.normal_force_n).add(face_status_name(shot.detection));
-      for (int i = 0; i < 4; ++i) {
-        const bool ok = shot.detection.complete;
-        log->add(ok ? shot.detection.px[i].x() : kNaN).add(ok ? shot.detection.px[i].y() : kNaN);
-      }
-      for (int i = 0; i < 4; ++i) {
-        const auto& t = shot.true_px[i];
-        log->add(t ? t->x() : kNaN).add(t ? t->y() : kNaN);
-      }
-      for (const auto* pts : {&cmd.predicted_px, &cmd.reference_px}) {
-        for (int i = 0; i < 4; ++i) {
-          log->add(cmd.has_features ? (*pts)[i].x() : kNaN).add(cmd.has_features ? (*pts)[i].y() : kNaN);
-        }
-      }
-      log->add(detection_error_px(shot).value_or(kNaN)).add(cmd.image_error_px);
+      write_trajectory_row(*log, world, to_string(phase()), camera.last(), cmd,
+                           {left, right, cube_pose, tcp_pose});
       log->end_row();
       timing.logging_s += seconds_since(tl);
     }
@@ -335,15 +373,7 @@ EpisodeResult run_episode(const Scenario& scenario, const RunOptions& options,
     // the whole hold (the controller may reach Done first: the judge keeps watching)
     const bool holding = phase() == GraspPhase::kHold || phase() == GraspPhase::kDone;
     if (judge && holding) {
-      JudgeSample s;
-      s.time_s = world.time_s();
-      s.left_force_n = left.normal_force_n;
-      s.right_force_n = right.normal_force_n;
-      s.left_normal = left.normal_on_b;
-      s.right_normal = right.normal_on_b;
-      s.cube_touches_support = sim::summarize(world.cube_support_contacts()).points > 0;
-      s.cube_rise_m = cube_pose.translation().z() - lift_start_cube_z;
-      s.cube_in_tcp_m = tcp_pose.inverse() * cube_pose.translation();
+      const JudgeSample s = judge_sample(world, {left, right, cube_pose, tcp_pose}, lift_start_cube_z);
       if (auto f = judge->observe(s)) return finish(f->outcome, f->reason);
       if (judge->succeeded()) return finish(EpisodeOutcome::kSuccess, "");
     }
