@@ -261,10 +261,22 @@ bool GraspStage::check_failures(Frame& f) {
   return false;
 }
 
+// back to the coarse approach: position targets to the pre-grasp over the estimated cube
+void GraspStage::reapproach(Frame& f) {
+  enter(GraspStageStep::kCoarse, f.t);
+  position(f, Eigen::Vector3d(f.ahead.x(), f.ahead.y(), top_z_m_ + cfg_.approach_height_m));
+}
+
+void GraspStage::apply_servo(Frame& f, const ServoCommand& c) {
+  f.out.velocity_mode = true;
+  f.out.value = c.qdot_radps;
+  f.out.servoing = true;
+  f.out.from_servo_law = servo_law_ != nullptr;
+}
+
 bool GraspStage::step_search(Frame& f) {
   if (have_face_) {  // a full view this frame: hand over to the coarse approach at once
-    enter(GraspStageStep::kCoarse, f.t);
-    position(f, Eigen::Vector3d(f.ahead.x(), f.ahead.y(), top_z_m_ + cfg_.approach_height_m));
+    reapproach(f);
     return false;
   }
   const double a = cfg_.search_sweep_deg * kPi / 180.0;
@@ -327,21 +339,16 @@ bool GraspStage::step_coarse(Frame& f) {
 
 bool GraspStage::step_track(Frame& f) {
   if (f.out.ibvs.status != ControlStatus::kOk) {
-    enter(GraspStageStep::kCoarse, f.t);
-    position(f, Eigen::Vector3d(f.ahead.x(), f.ahead.y(), top_z_m_ + cfg_.approach_height_m));
+    reapproach(f);
     return false;
   }
   const ServoCommand c = servo_command(f.out, f.t);
   if (c.kind == ServoCommand::Kind::kDiverged) return fail(f, GraspFailure::kLearnerDiverged, c.reason);
   if (c.kind == ServoCommand::Kind::kFallback) {
-    enter(GraspStageStep::kCoarse, f.t);
-    position(f, Eigen::Vector3d(f.ahead.x(), f.ahead.y(), top_z_m_ + cfg_.approach_height_m));
+    reapproach(f);
     return false;
   }
-  f.out.velocity_mode = true;
-  f.out.value = c.qdot_radps;
-  f.out.servoing = true;
-  f.out.from_servo_law = servo_law_ != nullptr;
+  apply_servo(f, c);
   const bool small = f.full_view && f.out.measured_err_px < cfg_.align_err_px;
   if (small) converged_once_ = true;
   f.out.tracking_sample = converged_once_ && f.full_view;
@@ -365,14 +372,10 @@ bool GraspStage::step_descend_visual(Frame& f) {
   if (c.kind == ServoCommand::Kind::kDiverged) return fail(f, GraspFailure::kLearnerDiverged, c.reason);
   if (c.kind == ServoCommand::Kind::kFallback) {  // back to the pre-grasp height, then track again
     ibvs_.set_reference(ref_approach_);
-    enter(GraspStageStep::kCoarse, f.t);
-    position(f, Eigen::Vector3d(f.ahead.x(), f.ahead.y(), top_z_m_ + cfg_.approach_height_m));
+    reapproach(f);
     return false;
   }
-  f.out.velocity_mode = true;
-  f.out.value = c.qdot_radps;
-  f.out.servoing = true;
-  f.out.from_servo_law = servo_law_ != nullptr;
+  apply_servo(f, c);
   f.out.tracking_sample = f.full_view;
   // next frame's reference: s*(h) at the height the descent will have reached, with its image velocity
   const double dt = std::max(1e-3, ibvs_.config().kalman.ts_s);

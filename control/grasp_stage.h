@@ -164,6 +164,8 @@ class GraspStage {
   bool fail(Frame& f, GraspFailure failure, const std::string& why);
   IkResult position(Frame& f, const Eigen::Vector3d& target);
   bool check_failures(Frame& f);
+  void reapproach(Frame& f);
+  void apply_servo(Frame& f, const ServoCommand& c);
   // one per stage step; true when the episode fails this frame
   bool step_search(Frame& f);
   bool step_coarse(Frame& f);
