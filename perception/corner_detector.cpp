@@ -215,8 +215,11 @@ CornerDetection CornerDetector::detect(const RgbImageView& image) {
   // 4. holes (something in front of the face's middle) or a second piece (the face split by a finger)
   det.status = FaceStatus::kOccluded;
   det.reason = "hole in the face blob";
-  for (int c = hierarchy[best][2]; c >= 0; c = hierarchy[c][0])
-    if (contours[c].size() >= 3 || cv::contourArea(contours[c]) > 1.0) return det;
+  const double hole_limit = std::max<double>(options_.min_hole_px, options_.min_hole_fraction * best_area);
+  for (int c = hierarchy[best][2]; c >= 0; c = hierarchy[c][0]) {
+    const double hole = cv::contourArea(contours[c]) + 0.5 * cv::arcLength(contours[c], true);  // pixels
+    if (hole > hole_limit) return det;
+  }
   det.reason = "face split into several blobs";
   if (second_area > options_.second_blob_fraction * best_area && second_area >= 4) return det;
 

@@ -43,6 +43,11 @@ struct CornerDetectorOptions {
   /// Another face-coloured blob larger than this fraction of the largest means the face is split by
   /// something in front of it (kOccluded).
   double second_blob_fraction = 0.02;
+  /// A hole in the face blob counts (kOccluded: something in front of the face) when its area exceeds
+  /// this fraction of the face's area, and at least min_hole_px; smaller holes are pixels that sensor
+  /// noise pushed out of the face colour. No hole of a noise-free image is below it.
+  double min_hole_fraction = 0.002;
+  int min_hole_px = 6;
 };
 
 /// Not thread-safe (keeps scratch buffers); one detector per thread. Cost ≈ one pass over the image plus

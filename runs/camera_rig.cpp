@@ -1,6 +1,7 @@
 #include "runs/camera_rig.h"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -13,18 +14,44 @@ namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
 
-/// Standard normal draws from raw 64-bit words (Box-Muller), the same on every standard library.
-double normal(std::mt19937_64& rng) {
-  const double u1 = (static_cast<double>(rng() >> 11) + 0.5) * 0x1.0p-53;
-  const double u2 = static_cast<double>(rng() >> 11) * 0x1.0p-53;
-  return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * std::numbers::pi * u2);
+/// 65 536 equal-probability quantiles of the standard normal: q[i] = Φ⁻¹((i + ½) / 65 536), by bisection
+/// on Φ(x) = erfc(−x/√2)/2 (computed once). Indexing it with 16 uniform random bits draws N(0, 1) by
+/// inverse-CDF sampling at 16-bit resolution (tails cut at ±4.3σ), the same on every standard library.
+const std::array<float, 65536>& normal_quantiles() {
+  static const std::array<float, 65536> table = [] {
+    std::array<float, 65536> q{};
+    for (std::size_t i = 0; i < q.size(); ++i) {
+      const double p = (static_cast<double>(i) + 0.5) / 65536.0;
+      double lo = -9.0, hi = 9.0;
+      for (int it = 0; it < 48; ++it) {
+        const double mid = 0.5 * (lo + hi);
+        (0.5 * std::erfc(-mid / std::numbers::sqrt2) < p ? lo : hi) = mid;
+      }
+      q[i] = static_cast<float>(0.5 * (lo + hi));
+    }
+    return q;
+  }();
+  return table;
 }
 
+/// Adds N(0, std_grey²) to every channel and rounds back to 8 bits; four draws per 64-bit word of `rng`.
+/// ≈ 2 ns per value (a Box–Muller draw per value cost ≈ 20× the render at 640×480).
 void add_noise(std::vector<std::uint8_t>& rgb, double std_grey, std::mt19937_64& rng) {
   if (std_grey <= 0) return;
+  const std::array<float, 65536>& q = normal_quantiles();
+  const float s = static_cast<float>(std_grey);
+  std::uint64_t word = 0;
+  int left = 0;
   for (auto& c : rgb) {
-    const double v = c + std_grey * normal(rng);
-    c = static_cast<std::uint8_t>(std::clamp(std::lround(v), 0L, 255L));
+    if (left == 0) {
+      word = rng();
+      left = 4;
+    }
+    const float v = static_cast<float>(c) + s * q[word & 0xffffu];
+    word >>= 16;
+    --left;
+    // round half up without a libm call: v > −256 for every σ the scenario allows (≤ 50, |q| < 4.3)
+    c = static_cast<std::uint8_t>(std::clamp(static_cast<int>(v + 256.5f) - 256, 0, 255));
   }
 }
 
