@@ -3,12 +3,13 @@
 
 #include <Eigen/Core>
 #include <stdexcept>
+#include "common/arm_joint_count.h"
 #include "common/user_input_error.h"
 
 namespace vsgrasp::control {
 
 /// Number of arm joints (J1 waist .. J5 wrist roll); the gripper jaws are not part of the arm.
-inline constexpr int kNumArmJoints = 5;
+inline constexpr int kNumArmJoints = vsgrasp::kNumArmJoints;  // common/arm_joint_count.h
 
 using Vector5d = Eigen::Matrix<double, kNumArmJoints, 1>;
 /// Geometric Jacobian, rows [v (3, m/s); omega (3, rad/s)], columns the 5 joints (rad/s).

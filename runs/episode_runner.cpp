@@ -87,9 +87,9 @@ std::string indexed(const char* prefix, int index, const char* suffix = "") {
 
 std::vector<std::string> trajectory_columns() {
   std::vector<std::string> cols = {"time_s", "phase"};
-  for (int j = 1; j <= 5; ++j) cols.push_back(indexed("q", j, "_rad"));
-  for (int j = 1; j <= 5; ++j) cols.push_back(indexed("qd", j, "_radps"));
-  for (int j = 1; j <= 5; ++j) cols.push_back(indexed("cmd", j));
+  for (int j = 1; j <= control::kNumArmJoints; ++j) cols.push_back(indexed("q", j, "_rad"));
+  for (int j = 1; j <= control::kNumArmJoints; ++j) cols.push_back(indexed("qd", j, "_radps"));
+  for (int j = 1; j <= control::kNumArmJoints; ++j) cols.push_back(indexed("cmd", j));
   for (const char* c :
        {"opening_m", "cube_x_m", "cube_y_m", "cube_z_m", "cube_qw", "cube_qx", "cube_qy", "cube_qz",
         "tcp_x_m", "tcp_y_m", "tcp_z_m", "left_force_n", "right_force_n", "face_status"}) {
@@ -159,9 +159,9 @@ void write_trajectory_row(CsvWriter& log, const sim::World& world, const std::st
   const Eigen::VectorXd q = world.joint_positions(), qd = world.joint_velocities();
   const Eigen::Quaterniond rot(truth.cube_pose.linear());
   log.add(world.time_s()).add(phase);
-  for (int j = 0; j < 5; ++j) log.add(q(j));
-  for (int j = 0; j < 5; ++j) log.add(qd(j));
-  for (int j = 0; j < 5; ++j) log.add(cmd.value(j));
+  for (int j = 0; j < control::kNumArmJoints; ++j) log.add(q(j));
+  for (int j = 0; j < control::kNumArmJoints; ++j) log.add(qd(j));
+  for (int j = 0; j < control::kNumArmJoints; ++j) log.add(cmd.value(j));
   log.add(world.gripper_opening_m());
   for (int k = 0; k < 3; ++k) log.add(truth.cube_pose.translation()(k));
   log.add(rot.w()).add(rot.x()).add(rot.y()).add(rot.z());

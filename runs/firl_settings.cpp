@@ -20,8 +20,8 @@ learning::FirlConfig firl_config(const Scenario& scenario, const RunOptions& opt
   const FirlSpec& f = scenario.controller.firl;
   learning::FirlConfig c;
   c.net.n_units = f.n_units;
-  c.net.n_inputs = 8;   // x, y error of the 4 corners
-  c.net.n_outputs = 5;  // the RV-M2's 5 joints
+  c.net.n_inputs = 8;                        // x, y error of the 4 corners
+  c.net.n_outputs = control::kNumArmJoints;  // the RV-M2's 5 joints
   c.rule = learning::learning_rule_from_string(firl_rule(scenario, options));
   c.learning_rate = f.learning_rate;
   c.initial_weight_stddev = f.init_weight_std;

@@ -9,6 +9,7 @@
 #include <memory>
 #include <string>
 #include <vector>
+#include "common/arm_joint_count.h"
 
 #include "sim/contact.h"
 #include "sim/joint_reference.h"
@@ -29,7 +30,7 @@ enum class Finger { kLeft, kRight };
 /// Entry points check sizes and throw std::invalid_argument ("expected 5 joint values, got N").
 class World {
  public:
-  static constexpr int kNumArmJoints = 5;
+  static constexpr int kNumArmJoints = vsgrasp::kNumArmJoints;  // common/arm_joint_count.h
 
   /// Loads config.urdf_path (default assets/rvm2/rvm2.urdf) and builds the world.
   /// Throws UrdfError for a bad URDF and std::invalid_argument for a bad config (the message names
