@@ -94,6 +94,7 @@ void train(const TrainArgs& args) {
   int first = 0;
   double wall_before = 0;
   std::vector<CurveRow> curve;
+  std::string last_weights;  // the checkpoint's weights file, replaced after each episode
   if (args.resume) {
     if (!fs::exists(dir / kState))
       throw ScenarioError("--resume: no checkpoint " + (dir / kState).string() +
@@ -113,7 +114,8 @@ void train(const TrainArgs& args) {
     wall_before = st["wall_s"].get<double>();
     fs::resize_file(dir / kCurve, st["curve_bytes"].get<std::uintmax_t>());
     fs::resize_file(dir / kResults, st["results_bytes"].get<std::uintmax_t>());
-    const std::string weights = (dir / st["weights_file"].get<std::string>()).string();
+    last_weights = st["weights_file"].get<std::string>();
+    const std::string weights = (dir / last_weights).string();
     learning::apply_weights(learning::load_weights(weights), *learner, weights);
     curve = read_learning_curve(dir / kCurve);
     std::cerr << "vsgrasp train: resuming " << dir.string() << " at episode " << first << "\n";
@@ -169,12 +171,9 @@ void train(const TrainArgs& args) {
     st["results_bytes"] = fs::file_size(dir / kResults);
     st["weights_file"] = name;
     st["wall_s"] = wall;
-    const std::string old =
-        fs::exists(dir / kState)
-            ? nlohmann::ordered_json::parse(std::ifstream(dir / kState))["weights_file"].get<std::string>()
-            : "";
     write_file_atomically(dir / kState, st.dump(2) + "\n");
-    if (!old.empty() && old != name) fs::remove(dir / old);
+    if (!last_weights.empty() && last_weights != name) fs::remove(dir / last_weights);
+    last_weights = name;
     // progress
     const int done = ep + 1 - first;
     const double per = (wall - wall_before) / done;

@@ -15,14 +15,11 @@ struct UrdfdomErrorCapture::Handler : console_bridge::OutputHandler {
   }
 };
 
-UrdfdomErrorCapture::UrdfdomErrorCapture() : handler_(new Handler) {
-  console_bridge::useOutputHandler(handler_);
+UrdfdomErrorCapture::UrdfdomErrorCapture() : handler_(std::make_unique<Handler>()) {
+  console_bridge::useOutputHandler(handler_.get());
 }
 
-UrdfdomErrorCapture::~UrdfdomErrorCapture() {
-  console_bridge::restorePreviousOutputHandler();
-  delete handler_;
-}
+UrdfdomErrorCapture::~UrdfdomErrorCapture() { console_bridge::restorePreviousOutputHandler(); }
 
 const std::vector<std::string>& UrdfdomErrorCapture::errors() const { return handler_->errors; }
 

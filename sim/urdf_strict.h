@@ -4,6 +4,7 @@
 // error (sim::UrdfError, exit 2) naming the link or joint and the value.
 #pragma once
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -22,7 +23,7 @@ class UrdfdomErrorCapture {
 
  private:
   struct Handler;
-  Handler* handler_;
+  std::unique_ptr<Handler> handler_;
 };
 
 /// Plausible-range checks of a parsed model (lengths, masses, inertias, limits, damping, friction);
