@@ -4,7 +4,9 @@ set(RUNS_SOURCES
   oracle_controller.cpp episode_runner.cpp run_command.cpp camera_rig.cpp frame_export.cpp
   closed_loop_factory.cpp ibvs_episode_controller.cpp line_chart.cpp episode_plot.cpp
   firl_settings.cpp firl_servo.cpp firl_episode_controller.cpp fig7.cpp train_command.cpp learning_curve.cpp
-  provenance.cpp critic_command.cpp)
+  provenance.cpp critic_command.cpp scenario_overrides.cpp scenario_yaml.cpp
+  config_command.cpp shard.cpp run_summary.cpp results_log.cpp episode_pool.cpp run_manifest.cpp
+  run_progress.cpp run_folder.cpp merge_command.cpp)
 
 add_library(vsgrasp_runs STATIC ${RUNS_SOURCES})
 target_include_directories(vsgrasp_runs PUBLIC ${CMAKE_SOURCE_DIR})
@@ -18,3 +20,7 @@ target_link_libraries(vsgrasp PRIVATE vsgrasp_runs)
 vsgrasp_add_unit_tests(runs_tests LIBS vsgrasp_runs SOURCES
   test/scenario_test.cpp test/judge_test.cpp test/seeding_test.cpp test/episode_setup_test.cpp
   test/firl_servo_test.cpp test/judge_decides_test.cpp test/critic_command_test.cpp)
+
+# manifest.json names the library versions this binary was built with
+set_source_files_properties(run_manifest.cpp PROPERTIES COMPILE_DEFINITIONS
+  "VSGRASP_BULLET_VERSION=\"${BULLET_VERSION}\";VSGRASP_URDFDOM_VERSION=\"${URDFDOM_VERSION}\";VSGRASP_FUZZYLITE_VERSION=\"${FUZZYLITE_VERSION}\";VSGRASP_YAMLCPP_VERSION=\"${yaml-cpp_VERSION}\"")

@@ -5,7 +5,9 @@
 #include <iostream>
 
 #include "common/user_input_error.h"
+#include "runs/config_command.h"
 #include "runs/critic_command.h"
+#include "runs/merge_command.h"
 #include "runs/provenance.h"
 #include "runs/run_command.h"
 #include "runs/train_command.h"
@@ -13,10 +15,16 @@
 int main(int argc, char** argv) {
   CLI::App app{"vsgrasp: visual servoing and grasping of a moving cube with a simulated RV-M2"};
   app.require_subcommand(1);
+  app.footer(
+      "Exit codes: 0 success (also a run whose episodes failed to grasp: see summary.json), 1 runtime "
+      "failure (EGL, I/O, a worker died), 2 bad input (a file, key, value or flag; the message names it "
+      "and the fix); a signal gives 128 + its number (130 Ctrl-C, 137 kill -9).");
   vsgrasp::runs::remember_command_line(argc, argv);
   vsgrasp::runs::add_run_command(app);
   vsgrasp::runs::add_train_command(app);
   vsgrasp::runs::add_critic_command(app);
+  vsgrasp::runs::add_config_command(app);
+  vsgrasp::runs::add_merge_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

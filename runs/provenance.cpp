@@ -49,17 +49,22 @@ std::string source_commit(const std::string& exclude) {
   return status.empty() ? head : head + "-dirty";
 }
 
-std::string file_hash(const std::filesystem::path& path) {
-  if (path.empty()) return "";
-  std::ifstream in(path, std::ios::binary);
-  std::uint64_t h = 0xcbf29ce484222325ULL;
-  for (std::istreambuf_iterator<char> it(in), end; it != end; ++it) {
-    h ^= static_cast<unsigned char>(*it);
+std::string text_hash(std::string_view bytes) {
+  std::uint64_t h = 0xcbf29ce484222325ULL;  // FNV-1a 64
+  for (const char c : bytes) {
+    h ^= static_cast<unsigned char>(c);
     h *= 0x100000001b3ULL;
   }
   char buf[17];
   std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
   return buf;
+}
+
+std::string file_hash(const std::filesystem::path& path) {
+  if (path.empty()) return "";
+  std::ifstream in(path, std::ios::binary);
+  const std::string bytes{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  return text_hash(bytes);
 }
 
 }  // namespace vsgrasp::runs

@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <string>
+#include <string_view>
 
 namespace vsgrasp::runs {
 
@@ -18,6 +19,8 @@ const std::string& remembered_command_line();
 /// given); "unknown" when git or the repository is not there.
 std::string source_commit(const std::string& exclude = "");
 
+/// FNV-1a 64-bit hash of some bytes, as 16 hex digits.
+std::string text_hash(std::string_view bytes);
 /// FNV-1a 64-bit hash of a file's bytes, as 16 hex digits ("" for an empty path).
 std::string file_hash(const std::filesystem::path& path);
 

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cstring>
-#include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <map>
@@ -13,177 +12,173 @@
 
 #include "control/arm_kinematics.h"
 #include "runs/cli_checks.h"
-#include "runs/episode_plot.h"
-#include "runs/episode_runner.h"
+#include "runs/episode_pool.h"
 #include "runs/episode_setup.h"
 #include "runs/firl_settings.h"
+#include "runs/results_log.h"
+#include "runs/run_folder.h"
+#include "runs/run_manifest.h"
 #include "runs/run_output.h"
-#include "runs/scenario.h"
+#include "runs/run_progress.h"
+#include "runs/run_summary.h"
+#include "runs/scenario_overrides.h"
 #include "runs/seeding.h"
 #include "sim/urdf_model.h"
 
 namespace vsgrasp::runs {
 namespace {
 
+using Json = nlohmann::ordered_json;
+
 struct RunArgs {
   std::string scenario_file;
   std::string out_dir;
+  std::string resume_dir;
   bool overwrite = false;
   int episodes = 10;
   int first_episode = 0;
   std::uint64_t seed = 1;
   std::string urdf_path;
   double speed_mps = -1;
+  std::vector<std::string> sets;
+  std::string shard;
+  int jobs = 1;
+  bool quiet = false;
   RunOptions options;
 };
 
-double median(std::vector<double> v) {
-  if (v.empty()) return -1;
-  std::sort(v.begin(), v.end());
-  const size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
+/// A run with every input checked; nothing is written yet.
+struct PreparedRun {
+  Scenario scenario;
+  std::optional<FirlResources> firl;
+  Shard shard;
+  std::vector<int> episodes;  // this shard's, in run order
+  Json identity, header;
+  std::string out;
+};
 
-nlohmann::ordered_json summarise(const Scenario& scenario, const RunArgs& args,
-                                 const std::vector<EpisodeResult>& results) {
-  int successes = 0;
-  double sim_s = 0;
-  std::map<std::string, int> outcomes;
-  std::vector<double> grasp_times, final_errs, tracking_errs;
-  for (const auto& r : results) {
-    const auto number = [&](const char* key, std::vector<double>& to) {
-      if (r.extra.contains(key) && r.extra[key].is_number()) to.push_back(r.extra[key].get<double>());
-    };
-    number("final_image_err_px", final_errs);
-    number("median_tracking_err_px", tracking_errs);
-    successes += r.success();
-    sim_s += r.sim_time_s;
-    ++outcomes[to_string(r.outcome)];
-    if (r.success()) grasp_times.push_back(r.time_to_grasp_s);
-  }
-  nlohmann::ordered_json j;
-  j["scenario"] = scenario.name;
-  j["scenario_file"] = scenario.file;
-  j["controller"] = args.options.controller;
-  j["base_seed"] = args.seed;
-  j["first_episode"] = args.first_episode;
-  j["episodes"] = results.size();
-  j["successes"] = successes;
-  j["success_rate"] = results.empty() ? 0.0 : static_cast<double>(successes) / results.size();
-  j["outcomes"] = outcomes;
-  j["median_time_to_grasp_s"] =
-      grasp_times.empty() ? nlohmann::ordered_json() : nlohmann::ordered_json(median(grasp_times));
-  // closed-loop controllers: medians over the episodes that reached the descent / tracked
-  if (!final_errs.empty() || !tracking_errs.empty()) {
-    const auto med = [&](const std::vector<double>& v) {
-      return v.empty() ? nlohmann::ordered_json() : nlohmann::ordered_json(median(v));
-    };
-    j["predictor"] = args.options.predictor;
-    j["median_final_image_err_px"] = med(final_errs);
-    j["median_tracking_err_px"] = med(tracking_errs);
-  }
-  if (args.options.controller == "firl") {
-    std::vector<double> shares;
-    for (const auto& r : results)
-      if (r.extra.contains("net_share") && r.extra.value("servo_frames", 0) > 0)
-        shares.push_back(r.extra["net_share"].get<double>());
-    j["rule"] = firl_rule(scenario, args.options);
-    j["weights"] = args.options.weights.empty() ? default_weights_path(firl_rule(scenario, args.options))
-                                                : args.options.weights;
-    j["frozen"] = args.options.freeze;
-    j["median_net_share"] =
-        shares.empty() ? nlohmann::ordered_json() : nlohmann::ordered_json(median(shares));
-  }
-  j["sim_time_s"] = sim_s;
-  // no wall time here: it goes to stderr and timing.json, so summary.json is reproducible byte for byte
-  return j;
-}
-
-void run(const RunArgs& args) {
-  // validate everything before any output exists
-  Scenario scenario = args.scenario_file.empty() ? default_scenario() : load_scenario(args.scenario_file);
-  if (args.speed_mps >= 0) scenario.motion.speed_mps = {args.speed_mps, args.speed_mps};
-  validate(scenario);
-  RunOutput output(args.out_dir.empty() ? "out/" + scenario.name : args.out_dir, args.overwrite);
+PreparedRun prepare(const RunArgs& args) {
+  PreparedRun p;
+  std::vector<ScenarioOverride> overrides;
+  for (const auto& s : args.sets) overrides.push_back(parse_override(s));
+  if (args.speed_mps >= 0) overrides.push_back({"motion.speed_mps", Json(args.speed_mps).dump()});
+  p.scenario = load_scenario(args.scenario_file, overrides);
   check_run_options(args.options);
   if (!args.urdf_path.empty()) {
     sim::load_urdf(args.urdf_path);  // throws UrdfError naming the file and the problem
     control::ArmKinematics::from_urdf_file(args.urdf_path);
   }
-  std::optional<FirlResources> firl;
   if (args.options.controller == "firl") {
-    firl.emplace();
-    firl->initial = initial_firl_weights(scenario, args.options, args.seed);  // exit 2 on a bad file
+    p.firl.emplace();
+    p.firl->initial = initial_firl_weights(p.scenario, args.options, args.seed);  // exit 2 on a bad file
   } else if (!args.options.weights.empty() || args.options.freeze || !args.options.rule.empty()) {
     throw ScenarioError("--weights, --freeze and --rule apply to --controller firl only (got --controller " +
                         args.options.controller + ")");
   }
-  // one EGL context for the whole run; throws render::EglError (what to install or set) if none works
-  auto renderer = render::Renderer::create();
-  EpisodeResources resources;
-  resources.renderer = renderer.get();
-  resources.urdf_path = args.urdf_path;
-  resources.firl = firl ? &*firl : nullptr;
-
-  // every episode's draws must succeed before anything is written
-  for (int i = 0; i < args.episodes; ++i)
-    draw_episode_setup(scenario, episode_seed(args.seed, args.first_episode + i));
-
-  output.begin();
-  std::ofstream results_file(output.staging_dir() / "results.jsonl");
-  std::vector<EpisodeResult> results;
-  nlohmann::ordered_json parts =
-      nlohmann::ordered_json::object();  // per-part wall time summed over the episodes (episode timing.json)
-  const auto start = std::chrono::steady_clock::now();
-  for (int i = 0; i < args.episodes; ++i) {
-    const int episode = args.first_episode + i;
-    const std::uint64_t seed = episode_seed(args.seed, episode);
-    EpisodeResult r =
-        run_episode(scenario, args.options, resources, episode, seed, output.episode_dir(episode));
-    results_file << to_json(r).dump() << "\n" << std::flush;
-    write_file_atomically(output.episode_dir(episode) / "timing.json", r.timing.dump(2) + "\n");
-    for (const auto& [key, value] : r.timing.items()) {
-      if (value.is_number()) parts[key] = parts.value(key, 0.0) + value.get<double>();
-    }
-    write_episode_plot(output.episode_dir(episode) / "trajectory.csv",
-                       output.episode_dir(episode) / "plot.png");
-    results.push_back(r);
-    const int successes =
-        static_cast<int>(std::count_if(results.begin(), results.end(), [](auto& x) { return x.success(); }));
-    std::cerr << "episode " << std::setw(4) << episode << "  [" << i + 1 << "/" << args.episodes << "]  "
-              << std::setw(16) << std::left << to_string(r.outcome) << std::right << "  sim " << std::fixed
-              << std::setprecision(1) << r.sim_time_s << " s, wall " << r.wall_s << " s   successes "
-              << successes << "/" << i + 1 << (r.reason.empty() || r.success() ? "" : "   (" + r.reason + ")")
-              << std::defaultfloat << "\n";
+  if (!args.resume_dir.empty() && !args.out_dir.empty() && args.resume_dir != args.out_dir) {
+    throw ScenarioError("--resume " + args.resume_dir + " and --out " + args.out_dir +
+                        " name different folders: --resume DIR is the output folder; drop --out");
   }
-  results_file.close();
+  p.out = !args.resume_dir.empty() ? args.resume_dir
+          : !args.out_dir.empty()  ? args.out_dir
+                                   : "out/" + p.scenario.name;
+  p.shard = args.shard.empty() ? shard_from_environment() : parse_shard(args.shard);
+  p.episodes = shard_episodes(args.first_episode, args.episodes, p.shard);
+  // every episode's draws must succeed before anything is written
+  for (const int e : p.episodes) draw_episode_setup(p.scenario, episode_seed(args.seed, e));
+  p.identity =
+      run_identity(p.scenario, args.options, args.seed, args.first_episode, args.episodes, args.urdf_path);
+  p.header = summary_header(p.scenario, args.options, args.seed, args.first_episode);
+  return p;
+}
+
+void print_timing(const Json& timing, const Json& parts) {
+  if (!parts.contains("wall_s") || parts["wall_s"].get<double>() <= 0) return;
+  const double w = parts["wall_s"].get<double>();
+  std::cerr << std::fixed << std::setprecision(2) << "vsgrasp: real-time factor "
+            << timing["real_time_factor"].get<double>() << " (" << timing["episodes_run"].get<int>()
+            << " episodes, wall " << timing["wall_s"].get<double>() << " s, " << timing["jobs"].get<int>()
+            << " jobs); episode wall time:";
+  for (const char* k :
+       {"physics_s", "render_s", "perception_s", "control_s", "logging_s", "export_s", "other_s"}) {
+    const double v = parts.value(k, 0.0);
+    std::cerr << " " << std::string(k, std::strlen(k) - 2) << " " << v << " s (" << std::setprecision(1)
+              << 100.0 * v / w << " %)" << std::setprecision(2);
+  }
+  std::cerr << std::defaultfloat << "\n";
+}
+
+void run(const RunArgs& args) {
+  PreparedRun p = prepare(args);
+  RunFolder folder =
+      open_run_folder(p.out, args.overwrite, !args.resume_dir.empty(), p.identity, p.shard, p.episodes);
+  if (folder.already_complete) {
+    std::cerr << "vsgrasp: " << p.out << " already holds this run, complete; nothing to do\n";
+    return;
+  }
+  std::vector<int> remaining(p.episodes.begin() + static_cast<long>(folder.lines.size()), p.episodes.end());
+  const int jobs =
+      std::min<int>(args.jobs == 0 ? usable_cores() : args.jobs, std::max<std::size_t>(1, remaining.size()));
+
+  EpisodeJob job;
+  job.scenario = &p.scenario;
+  job.options = &args.options;
+  job.base_seed = args.seed;
+  job.urdf_path = args.urdf_path;
+  job.firl = p.firl ? &*p.firl : nullptr;
+  job.episode_dir = [&folder](int e) { return folder.output.episode_dir(e); };
+  // the EGL contexts (one per worker); throws render::EglError (what to install or set) if none works
+  EpisodePool pool(job, jobs);
+  folder.write_manifest({p.identity, p.header, p.shard, &p.scenario, jobs, pool.gl_info()});
+
+  ResultsLog log(folder.output.staging_dir() / "results.jsonl");
+  std::vector<std::string> lines = folder.lines;
+  int successes = 0;
+  for (const auto& l : lines) successes += Json::parse(l).value("success", false);
+  RunProgress progress(static_cast<int>(p.episodes.size()), static_cast<int>(lines.size()), successes,
+                       args.quiet);
+  std::map<int, EpisodeReport> waiting;  // finished out of order, not yet in results.jsonl
+  Json parts = Json::object();           // per-part wall time summed over this process's episodes
+  double sim_here = 0;
+  const auto start = std::chrono::steady_clock::now();
+  pool.run(remaining, [&](const EpisodeReport& r) {
+    const Json result = Json::parse(r.line);
+    progress.episode_done(r.episode, result.value("success", false), result.value("outcome", std::string()),
+                          result.value("reason", std::string()));
+    sim_here += result.value("sim_time_s", 0.0);
+    for (const auto& [key, value] : r.timing.items())
+      if (value.is_number()) parts[key] = parts.value(key, 0.0) + value.get<double>();
+    waiting.emplace(r.episode, r);
+    // results.jsonl keeps the run's episode order, whichever worker finished first
+    while (lines.size() < p.episodes.size() && waiting.count(p.episodes[lines.size()])) {
+      auto it = waiting.find(p.episodes[lines.size()]);
+      log.append(it->second.line);
+      lines.push_back(it->second.line);
+      waiting.erase(it);
+    }
+  });
+  progress.finish();
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  const auto summary = summarise(scenario, args, results);
-  write_file_atomically(output.staging_dir() / "summary.json", summary.dump(2) + "\n");
-  nlohmann::ordered_json timing;
+
+  std::vector<Json> results;
+  for (const auto& l : lines) results.push_back(Json::parse(l));
+  const Json summary = summarise(p.header, results);
+  write_file_atomically(folder.output.staging_dir() / "summary.json", summary.dump(2) + "\n");
+  Json timing;
   timing["wall_s"] = wall_s;
-  timing["real_time_factor"] = wall_s > 0 ? summary["sim_time_s"].get<double>() / wall_s : 0.0;
+  timing["episodes_run"] = static_cast<int>(remaining.size());
+  timing["jobs"] = jobs;
+  timing["real_time_factor"] = wall_s > 0 ? sim_here / wall_s : 0.0;
   parts.erase("real_time_factor");
   timing["episodes_total"] = parts;
-  timing["camera"] = {{"width", scenario.camera.width}, {"height", scenario.camera.height}};
-  write_file_atomically(output.staging_dir() / "timing.json", timing.dump(2) + "\n");
-  output.commit();
-  if (parts.contains("wall_s") && parts["wall_s"].get<double>() > 0) {
-    const double w = parts["wall_s"].get<double>();
-    std::cerr << std::fixed << std::setprecision(2) << "vsgrasp: real-time factor "
-              << timing["real_time_factor"].get<double>() << " (sim " << summary["sim_time_s"].get<double>()
-              << " s / wall " << wall_s << " s); episode wall time:";
-    for (const char* k :
-         {"physics_s", "render_s", "perception_s", "control_s", "logging_s", "export_s", "other_s"}) {
-      const double v = parts.value(k, 0.0);
-      std::cerr << " " << std::string(k, std::strlen(k) - 2) << " " << v << " s (" << std::setprecision(1)
-                << 100.0 * v / w << " %)" << std::setprecision(2);
-    }
-    std::cerr << std::defaultfloat << "\n";
-  }
+  timing["camera"] = {{"width", p.scenario.camera.width}, {"height", p.scenario.camera.height}};
+  write_file_atomically(folder.output.staging_dir() / "timing.json", timing.dump(2) + "\n");
+  folder.output.commit();
+  if (!args.quiet) print_timing(timing, parts);
   std::cerr << "vsgrasp: " << summary["successes"] << "/" << summary["episodes"] << " grasped ("
-            << scenario.name << ", " << args.options.controller << ") -> " << output.final_dir().string()
-            << "\n";
+            << p.scenario.name << ", " << args.options.controller
+            << (p.shard.count > 1 ? ", shard " + to_string(p.shard) : "") << ") -> "
+            << folder.output.final_dir().string() << "\n";
 }
 
 }  // namespace
@@ -198,7 +193,9 @@ void add_run_command(CLI::App& app) {
       ->check(CLI::IsMember({"none", "kalman"}))
       ->capture_default_str();
   cmd->add_option("--scenario", args->scenario_file, "scenario YAML (default: built-in paper set-up)");
-  cmd->add_option("--episodes", args->episodes, "number of episodes")
+  cmd->add_option("--set", args->sets,
+                  "override a scenario key, KEY=VALUE (repeatable), e.g. --set motion.speed_mps=0.02");
+  cmd->add_option("--episodes", args->episodes, "number of episodes of the whole run (all shards)")
       ->check(CLI::Range(1, 100000))
       ->capture_default_str();
   cmd->add_option(
@@ -210,9 +207,19 @@ void add_run_command(CLI::App& app) {
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
   cmd->add_option("--out", args->out_dir, "output folder (default out/<scenario name>)");
+  cmd->add_option("--resume", args->resume_dir,
+                  "output folder of an interrupted run of the same command: redo only its unfinished "
+                  "episodes (starts the run if the folder does not exist)");
+  cmd->add_option("--jobs", args->jobs, "worker processes, each with its own EGL context (0: one per core)")
+      ->check(CLI::Range(0, 256))
+      ->capture_default_str();
+  cmd->add_option("--shard", args->shard,
+                  "i/N: run every N-th episode starting at the i-th (default: from SLURM_ARRAY_TASK_ID "
+                  "and SLURM_ARRAY_TASK_COUNT, else 0/1); combine the shards with `vsgrasp merge`");
+  cmd->add_flag("--quiet", args->quiet, "no progress lines (errors and the final line only)");
   cmd->add_option("--urdf", args->urdf_path, "robot description (default assets/rvm2/rvm2.urdf)");
-  cmd->add_flag("--overwrite", args->overwrite, "replace an existing output folder");
-  cmd->add_option("--speed-mps", args->speed_mps, "override the cube speed (motion.speed_mps), m/s")
+  cmd->add_flag("--overwrite", args->overwrite, "replace an existing output folder (or an interrupted run)");
+  cmd->add_option("--speed-mps", args->speed_mps, "override the cube speed (--set motion.speed_mps=X), m/s")
       ->check(kFiniteNumber & CLI::Range(0.0, 0.2));
   cmd->add_option("--frames", args->options.frames_every, "export every K-th camera frame as PNG (0: none)")
       ->check(CLI::Range(0, 1000000));

@@ -29,7 +29,8 @@ void RunOutput::begin() {
   fs::remove_all(staging_, ec);
   fs::create_directories(staging_, ec);
   if (ec) {
-    throw std::runtime_error("cannot create output folder " + staging_.string() + ": " + ec.message());
+    throw ScenarioError("cannot create output folder " + staging_.string() + ": " + ec.message() +
+                        " (choose a writable --out)");
   }
 }
 

@@ -16,8 +16,11 @@ class RunOutput {
   /// ScenarioError naming it and the --overwrite flag. Creates nothing yet.
   RunOutput(std::filesystem::path final_dir, bool overwrite);
 
-  /// Creates the staging folder DIR.partial (a stale one from an interrupted run is removed).
+  /// Creates the staging folder DIR.partial (a stale one from an interrupted run is removed). Throws
+  /// ScenarioError naming the folder when it cannot be created (not writable, a file on the path, ...).
   void begin();
+  /// Keeps the staging folder of an interrupted run (`vsgrasp run --resume`).
+  void continue_staging() {}
   /// The folder to write into while the run is in progress.
   const std::filesystem::path& staging_dir() const { return staging_; }
   /// A per-episode sub-folder, e.g. episode_0003/, created on demand.

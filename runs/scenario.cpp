@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "runs/scenario_overrides.h"
+
 namespace vsgrasp::runs {
 namespace {
 
@@ -117,8 +119,14 @@ std::string to_string(MotionType type) {
 
 Scenario default_scenario() { return Scenario{}; }
 
-Scenario load_scenario(const std::string& path) {
-  YamlMap root = YamlMap::load_file(path);
+Scenario load_scenario(const std::string& path, const std::vector<ScenarioOverride>& overrides) {
+  YAML::Node tree = path.empty() ? YAML::Node(YAML::NodeType::Map) : YamlMap::parse_file(path);
+  std::string label = path.empty() ? "built-in scenario" : path;
+  for (const auto& o : overrides) {
+    apply_override(tree, o);
+    label += (&o == &overrides.front() ? " with --set " : ", --set ") + o.key + "=" + o.value;
+  }
+  YamlMap root = YamlMap::from_root(tree, label);
   Scenario s = default_scenario();
   s.file = path;
   s.name = root.text("name", s.name);
@@ -131,6 +139,7 @@ Scenario load_scenario(const std::string& path) {
   read_judge(root.map("judge"), s.judge);
   read_controller(root.map("controller"), s.controller);
   root.finish();
+  s.resolved = root.resolved();
   validate(s);
   return s;
 }

@@ -105,6 +105,9 @@ struct ControllerSpec {
 struct Scenario {
   std::string name = "default";
   std::string file;  // where it was loaded from ("" = built-in defaults)
+  /// Every key with the value used (file, --set or default), as load_scenario read them: the resolved
+  /// scenario of manifests, hashes and `vsgrasp config` (runs/scenario_yaml.h). Empty for Scenario{}.
+  ResolvedTree resolved;
   double episode_timeout_s = 40.0;
   CubeSpec cube;
   MotionSpec motion;
@@ -130,8 +133,15 @@ inline double camera_frame_period_s(const CameraSpec& camera) {
 /// The defaults (the paper's set-up: 10 mm/s straight line in XY, random start and heading).
 Scenario default_scenario();
 
-/// Loads and validates a scenario file. Throws ScenarioError naming the file, key and allowed range.
-Scenario load_scenario(const std::string& path);
+/// `--set KEY=VALUE`: a dotted scenario key (motion.speed_mps) and a YAML value, applied over the file.
+struct ScenarioOverride {
+  std::string key;
+  std::string value;
+};
+
+/// Loads and validates a scenario file ("" = the built-in defaults), with `overrides` applied on top.
+/// Throws ScenarioError naming the file (or the --set), key and allowed range.
+Scenario load_scenario(const std::string& path, const std::vector<ScenarioOverride>& overrides = {});
 
 /// Checks cross-field constraints (e.g. the reach band contains the start band). Throws ScenarioError.
 void validate(const Scenario& scenario);

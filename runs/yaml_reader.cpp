@@ -23,8 +23,12 @@ std::string describe(const YAML::Node& value) {
 
 }  // namespace
 
-YamlMap::YamlMap(YAML::Node node, std::string key_path, std::shared_ptr<const std::string> file)
-    : node_(std::move(node)), key_path_(std::move(key_path)), file_(std::move(file)) {
+YamlMap::YamlMap(YAML::Node node, std::string key_path, std::shared_ptr<const std::string> file,
+                 std::shared_ptr<ResolvedTree> resolved)
+    : node_(std::move(node)),
+      key_path_(std::move(key_path)),
+      file_(std::move(file)),
+      resolved_(std::move(resolved)) {
   // yaml-cpp keeps both entries of a duplicated key and lookups see the first: refuse it
   if (!node_.IsMap()) return;
   std::map<std::string, int> line_of;
@@ -41,8 +45,17 @@ YamlMap::YamlMap(YAML::Node node, std::string key_path, std::shared_ptr<const st
   }
 }
 
-YamlMap YamlMap::load_file(const std::string& path) {
-  auto file = std::make_shared<const std::string>(path);
+YamlMap YamlMap::load_file(const std::string& path) { return from_root(parse_file(path), path); }
+
+YamlMap YamlMap::from_root(YAML::Node root, const std::string& label) {
+  if (!root.IsMap()) {
+    throw ScenarioError(label + ": a scenario must be a YAML mapping of sections (cube:, motion:, ...)");
+  }
+  return YamlMap(root, "", std::make_shared<const std::string>(label),
+                 std::make_shared<ResolvedTree>(ResolvedTree::object()));
+}
+
+YAML::Node YamlMap::parse_file(const std::string& path) {
   if (!std::filesystem::is_regular_file(path)) {
     throw ScenarioError(path +
                         ": scenario file not found (give an existing .yaml file, e.g. "
@@ -57,7 +70,22 @@ YamlMap YamlMap::load_file(const std::string& path) {
   if (!root.IsMap()) {
     throw ScenarioError(path + ": a scenario file must be a YAML mapping of sections (cube:, motion:, ...)");
   }
-  return YamlMap(root, "", file);
+  return root;
+}
+
+ResolvedTree& YamlMap::resolved_section() {
+  ResolvedTree* at = resolved_.get();
+  std::size_t begin = 0;
+  while (!key_path_.empty() && begin <= key_path_.size()) {
+    const std::size_t dot = std::min(key_path_.find('.', begin), key_path_.size());
+    at = &(*at)[key_path_.substr(begin, dot - begin)];
+    begin = dot + 1;
+  }
+  return *at;
+}
+
+void YamlMap::record(const std::string& key, ResolvedTree value) {
+  if (resolved_) resolved_section()[key] = std::move(value);
 }
 
 std::string YamlMap::full_key(const std::string& key) const {
@@ -100,73 +128,97 @@ double YamlMap::parse_number(const std::string& key, const YAML::Node& value, do
 
 double YamlMap::number(const std::string& key, double fallback, double lo, double hi) {
   const YAML::Node value = get(key);
-  if (!value.IsDefined() || value.IsNull()) return fallback;
-  return parse_number(key, value, lo, hi);
+  const double x = !value.IsDefined() || value.IsNull() ? fallback : parse_number(key, value, lo, hi);
+  record(key, x);
+  return x;
 }
 
 int YamlMap::integer(const std::string& key, int fallback, int lo, int hi) {
   const YAML::Node value = get(key);
-  if (!value.IsDefined() || value.IsNull()) return fallback;
-  const double x = parse_number(key, value, lo, hi);
-  if (x != std::floor(x))
-    fail(key, value, "expected a whole number in " + range_text(lo, hi) + ", got " + describe(value));
-  return static_cast<int>(x);
+  int n = fallback;
+  if (value.IsDefined() && !value.IsNull()) {
+    const double x = parse_number(key, value, lo, hi);
+    if (x != std::floor(x))
+      fail(key, value, "expected a whole number in " + range_text(lo, hi) + ", got " + describe(value));
+    n = static_cast<int>(x);
+  }
+  record(key, n);
+  return n;
 }
 
 bool YamlMap::boolean(const std::string& key, bool fallback) {
   const YAML::Node value = get(key);
-  if (!value.IsDefined() || value.IsNull()) return fallback;
-  try {
-    if (value.IsScalar()) return value.as<bool>();
-  } catch (const YAML::Exception&) {
+  bool b = fallback;
+  if (value.IsDefined() && !value.IsNull()) {
+    if (!value.IsScalar() || !YAML::convert<bool>::decode(value, b))
+      fail(key, value, "expected true or false, got " + describe(value));
   }
-  fail(key, value, "expected true or false, got " + describe(value));
+  record(key, b);
+  return b;
 }
 
 std::string YamlMap::text(const std::string& key, const std::string& fallback) {
   const YAML::Node value = get(key);
-  if (!value.IsDefined() || value.IsNull()) return fallback;
-  if (!value.IsScalar()) fail(key, value, "expected a text, got " + describe(value));
-  return value.Scalar();
+  std::string t = fallback;
+  if (value.IsDefined() && !value.IsNull()) {
+    if (!value.IsScalar()) fail(key, value, "expected a text, got " + describe(value));
+    t = value.Scalar();
+  }
+  record(key, t);
+  return t;
 }
 
 std::string YamlMap::choice(const std::string& key, const std::string& fallback,
                             const std::vector<std::string>& allowed) {
   const YAML::Node value = get(key);
-  if (!value.IsDefined() || value.IsNull()) return fallback;
+  if (!value.IsDefined() || value.IsNull()) {
+    record(key, fallback);
+    return fallback;
+  }
   std::string allowed_text;
   for (const auto& a : allowed) allowed_text += (allowed_text.empty() ? "" : ", ") + a;
   if (!value.IsScalar()) fail(key, value, "expected one of {" + allowed_text + "}, got " + describe(value));
-  for (const auto& a : allowed)
-    if (value.Scalar() == a) return a;
+  for (const auto& a : allowed) {
+    if (value.Scalar() != a) continue;
+    record(key, a);
+    return a;
+  }
   fail(key, value, "expected one of {" + allowed_text + "}, got " + describe(value));
 }
 
 Interval YamlMap::interval(const std::string& key, Interval fallback, double lo, double hi) {
   const YAML::Node value = get(key);
-  if (!value.IsDefined() || value.IsNull()) return fallback;
-  if (value.IsScalar()) {
-    const double x = parse_number(key, value, lo, hi);
-    return {x, x};
+  Interval out = fallback;
+  if (value.IsDefined() && !value.IsNull()) {
+    if (value.IsScalar()) {
+      const double x = parse_number(key, value, lo, hi);
+      out = {x, x};
+    } else {
+      if (!value.IsMap())
+        fail(key, value, "expected a number or {min: a, max: b} within " + range_text(lo, hi));
+      YamlMap sub(value, full_key(key), file_);
+      out = {sub.number("min", fallback.min, lo, hi), sub.number("max", fallback.max, lo, hi)};
+      sub.finish();
+      if (out.min > out.max) fail(key, value, "min must not exceed max");
+    }
   }
-  if (!value.IsMap()) fail(key, value, "expected a number or {min: a, max: b} within " + range_text(lo, hi));
-  YamlMap sub(value, full_key(key), file_);
-  Interval out{sub.number("min", fallback.min, lo, hi), sub.number("max", fallback.max, lo, hi)};
-  sub.finish();
-  if (out.min > out.max) fail(key, value, "min must not exceed max");
+  record(key, {{"min", out.min}, {"max", out.max}});
   return out;
 }
 
 std::vector<double> YamlMap::numbers(const std::string& key, const std::vector<double>& fallback, double lo,
                                      double hi) {
   const YAML::Node value = get(key);
-  if (!value.IsDefined() || value.IsNull()) return fallback;
-  const std::string expect =
-      "expected a list of " + std::to_string(fallback.size()) + " numbers in " + range_text(lo, hi);
-  if (!value.IsSequence() || value.size() != fallback.size())
-    fail(key, value, expect + ", got " + describe(value));
-  std::vector<double> out;
-  for (const auto& item : value) out.push_back(parse_number(key, item, lo, hi));
+  std::vector<double> out = fallback;
+  if (value.IsDefined() && !value.IsNull()) {
+    const std::string expect =
+        "expected a list of " + std::to_string(fallback.size()) + " numbers in " + range_text(lo, hi);
+    if (!value.IsSequence() || value.size() != fallback.size())
+      fail(key, value, expect + ", got " + describe(value));
+    out.clear();
+    for (const auto& item : value) out.push_back(parse_number(key, item, lo, hi));
+  }
+  record(key, out);
   return out;
 }
 
@@ -175,7 +227,8 @@ YamlMap YamlMap::map(const std::string& key) {
   if (value.IsDefined() && !value.IsNull() && !value.IsMap()) {
     fail(key, value, "expected a mapping (a section of keys), got " + describe(value));
   }
-  return YamlMap(value, full_key(key), file_);
+  record(key, ResolvedTree::object());
+  return YamlMap(value, full_key(key), file_, resolved_);
 }
 
 void YamlMap::finish() const {

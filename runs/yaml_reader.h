@@ -5,6 +5,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <set>
 #include <string>
 #include <vector>
@@ -18,14 +19,24 @@ struct Interval {
   double min = 0, max = 0;
 };
 
+/// Every key read, with the value used (from the file or the default), in reading order: the resolved
+/// scenario. Nested sections are nested objects; intervals are {min, max}.
+using ResolvedTree = nlohmann::ordered_json;
+
 /// One mapping node of a scenario file. Reads keys with defaults; `finish()` rejects keys never read.
+/// Each read also records the value it returns in the resolved tree shared by the maps of one file.
 class YamlMap {
  public:
   /// `node` may be undefined/null (an absent section): every read then yields its default.
-  YamlMap(YAML::Node node, std::string key_path, std::shared_ptr<const std::string> file);
+  YamlMap(YAML::Node node, std::string key_path, std::shared_ptr<const std::string> file,
+          std::shared_ptr<ResolvedTree> resolved = nullptr);
 
   /// Loads a whole file; throws ScenarioError if it is missing or is not a YAML mapping.
   static YamlMap load_file(const std::string& path);
+  /// Reads a parsed root mapping; `label` names it in messages (a file name, "built-in scenario", ...).
+  static YamlMap from_root(YAML::Node root, const std::string& label);
+  /// Parses a file into its root node (not yet read); throws ScenarioError like load_file.
+  static YAML::Node parse_file(const std::string& path);
 
   double number(const std::string& key, double fallback, double lo, double hi);
   int integer(const std::string& key, int fallback, int lo, int hi);
@@ -45,17 +56,22 @@ class YamlMap {
   void finish() const;
 
   const std::string& file() const { return *file_; }
+  /// The values read so far from this file (every map of it).
+  const ResolvedTree& resolved() const { return *resolved_; }
 
  private:
   [[noreturn]] void fail(const std::string& key, const YAML::Node& at, const std::string& what) const;
   std::string full_key(const std::string& key) const;
   YAML::Node get(const std::string& key);
   double parse_number(const std::string& key, const YAML::Node& value, double lo, double hi) const;
+  void record(const std::string& key, ResolvedTree value);
+  ResolvedTree& resolved_section();
 
   YAML::Node node_;
   std::string key_path_;
   std::shared_ptr<const std::string> file_;
   std::set<std::string> read_;
+  std::shared_ptr<ResolvedTree> resolved_;
 };
 
 }  // namespace vsgrasp::runs

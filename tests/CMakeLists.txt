@@ -1,5 +1,7 @@
 # Cross-module and end-to-end tests (docs/testing.md) and benchmarks (benchmarks are programs, not ctest tests).
 add_subdirectory(bench)
+# slurm/: a real single-node Slurm runs an array of shards and the merge (docs/cluster.md)
+add_subdirectory(slurm)
 
 # urdfdom's own checker accepts the robot description (liburdfdom-tools, installed by scripts/setup.sh)
 find_program(CHECK_URDF check_urdf REQUIRED)
@@ -29,6 +31,8 @@ if(TARGET vsgrasp_runs AND TARGET vsgrasp)
     cli/critic_test.cpp
     cli/oracle_test.cpp
     cli/ibvs_test.cpp
+    cli/parallel_runs_test.cpp
+    cli/run_input_errors_test.cpp
     cli/firl_test.cpp)
   add_dependencies(cli_tests vsgrasp)
 

@@ -1,7 +1,39 @@
-# Benchmarks: separate programs that print their measurements; run them by hand (see README).
+# Benchmarks: programs that print their measurements (README, docs/performance.md). bench_all measures
+# every figure against its floor in one run and writes bench.json; bench_physics, bench_render and
+# bench_rtrl give finer breakdowns of one part each. The pieces they share are small libraries here.
+add_library(vsgrasp_bench_physics STATIC raw_bullet_world.cpp physics_timing.cpp)
+target_include_directories(vsgrasp_bench_physics PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(vsgrasp_bench_physics PUBLIC vsgrasp_sim PkgConfig::BULLET)
+
+add_library(vsgrasp_bench_rtrl STATIC rtrl_case.cpp)
+target_include_directories(vsgrasp_bench_rtrl PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(vsgrasp_bench_rtrl PUBLIC vsgrasp_learning)
+
+add_library(vsgrasp_bench_gl STATIC raw_gl_floor.cpp)
+target_include_directories(vsgrasp_bench_gl PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(vsgrasp_bench_gl PUBLIC vsgrasp_render OpenGL::OpenGL)
+
 add_executable(bench_rtrl bench_rtrl.cpp)
-target_link_libraries(bench_rtrl PRIVATE vsgrasp_learning)
+target_link_libraries(bench_rtrl PRIVATE vsgrasp_bench_rtrl)
 add_executable(bench_physics bench_physics.cpp)
-target_link_libraries(bench_physics PRIVATE vsgrasp_sim PkgConfig::BULLET)
+target_link_libraries(bench_physics PRIVATE vsgrasp_bench_physics)
 add_executable(bench_render bench_render.cpp)
-target_link_libraries(bench_render PRIVATE vsgrasp_render vsgrasp_perception OpenGL::EGL OpenGL::OpenGL)
+target_link_libraries(bench_render PRIVATE vsgrasp_bench_gl vsgrasp_perception)
+
+if(TARGET vsgrasp_runs AND TARGET vsgrasp)
+  # bench_all runs the real vsgrasp binary for the whole-loop figures
+  add_executable(bench_all bench_all.cpp bench_figure.cpp machine_info.cpp physics_figures.cpp
+                           render_figures.cpp compute_figures.cpp episode_figures.cpp episode_runs.cpp
+                           eye_in_hand_view.cpp scene_triangles.cpp kalman_floor.cpp)
+  target_link_libraries(bench_all PRIVATE vsgrasp_bench_physics vsgrasp_bench_rtrl vsgrasp_bench_gl vsgrasp_runs vsgrasp_common
+                                          CLI11::CLI11)
+  target_compile_definitions(bench_all PRIVATE VSGRASP_CLI="$<TARGET_FILE:vsgrasp>")
+  add_dependencies(bench_all vsgrasp)
+
+  # smoke test: bench_all --quick writes a bench.json that parses and holds every key (not the figures'
+  # values: timings on a shared machine are not a pass/fail criterion)
+  add_test(NAME Bench.AllRunsQuick
+           COMMAND ${CMAKE_COMMAND} -DBENCH_ALL=$<TARGET_FILE:bench_all>
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/check_bench_json.cmake)
+  set_tests_properties(Bench.AllRunsQuick PROPERTIES TIMEOUT 120 LABELS bench)
+endif()

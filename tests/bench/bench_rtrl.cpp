@@ -1,5 +1,6 @@
 // bench_rtrl: one 30-unit FIRL/RTRL step (N = 30 units, M = 8 inputs, K = 5 outputs, weighted inputs).
 // Prints the median µs per step over many steps, a breakdown, and heap allocations per step (should be 0).
+// The net and the step are rtrl_case.h's, which bench_all times against its floor.
 // Run: build/tests/bench/bench_rtrl [steps]
 #include <algorithm>
 #include <atomic>
@@ -13,6 +14,8 @@
 #include "learning/drnn.h"
 #include "learning/firl_learner.h"
 #include "learning/fuzzy_critic.h"
+#include "tests/bench/bench_timer.h"
+#include "tests/bench/rtrl_case.h"
 
 namespace {
 std::atomic<long long> g_allocations{0};
@@ -29,7 +32,6 @@ void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 namespace {
 
 using Clock = std::chrono::steady_clock;
-using vsgrasp::learning::Activation;
 using vsgrasp::learning::Drnn;
 using vsgrasp::learning::DrnnConfig;
 using vsgrasp::learning::FirlConfig;
@@ -37,11 +39,6 @@ using vsgrasp::learning::FirlLearner;
 using vsgrasp::learning::FuzzyCritic;
 using vsgrasp::learning::InputCoupling;
 using vsgrasp::learning::LearningRule;
-
-double median(std::vector<double> v) {
-  std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
-  return v[v.size() / 2];
-}
 
 template <class F>
 double median_us(int steps, F&& f) {
@@ -51,35 +48,27 @@ double median_us(int steps, F&& f) {
     f(i);
     t[static_cast<std::size_t>(i)] = std::chrono::duration<double, std::micro>(Clock::now() - a).count();
   }
-  return median(t);
+  return vsgrasp::bench::median(t);
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
   const int steps = argc > 1 ? std::atoi(argv[1]) : 20000;
-  std::mt19937_64 rng(1);
-  std::normal_distribution<double> normal(0.0, 1.0);
-  std::vector<Eigen::VectorXd> xs(256, Eigen::VectorXd(8));
-  for (auto& x : xs)
-    for (int i = 0; i < 8; ++i) x(i) = 0.5 * normal(rng);
-
   std::printf("bench_rtrl: N=30 M=8 K=5, %d steps, median per step (Eigen %d.%d.%d)\n", steps,
               EIGEN_WORLD_VERSION, EIGEN_MAJOR_VERSION, EIGEN_MINOR_VERSION);
   for (InputCoupling coupling : {InputCoupling::kWeighted, InputCoupling::kDirect}) {
-    const DrnnConfig net_config{30, 8, 5, Activation::kTanh, coupling};
-    Drnn net(net_config);
-    net.randomize_weights(rng, 0.1);
+    vsgrasp::bench::RtrlCase rtrl(coupling);
+    Drnn& net = rtrl.net;
+    std::mt19937_64& rng = rtrl.rng;
+    const std::vector<Eigen::VectorXd>& xs = rtrl.xs;
+    const DrnnConfig net_config = net.config();
     const double mults = 30.0 * 30.0 * net.n_weights();  // W_uu·Z
-    Eigen::MatrixXd dw(net.n_units(), net.n_columns());
 
     // forward + sensitivities (eq. 7, 12)
-    const double t_step = median_us(steps, [&](int i) { net.step(xs[i % 256], 0.1, rng); });
+    const double t_step = median_us(steps, [&](int i) { rtrl.step(i); });
     // update (eq. 10, 13) and applying it
-    const double t_update = median_us(steps, [&](int) {
-      vsgrasp::learning::paper_weight_change(net, 0.3, 1e-9, dw);
-      net.apply_weight_change(dw);
-    });
+    const double t_update = median_us(steps, [&](int) { rtrl.update(); });
     // forward alone (h = W v, tanh), for the breakdown
     Eigen::VectorXd v = Eigen::VectorXd::Zero(net.n_columns()), h(30), mu(30);
     const double t_forward = median_us(steps, [&](int i) {

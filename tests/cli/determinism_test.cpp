@@ -46,7 +46,7 @@ TEST(CliDeterminism, SameSeedGivesByteIdenticalOutputs) {
   }
   int compared = 0;
   for (const auto& f : files_a) {
-    if (fs::path(f).filename() == "timing.json") continue;  // wall-clock times: the files that may differ
+    if (!reproducible_output(f)) continue;
     EXPECT_TRUE(read_file(a / f) == read_file(b / f)) << f << " differs between two runs with seed 1";
     ++compared;
   }
@@ -115,7 +115,7 @@ TEST_P(CliClosedLoopDeterminism, TwoRunsAndASplitAreByteIdentical) {
   ASSERT_FALSE(HasFailure());
   int compared = 0;
   for (const auto& f : list_files(a)) {
-    if (fs::path(f).filename() == "timing.json" || fs::path(f).extension() == ".png") continue;
+    if (!reproducible_output(f) || fs::path(f).extension() == ".png") continue;
     EXPECT_TRUE(read_file(a / f) == read_file(b / f))
         << f << " differs between two " << GetParam() << " runs";
     ++compared;

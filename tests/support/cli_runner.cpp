@@ -52,7 +52,9 @@ CliResult run_cli(const fs::path& cwd, const std::vector<std::string>& args, con
   const fs::path out_file = cwd / (".cli_stdout_" + std::to_string(n));
   const fs::path err_file = cwd / (".cli_stderr_" + std::to_string(n));
   CliResult r;
-  std::string cmd = env_prefix + "timeout " + std::to_string(timeout_s) + " " + shell_quote(cli_path());
+  // a test run inside a Slurm array job must not shard its runs: clear the variables vsgrasp reads
+  std::string cmd = "env -u SLURM_ARRAY_TASK_ID -u SLURM_ARRAY_TASK_COUNT -u SLURM_ARRAY_TASK_MIN " +
+                    env_prefix + "timeout " + std::to_string(timeout_s) + " " + shell_quote(cli_path());
   for (const auto& a : args) {
     cmd += ' ';
     cmd += shell_quote(a);
@@ -116,6 +118,12 @@ void write_file(const std::filesystem::path& path, const std::string& text) {
   std::ofstream out(path, std::ios::binary | std::ios::trunc);
   out << text;
   if (!out.good()) throw std::runtime_error("cannot write " + path.string());
+}
+
+
+bool reproducible_output(const std::filesystem::path& relative_path) {
+  const std::string name = relative_path.filename().string();
+  return name != "timing.json" && name != "manifest.json";
 }
 
 }  // namespace vsgrasp::tests

@@ -56,6 +56,10 @@ std::vector<std::string> read_lines(const std::filesystem::path& path);
 /// Splits one CSV line at commas (the project's CSVs have no quoted fields).
 std::vector<std::string> split_csv(const std::string& line);
 
+/// False for the files of a run folder that may differ between runs of one configuration: timing.json
+/// (wall-clock times) and manifest.json (host, start time, command line, jobs).
+bool reproducible_output(const std::filesystem::path& relative_path);
+
 /// Sorted relative paths of every regular file under `root`.
 std::vector<std::string> list_files(const std::filesystem::path& root);
 

@@ -1,0 +1,33 @@
+#include "runs/config_command.h"
+
+#include <CLI/CLI.hpp>
+#include <iostream>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "runs/scenario_overrides.h"
+#include "runs/scenario_yaml.h"
+
+namespace vsgrasp::runs {
+
+void add_config_command(CLI::App& app) {
+  struct Args {
+    std::string file;
+    std::vector<std::string> sets;
+  };
+  auto args = std::make_shared<Args>();
+  CLI::App* cmd = app.add_subcommand("config", "print the resolved scenario (every key, defaults filled in)");
+  cmd->add_option("file", args->file, "scenario YAML (default: the built-in paper set-up)");
+  cmd->add_option("--set", args->sets, "override a scenario key, KEY=VALUE (repeatable)");
+  cmd->callback([args] {
+    std::vector<ScenarioOverride> overrides;
+    for (const auto& s : args->sets) overrides.push_back(parse_override(s));
+    const Scenario scenario = load_scenario(args->file, overrides);
+    std::cout << "# resolved scenario of " << (args->file.empty() ? "the built-in defaults" : args->file)
+              << ", hash " << scenario_hash(scenario) << "\n"
+              << scenario_yaml(scenario);
+  });
+}
+
+}  // namespace vsgrasp::runs

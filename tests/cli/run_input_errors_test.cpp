@@ -1,0 +1,129 @@
+// Bad input to run / merge / config (issue 12): each case exits 2 with a message naming the thing and
+// the fix, and leaves every file in the folder as it was (nothing half-written, nothing removed).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <map>
+
+#include "tests/support/cli_runner.h"
+
+namespace vsgrasp::tests {
+namespace {
+namespace fs = std::filesystem;
+
+/// A 2-episode oracle run with seed 1 into `out`; `extra` may give its own --episodes / --seed.
+std::vector<std::string> oracle(const std::string& out, std::vector<std::string> extra) {
+  std::vector<std::string> a = {"run", "--controller", "oracle", "--quiet", "--out", out};
+  for (const char* flag : {"--episodes", "--seed"})
+    if (std::find(extra.begin(), extra.end(), flag) == extra.end())
+      a.insert(a.end(), {flag, flag[2] == 'e' ? "2" : "1"});
+  a.insert(a.end(), extra.begin(), extra.end());
+  return a;
+}
+
+/// Every file under `root` (hidden test-runner captures aside) with its bytes.
+std::map<std::string, std::string> snapshot(const fs::path& root) {
+  std::map<std::string, std::string> files;
+  for (const auto& f : list_files(root))
+    if (f.rfind(".cli_", 0) != 0) files[f] = read_file(root / f);
+  return files;
+}
+
+struct BadRun {
+  std::string name;
+  std::vector<std::string> args;
+  std::vector<std::string> must_name;  // substrings of stderr
+  std::string env = "";                // environment prefix
+};
+
+const std::string kEnvShard = "SLURM_ARRAY_TASK_COUNT=2 SLURM_ARRAY_TASK_ID=";
+
+const std::vector<BadRun>& bad_runs() {
+  static const std::vector<BadRun> cases = {
+
+      BadRun{"JobsNegative", oracle("x", {"--jobs", "-1"}), {"--jobs"}},
+      BadRun{"JobsTooMany", oracle("x", {"--jobs", "1000"}), {"--jobs"}},
+      BadRun{"JobsNotANumber", oracle("x", {"--jobs", "two"}), {"--jobs"}},
+      BadRun{"ShardIndexTooLarge", oracle("x", {"--shard", "2/2"}), {"--shard", "[0, N)"}},
+      BadRun{"ShardNoSlash", oracle("x", {"--shard", "1"}), {"--shard", "i/N"}},
+      BadRun{"ShardNotNumbers", oracle("x", {"--shard", "a/b"}), {"--shard", "i/N"}},
+      BadRun{"ShardCountZero", oracle("x", {"--shard", "0/0"}), {"--shard"}},
+      BadRun{"ShardNegative", oracle("x", {"--shard", "-1/2"}), {"--shard"}},
+      BadRun{"SlurmIdNotANumber", oracle("x", {}), {"SLURM_ARRAY_TASK_ID=x", "--shard"}, kEnvShard + "x "},
+      BadRun{
+          "SlurmIdOutsideTheArray", oracle("x", {}), {"SLURM_ARRAY_TASK_ID=7", "--array"}, kEnvShard + "7 "},
+      BadRun{"SetOutOfRange", oracle("x", {"--set", "motion.speed_mps=9"}), {"motion.speed_mps", "[0, 0.2]"}},
+      BadRun{"SetUnknownKey", oracle("x", {"--set", "motion.sped_mps=0.01"}), {"motion.sped_mps", "allowed"}},
+      BadRun{"SetUnknownSection", oracle("x", {"--set", "moton.speed_mps=0.01"}), {"moton", "allowed"}},
+      BadRun{"SetWithoutValue", oracle("x", {"--set", "motion.speed_mps"}), {"KEY=VALUE"}},
+      BadRun{"SetNotYaml", oracle("x", {"--set", "motion.speed_mps={"}), {"not valid YAML"}},
+      BadRun{"SetIntoAValue",
+             oracle("x", {"--set", "camera.width=640", "--set", "camera.width.x=1"}),
+             {"camera.width", "not a section"}},
+      BadRun{"ResumeOtherSeed",
+             oracle("half", {"--seed", "2", "--resume", "half"}),
+             {"another run configuration", "seed: 1", "command_line"}},
+      BadRun{"ResumeOtherEpisodes", oracle("half", {"--episodes", "3", "--resume", "half"}), {"episodes: 2"}},
+      BadRun{"ResumeOtherShard", oracle("half", {"--shard", "0/2", "--resume", "half"}), {"shard: 0/1"}},
+      BadRun{"ResumeOtherScenario",
+             oracle("half", {"--set", "motion.speed_mps=0.02", "--resume", "half"}),
+             {"scenario_hash"}},
+      BadRun{"ResumeAFinishedRunOfAnotherSeed",
+             oracle("done", {"--seed", "3", "--resume", "done"}),
+             {"another run configuration", "seed"}},
+      BadRun{"ResumeAndOutDiffer", oracle("y", {"--resume", "half"}), {"--resume", "--out", "different"}},
+      BadRun{"OutHoldsAnInterruptedRun",
+             oracle("half", {}),
+             {"interrupted run", "--resume half", "--overwrite"}},
+      BadRun{"OutExists", oracle("done", {}), {"done", "--overwrite"}},
+      BadRun{"OutUnderAFile", oracle("a_file/run", {}), {"a_file/run", "writable --out"}},
+      BadRun{"MergeMissingShard", {"merge", "m", "s0"}, {"missing shard", "1/2"}},
+      BadRun{"MergeShardTwice", {"merge", "m", "s0", "s0"}, {"given twice", "s0"}},
+      BadRun{"MergeOtherSeed", {"merge", "m", "s0", "other1"}, {"not a shard of the same run", "seed"}},
+      BadRun{"MergeUnshardedWithShard", {"merge", "m", "s0", "done"}, {"shard count"}},
+      BadRun{"MergeShardNotFound", {"merge", "m", "s0", "nope"}, {"nope", "not found"}},
+      BadRun{"MergeUnfinishedShard", {"merge", "m", "s0", "half"}, {"not finished", "--resume half"}},
+      BadRun{"MergeIntoAShard", {"merge", "s0", "s0", "s1"}, {"also a shard"}},
+      BadRun{"MergeIntoAnExistingFolder", {"merge", "done", "s0", "s1"}, {"done", "--overwrite"}},
+      BadRun{"MergeNoShards", {"merge", "m"}, {"shards"}},
+      BadRun{"ConfigBadSet", {"config", "--set", "camera.width"}, {"KEY=VALUE"}},
+      BadRun{"ConfigMissingFile", {"config", "nope.yaml"}, {"nope.yaml", "not found"}},
+      BadRun{"BadUrdf", oracle("x", {"--urdf", "nope.urdf"}), {"nope.urdf"}}};
+  return cases;
+}
+
+/// What the cases misuse: the shards of a small oracle run, a shard of another seed, a finished run, an
+/// interrupted one (DIR.partial) and a plain file.
+void prepare_folders(const fs::path& dir) {
+  for (const auto& args : {oracle("s0", {"--shard", "0/2"}), oracle("s1", {"--shard", "1/2"}),
+                           oracle("other1", {"--shard", "1/2", "--seed", "2"}), oracle("done", {})}) {
+    const CliResult r = run_cli(dir, args);
+    ASSERT_EQ(r.exit_code, 0) << r.describe();
+  }
+  fs::copy(dir / "done", dir / "half.partial", fs::copy_options::recursive);
+  fs::remove(dir / "half.partial" / "summary.json");
+  const auto lines = read_lines(dir / "done" / "results.jsonl");
+  write_file(dir / "half.partial" / "results.jsonl", lines.at(0) + "\n");
+  write_file(dir / "a_file", "not a folder\n");
+}
+
+// One test over the whole table (the folders are prepared once; each case is named in its failures).
+TEST(CliRunBadInput, EachCaseExitsTwoNamingTheProblemAndChangesNothing) {
+  ScratchDir dir("run_bad_input");
+  prepare_folders(dir.path());
+  ASSERT_FALSE(HasFailure());
+  EXPECT_GE(bad_runs().size(), 25u);
+  for (const BadRun& c : bad_runs()) {
+    SCOPED_TRACE(c.name);
+    const auto before = snapshot(dir.path());
+    const CliResult r = run_cli(dir.path(), c.args, c.env, 120);
+    EXPECT_EQ(r.exit_code, 2) << r.describe();
+    for (const auto& needle : c.must_name)
+      EXPECT_NE(r.err.find(needle), std::string::npos) << "stderr does not name '" << needle << "'\n"
+                                                       << r.describe();
+    EXPECT_TRUE(snapshot(dir.path()) == before) << "the failed command changed the folder\n" << r.describe();
+  }
+}
+
+}  // namespace
+}  // namespace vsgrasp::tests
