@@ -43,13 +43,20 @@ cv::Mat draw_line_chart(const ChartSpec& spec, const std::vector<Series>& series
     for (size_t i = 0; i < s.x.size(); ++i) {
       x0 = std::min(x0, s.x[i]);
       x1 = std::max(x1, s.x[i]);
-      if (std::isfinite(s.y[i])) {
-        y0 = std::min(y0, s.y[i]);
-        y1 = std::max(y1, s.y[i]);
+      for (const auto* ys : {&s.y, &s.y_low, &s.y_high}) {
+        if (i < ys->size() && std::isfinite((*ys)[i])) {
+          y0 = std::min(y0, (*ys)[i]);
+          y1 = std::max(y1, (*ys)[i]);
+        }
       }
     }
   }
   if (!std::isfinite(x0) || x1 <= x0) x0 = 0, x1 = 1;
+  if (std::any_of(series.begin(), series.end(), [](const Series& s) { return s.markers; })) {
+    const double pad = 0.04 * (x1 - x0);  // markers and error bars clear of the frame
+    x0 -= pad;
+    x1 += pad;
+  }
   if (!std::isfinite(y0)) y0 = 0, y1 = 1;
   y0 = std::min(y0, 0.0);
   if (y1 <= y0) y1 = y0 + 1;
@@ -83,6 +90,15 @@ cv::Mat draw_line_chart(const ChartSpec& spec, const std::vector<Series>& series
       if (!std::isfinite(s.y[i - 1]) || !std::isfinite(s.y[i])) continue;
       cv::line(img, cv::Point2d(px(s.x[i - 1]), py(s.y[i - 1])), cv::Point2d(px(s.x[i]), py(s.y[i])), s.bgr,
                2, cv::LINE_AA);
+    }
+    for (size_t i = 0; i < s.x.size(); ++i) {
+      const cv::Point2d at(px(s.x[i]), py(s.y[i]));
+      if (s.markers && std::isfinite(s.y[i])) cv::circle(img, at, 4, s.bgr, cv::FILLED, cv::LINE_AA);
+      if (i >= s.y_low.size() || i >= s.y_high.size()) continue;
+      const cv::Point2d lo(at.x, py(s.y_low[i])), hi(at.x, py(s.y_high[i]));
+      cv::line(img, lo, hi, s.bgr, 1, cv::LINE_AA);
+      cv::line(img, lo - cv::Point2d(5, 0), lo + cv::Point2d(5, 0), s.bgr, 1, cv::LINE_AA);
+      cv::line(img, hi - cv::Point2d(5, 0), hi + cv::Point2d(5, 0), s.bgr, 1, cv::LINE_AA);
     }
   }
   // labels and legend

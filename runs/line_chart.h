@@ -12,6 +12,9 @@ struct Series {
   std::string label;
   std::vector<double> x, y;  // NaN y values leave gaps
   cv::Scalar bgr{0, 0, 0};
+  /// Optional error bars: y_low[i]..y_high[i] drawn at x[i] (both empty, or as long as y).
+  std::vector<double> y_low = {}, y_high = {};
+  bool markers = false;  // a dot at every point
 };
 
 struct Band {

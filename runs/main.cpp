@@ -10,6 +10,7 @@
 #include "runs/merge_command.h"
 #include "runs/provenance.h"
 #include "runs/run_command.h"
+#include "runs/sweep_command.h"
 #include "runs/train_command.h"
 
 int main(int argc, char** argv) {
@@ -25,6 +26,7 @@ int main(int argc, char** argv) {
   vsgrasp::runs::add_critic_command(app);
   vsgrasp::runs::add_config_command(app);
   vsgrasp::runs::add_merge_command(app);
+  vsgrasp::runs::add_sweep_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

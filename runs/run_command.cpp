@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstring>
+#include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <map>
@@ -29,23 +30,7 @@ namespace vsgrasp::runs {
 namespace {
 
 using Json = nlohmann::ordered_json;
-
-struct RunArgs {
-  std::string scenario_file;
-  std::string out_dir;
-  std::string resume_dir;
-  bool overwrite = false;
-  int episodes = 10;
-  int first_episode = 0;
-  std::uint64_t seed = 1;
-  std::string urdf_path;
-  double speed_mps = -1;
-  std::vector<std::string> sets;
-  std::string shard;
-  int jobs = 1;
-  bool quiet = false;
-  RunOptions options;
-};
+namespace fs = std::filesystem;
 
 /// A run with every input checked; nothing is written yet.
 struct PreparedRun {
@@ -57,7 +42,7 @@ struct PreparedRun {
   std::string out;
 };
 
-PreparedRun prepare(const RunArgs& args) {
+PreparedRun prepare(const RunRequest& args) {
   PreparedRun p;
   std::vector<ScenarioOverride> overrides;
   for (const auto& s : args.sets) overrides.push_back(parse_override(s));
@@ -82,7 +67,7 @@ PreparedRun prepare(const RunArgs& args) {
   p.out = !args.resume_dir.empty() ? args.resume_dir
           : !args.out_dir.empty()  ? args.out_dir
                                    : "out/" + p.scenario.name;
-  p.shard = args.shard.empty() ? shard_from_environment() : parse_shard(args.shard);
+  p.shard = args.shard.empty() ? Shard{} : parse_shard(args.shard);
   p.episodes = shard_episodes(args.first_episode, args.episodes, p.shard);
   // every episode's draws must succeed before anything is written
   for (const int e : p.episodes) draw_episode_setup(p.scenario, episode_seed(args.seed, e));
@@ -108,13 +93,16 @@ void print_timing(const Json& timing, const Json& parts) {
   std::cerr << std::defaultfloat << "\n";
 }
 
-void run(const RunArgs& args) {
+}  // namespace
+
+Json run_batch(const RunRequest& args) {
   PreparedRun p = prepare(args);
   RunFolder folder =
       open_run_folder(p.out, args.overwrite, !args.resume_dir.empty(), p.identity, p.shard, p.episodes);
   if (folder.already_complete) {
     std::cerr << "vsgrasp: " << p.out << " already holds this run, complete; nothing to do\n";
-    return;
+    std::ifstream in(fs::path(p.out) / "summary.json");
+    return Json::parse(in);
   }
   std::vector<int> remaining(p.episodes.begin() + static_cast<long>(folder.lines.size()), p.episodes.end());
   const int jobs =
@@ -179,22 +167,14 @@ void run(const RunArgs& args) {
             << p.scenario.name << ", " << args.options.controller
             << (p.shard.count > 1 ? ", shard " + to_string(p.shard) : "") << ") -> "
             << folder.output.final_dir().string() << "\n";
+  return summary;
 }
 
-}  // namespace
-
-void add_run_command(CLI::App& app) {
-  auto args = std::make_shared<RunArgs>();
-  CLI::App* cmd = app.add_subcommand("run", "run a batch of grasping episodes");
-  cmd->add_option("--controller", args->options.controller, "controller")
-      ->check(CLI::IsMember(available_controllers()))
-      ->capture_default_str();
+void add_run_flags(CLI::App* cmd, RunRequest* args) {
   cmd->add_option("--predictor", args->options.predictor, "target predictor for closed-loop controllers")
       ->check(CLI::IsMember({"none", "kalman"}))
       ->capture_default_str();
   cmd->add_option("--scenario", args->scenario_file, "scenario YAML (default: built-in paper set-up)");
-  cmd->add_option("--set", args->sets,
-                  "override a scenario key, KEY=VALUE (repeatable), e.g. --set motion.speed_mps=0.02");
   cmd->add_option("--episodes", args->episodes, "number of episodes of the whole run (all shards)")
       ->check(CLI::Range(1, 100000))
       ->capture_default_str();
@@ -206,19 +186,11 @@ void add_run_command(CLI::App& app) {
   cmd->add_option("--seed", args->seed, "base seed; episode seeds derive from (seed, index)")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
-  cmd->add_option("--out", args->out_dir, "output folder (default out/<scenario name>)");
-  cmd->add_option("--resume", args->resume_dir,
-                  "output folder of an interrupted run of the same command: redo only its unfinished "
-                  "episodes (starts the run if the folder does not exist)");
   cmd->add_option("--jobs", args->jobs, "worker processes, each with its own EGL context (0: one per core)")
       ->check(CLI::Range(0, 256))
       ->capture_default_str();
-  cmd->add_option("--shard", args->shard,
-                  "i/N: run every N-th episode starting at the i-th (default: from SLURM_ARRAY_TASK_ID "
-                  "and SLURM_ARRAY_TASK_COUNT, else 0/1); combine the shards with `vsgrasp merge`");
   cmd->add_flag("--quiet", args->quiet, "no progress lines (errors and the final line only)");
   cmd->add_option("--urdf", args->urdf_path, "robot description (default assets/rvm2/rvm2.urdf)");
-  cmd->add_flag("--overwrite", args->overwrite, "replace an existing output folder (or an interrupted run)");
   cmd->add_option("--speed-mps", args->speed_mps, "override the cube speed (--set motion.speed_mps=X), m/s")
       ->check(kFiniteNumber & CLI::Range(0.0, 0.2));
   cmd->add_option("--frames", args->options.frames_every, "export every K-th camera frame as PNG (0: none)")
@@ -232,7 +204,30 @@ void add_run_command(CLI::App& app) {
                   "firl: weights file every episode starts from (default assets/firl/<rule>.weights; "
                   "'untrained': a fresh random net)");
   cmd->add_flag("--freeze", args->options.freeze, "firl: no weight updates and no exploration noise");
-  cmd->callback([args] { run(*args); });
+}
+
+void add_run_command(CLI::App& app) {
+  auto args = std::make_shared<RunRequest>();
+  CLI::App* cmd = app.add_subcommand("run", "run a batch of grasping episodes");
+  cmd->add_option("--controller", args->options.controller, "controller")
+      ->check(CLI::IsMember(available_controllers()))
+      ->capture_default_str();
+  cmd->add_option("--set", args->sets,
+                  "override a scenario key, KEY=VALUE (repeatable), e.g. --set motion.speed_mps=0.02");
+  cmd->add_option("--out", args->out_dir, "output folder (default out/<scenario name>)");
+  cmd->add_option("--resume", args->resume_dir,
+                  "output folder of an interrupted run of the same command: redo only its unfinished "
+                  "episodes (starts the run if the folder does not exist)");
+  cmd->add_option("--shard", args->shard,
+                  "i/N: run every N-th episode starting at the i-th (default: from SLURM_ARRAY_TASK_ID "
+                  "and SLURM_ARRAY_TASK_COUNT, else 0/1); combine the shards with `vsgrasp merge`");
+  cmd->add_flag("--overwrite", args->overwrite, "replace an existing output folder (or an interrupted run)");
+  add_run_flags(cmd, args.get());
+  cmd->callback([args] {
+    RunRequest request = *args;
+    if (request.shard.empty()) request.shard = to_string(shard_from_environment());
+    run_batch(request);
+  });
 }
 
 }  // namespace vsgrasp::runs

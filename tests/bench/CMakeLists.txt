@@ -24,7 +24,7 @@ if(TARGET vsgrasp_runs AND TARGET vsgrasp)
   # bench_all runs the real vsgrasp binary for the whole-loop figures
   add_executable(bench_all bench_all.cpp bench_figure.cpp machine_info.cpp physics_figures.cpp
                            render_figures.cpp compute_figures.cpp episode_figures.cpp episode_runs.cpp
-                           eye_in_hand_view.cpp scene_triangles.cpp kalman_floor.cpp)
+                           eye_in_hand_view.cpp scene_triangles.cpp kalman_floor.cpp jobs_figures.cpp)
   target_link_libraries(bench_all PRIVATE vsgrasp_bench_physics vsgrasp_bench_rtrl vsgrasp_bench_gl vsgrasp_runs vsgrasp_common
                                           CLI11::CLI11)
   target_compile_definitions(bench_all PRIVATE VSGRASP_CLI="$<TARGET_FILE:vsgrasp>")

@@ -1,10 +1,12 @@
 // bench_all: every benchmark figure of the testbed from one run, each the median of N repetitions and, where
 // a fair floor exists, its ratio to that floor; printed as a table and written to bench.json
 // (docs/performance.md says what each floor means).
-//   build-*/tests/bench/bench_all [--quick] [--out FILE]
+//   build-*/tests/bench/bench_all [--quick] [--only SECTION] [--out FILE]
 // Everything runs on one core: this process pins itself to CPU 0 and sets LP_NUM_THREADS=1 before the
-// first GL context, and the `vsgrasp run` subprocesses get taskset -c 0 and LP_NUM_THREADS=1.
+// first GL context, and the `vsgrasp run` subprocesses get taskset -c 0 and LP_NUM_THREADS=1; except the
+// --jobs figure ("jobs2"), which compares one pinned job with one and two unpinned jobs.
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -33,16 +35,17 @@ void append(std::vector<Figure>& all, std::vector<Figure> more) {
   for (Figure& f : more) all.push_back(std::move(f));
 }
 
-// The parts of the loop, then the loop itself, whose floors are measured again between its episodes.
-std::vector<Figure> measure(const BenchSettings& settings, nlohmann::ordered_json& machine) {
+// bench_all's sections, in the order they run (--only names one)
+const std::vector<std::string> kSections = {"physics", "render", "compute", "episodes", "jobs"};
+
+// What one bench_all run measured.
+struct Results {
   std::vector<Figure> figures;
-  std::cerr << "bench_all: physics...\n";
-  append(figures, physics_figures(settings));
-  std::cerr << "bench_all: render and corner extraction...\n";
-  append(figures, render_figures(settings, machine));
-  std::cerr << "bench_all: Kalman, RTRL, critic...\n";
-  append(figures, compute_figures(settings));
-  std::cerr << "bench_all: vsgrasp run, " << settings.episodes << " episode(s) per camera size...\n";
+  nlohmann::ordered_json jobs2;  // the --jobs figure; null unless its section ran
+};
+
+// The whole loop from `vsgrasp run`, its floors measured again between its episodes.
+std::vector<Figure> loop_figures(const BenchSettings& settings) {
   const auto floors_once = [&] {
     BenchSettings once = settings;
     once.repetitions = 1;
@@ -51,45 +54,82 @@ std::vector<Figure> measure(const BenchSettings& settings, nlohmann::ordered_jso
     append(floors, render_figures(once, unused));
     return floors;
   };
-  append(figures, episode_figures(settings, floors_once));
-  return figures;
+  return episode_figures(settings, floors_once);
+}
+
+// The parts of the loop, the loop itself, then parallel runs of it; only the section `only` names, or all
+// when it is empty.
+Results measure(const BenchSettings& settings, const std::string& only, nlohmann::ordered_json& machine) {
+  const auto wanted = [&](const char* section) { return only.empty() || only == section; };
+  Results r;
+  if (wanted("physics")) {
+    std::cerr << "bench_all: physics...\n";
+    append(r.figures, physics_figures(settings));
+  }
+  if (wanted("render")) {
+    std::cerr << "bench_all: render and corner extraction...\n";
+    append(r.figures, render_figures(settings, machine));
+  }
+  if (wanted("compute")) {
+    std::cerr << "bench_all: Kalman, RTRL, critic...\n";
+    append(r.figures, compute_figures(settings));
+  }
+  if (wanted("episodes")) {
+    std::cerr << "bench_all: vsgrasp run, " << settings.episodes << " episode(s) per camera size...\n";
+    append(r.figures, loop_figures(settings));
+  }
+  if (wanted("jobs")) {
+    std::cerr << "bench_all: vsgrasp run --jobs 1 pinned / unpinned and --jobs 2, " << settings.jobs_episodes
+              << " episodes, " << settings.jobs_repetitions << " round(s)...\n";
+    r.jobs2 = jobs_figure(settings);
+  }
+  return r;
+}
+
+bool has_figure(const std::vector<Figure>& figures, const std::string& key) {
+  return std::any_of(figures.begin(), figures.end(), [&](const Figure& f) { return f.key == key; });
 }
 
 std::string text(const nlohmann::ordered_json& machine, const char* key) {
   return machine.at(key).get<std::string>();
 }
 
-void print_report(const BenchSettings& settings, const nlohmann::ordered_json& machine,
-                  const std::vector<Figure>& figures) {
+void print_report(const BenchSettings& settings, const nlohmann::ordered_json& machine, const Results& r) {
   std::printf("bench_all%s: median of N repetitions, wall clock, one core (CPU %d, LP_NUM_THREADS=1)\n",
               settings.quick ? " --quick" : "", settings.cpu);
   std::printf("machine: %s (%d CPUs online), load average %s at start, %s at end\n",
               text(machine, "cpu_model").c_str(), cpu_count(), text(machine, "load_average_start").c_str(),
               text(machine, "load_average_end").c_str());
-  std::printf("GL: %s | %s | %s (%s)\n\n", text(machine, "gl_vendor").c_str(),
-              text(machine, "gl_renderer").c_str(), text(machine, "gl_version").c_str(),
-              text(machine, "egl_display").c_str());
-  print_table(std::cout, figures);
+  if (machine.contains("gl_vendor"))  // from the render section
+    std::printf("GL: %s | %s | %s (%s)\n", text(machine, "gl_vendor").c_str(),
+                text(machine, "gl_renderer").c_str(), text(machine, "gl_version").c_str(),
+                text(machine, "egl_display").c_str());
+  std::cout << "\n";
+  if (!r.figures.empty()) print_table(std::cout, r.figures);
   for (const char* size : {"320x240", "640x480"}) {
-    const Figure& render = find_figure(figures, std::string("render_") + size);
+    if (!has_figure(r.figures, std::string("render_") + size)) continue;
+    const Figure& render = find_figure(r.figures, std::string("render_") + size);
     std::cout << "render " << size << ": the renderer submits " << render.extra["triangles_renderer"]
               << " triangles, the floor draws " << render.extra["triangles_floor"] << "\n";
   }
-  std::cout << "real-time factor with --jobs 2: not measured yet (bench.json \"jobs2\": null)\n";
+  if (!r.jobs2.is_null()) print_jobs_figure(std::cout, r.jobs2);
 }
 
 nlohmann::ordered_json bench_json(const std::string& command, const BenchSettings& settings,
-                                  const nlohmann::ordered_json& machine, const std::vector<Figure>& figures) {
+                                  const std::string& only, const nlohmann::ordered_json& machine,
+                                  const Results& r) {
   nlohmann::ordered_json j;
   j["command"] = command;
   j["quick"] = settings.quick;
+  j["sections"] = only.empty() ? nlohmann::ordered_json(kSections) : nlohmann::ordered_json::array({only});
   j["machine"] = machine;
-  j["clock"] = "wall (steady_clock); medians of N repetitions; one core";
-  j["figures"] = figures_json(figures);
-  j["jobs2"] = nullptr;  // placeholder, see jobs2_note
+  j["clock"] = "wall (steady_clock); medians of N repetitions; one core (jobs2: one and two cores)";
+  j["figures"] = figures_json(r.figures);
+  j["jobs2"] = r.jobs2;  // null when its section did not run
   j["jobs2_note"] =
-      "placeholder: the real-time factor of a paper.yaml ibvs run with `vsgrasp run --jobs 2` goes here "
-      "once that option exists (to be added by its author)";
+      "throughput of `vsgrasp run --quiet` (paper.yaml ibvs, seed 1): --jobs 1 pinned to one core with "
+      "LP_NUM_THREADS=1, --jobs 1 unpinned and --jobs 2 unpinned (LP_NUM_THREADS unset), interleaved, "
+      "medians; goal: two jobs >= 1.7x each one-job set-up (docs/performance.md)";
   return j;
 }
 
@@ -99,7 +139,9 @@ int main(int argc, char** argv) {
   CLI::App app{"bench_all: every benchmark figure against its floor, one table and bench.json"};
   bool quick = false;
   std::string out = "bench.json";
+  std::string only;
   app.add_flag("--quick", quick, "few repetitions and one episode per camera size (a smoke test)");
+  app.add_option("--only", only, "run one section alone")->check(CLI::IsMember(kSections));
   app.add_option("--out", out, "where bench.json goes (default ./bench.json)");
   CLI11_PARSE(app, argc, argv);
   std::string command;
@@ -109,6 +151,7 @@ int main(int argc, char** argv) {
   settings.vsgrasp = VSGRASP_CLI;
   try {
     settings.scratch = make_scratch();
+    settings.all_cpus = allowed_cpus();  // before pinning: the --jobs figure's unpinned runs use them
     // one core for everything, llvmpipe included
     setenv("LP_NUM_THREADS", "1", 1);
     pin_to_cpu(settings.cpu);
@@ -118,11 +161,11 @@ int main(int argc, char** argv) {
     machine["pinned_cpu"] = settings.cpu;
     machine["LP_NUM_THREADS"] = "1";
     machine["load_average_start"] = load_average();
-    const std::vector<Figure> figures = measure(settings, machine);
+    const Results results = measure(settings, only, machine);
     machine["load_average_end"] = load_average();
 
-    print_report(settings, machine, figures);
-    vsgrasp::write_file_atomically(out, bench_json(command, settings, machine, figures).dump(2) + "\n");
+    print_report(settings, machine, results);
+    vsgrasp::write_file_atomically(out, bench_json(command, settings, only, machine, results).dump(2) + "\n");
     std::cout << "wrote " << out << "\n";
     fs::remove_all(settings.scratch);
   } catch (const std::exception& e) {

@@ -5,6 +5,7 @@
 
 #include <functional>
 #include <nlohmann/json.hpp>
+#include <ostream>
 #include <vector>
 
 #include "tests/bench/bench_figure.h"
@@ -31,5 +32,15 @@ std::vector<Figure> compute_figures(const BenchSettings& settings);
 /// (real-time factor, no floor). Throws std::runtime_error when a run fails (with its command and stderr).
 std::vector<Figure> episode_figures(const BenchSettings& settings,
                                     const std::function<std::vector<Figure>()>& measure_floors);
+
+/// bench.json's "jobs2": the throughput of `vsgrasp run --quiet` (paper.yaml ibvs, `jobs_episodes`
+/// episodes) as one job pinned to one core with LP_NUM_THREADS=1, one job unpinned and two jobs unpinned
+/// (LP_NUM_THREADS unset), interleaved for `jobs_repetitions` rounds: medians, the two-jobs ratios
+/// against the goal of 1.7, and whether every run wrote byte-identical results. Throws
+/// std::runtime_error when a run fails.
+nlohmann::ordered_json jobs_figure(const BenchSettings& settings);
+
+/// The figure of jobs_figure() as a few lines.
+void print_jobs_figure(std::ostream& out, const nlohmann::ordered_json& jobs2);
 
 }  // namespace vsgrasp::bench

@@ -26,6 +26,8 @@ void write_scenario(const fs::path& path, int width, int height) {
                       << out.c_str() << "\n";
 }
 
+}  // namespace
+
 std::string read_text(const fs::path& path) {
   std::ifstream in(path);
   std::ostringstream text;
@@ -39,14 +41,21 @@ nlohmann::json read_json(const fs::path& path) {
   return nlohmann::json::parse(in);
 }
 
-// 'path' for the shell (built by appending: GCC 12 warns falsely on "'" + std::string)
+// built by appending: GCC 12 warns falsely on "'" + std::string
 std::string shell_quoted(const fs::path& p) {
   std::string q(1, '\'');
   q.append(p.string()).push_back('\'');
   return q;
 }
 
-}  // namespace
+void run_or_throw(const std::string& command, const fs::path& log) {
+  const int status = std::system((command + " > /dev/null 2> " + shell_quoted(log)).c_str());
+  if (status != -1 && WIFEXITED(status) && WEXITSTATUS(status) == 0) return;
+  std::string err = read_text(log);
+  if (err.size() > 2000) err = "..." + err.substr(err.size() - 2000);
+  throw std::runtime_error("bench_all: `" + command + "` failed (status " + std::to_string(status) + "):\n" +
+                           err);
+}
 
 EpisodeRun run_paper_ibvs(const std::string& vsgrasp, const fs::path& scratch, int width, int height,
                           int episode, int cpu) {
@@ -59,13 +68,7 @@ EpisodeRun run_paper_ibvs(const std::string& vsgrasp, const fs::path& scratch, i
   run.command = "taskset -c " + std::to_string(cpu) + " env LP_NUM_THREADS=1 " + shell_quoted(vsgrasp) +
                 " run --controller ibvs --scenario " + shell_quoted(scenario) + " --seed 1 --episodes 1" +
                 " --first-episode " + std::to_string(episode) + " --out " + shell_quoted(out);
-  const int status = std::system((run.command + " > /dev/null 2> " + shell_quoted(log)).c_str());
-  if (status == -1 || !WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-    std::string err = read_text(log);
-    if (err.size() > 2000) err = "..." + err.substr(err.size() - 2000);
-    throw std::runtime_error("bench_all: `" + run.command + "` failed (status " + std::to_string(status) +
-                             "):\n" + err);
-  }
+  run_or_throw(run.command, log);
   char name[32];
   std::snprintf(name, sizeof(name), "episode_%04d", episode);
   run.run = read_json(out / "timing.json");

@@ -29,6 +29,20 @@ std::string load_average() {
   return one + " " + five + " " + fifteen;
 }
 
+std::string allowed_cpus() {
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  if (sched_getaffinity(0, sizeof(set), &set) != 0)
+    throw std::runtime_error(std::string("sched_getaffinity: ") + std::strerror(errno));
+  std::string list;
+  for (int cpu = 0; cpu < CPU_SETSIZE; ++cpu) {
+    if (!CPU_ISSET(cpu, &set)) continue;
+    if (!list.empty()) list.push_back(',');  // appended: GCC 12 warns falsely on "," + std::string
+    list.append(std::to_string(cpu));
+  }
+  return list;
+}
+
 void pin_to_cpu(int cpu) {
   cpu_set_t set;
   CPU_ZERO(&set);

@@ -123,5 +123,32 @@ TEST_F(CliParallelRuns, KilledAtARandomPointAndResumedEqualsTheUninterruptedRun)
   EXPECT_NE(again.err.find("nothing to do"), std::string::npos) << again.describe();
 }
 
+// A sweep point is the run `vsgrasp run --set KEY=VALUE` would write; sweep.csv has one row per point.
+TEST(CliSweep, EachPointIsTheRunOfItsSetAndTheCsvHasEveryPoint) {
+  ScratchDir dir("sweep");
+  const std::vector<std::string> common = {"--episodes", "1", "--seed", "4", "--quiet"};
+  std::vector<std::string> sweep = {
+      "sweep", "--controllers", "oracle", "--set", "motion.speed_mps=0.01,0.03", "--out", "sw"};
+  sweep.insert(sweep.end(), common.begin(), common.end());
+  const CliResult r = run_cli(dir.path(), sweep);
+  ASSERT_EQ(r.exit_code, 0) << r.describe();
+  std::vector<std::string> single = {"run",   "--controller", "oracle", "--set", "motion.speed_mps=0.03",
+                                     "--out", "one"};
+  single.insert(single.end(), common.begin(), common.end());
+  const CliResult one = run_cli(dir.path(), single);
+  ASSERT_EQ(one.exit_code, 0) << one.describe();
+  EXPECT_TRUE(read_file(dir / "sw/oracle/motion.speed_mps=0.03/summary.json") ==
+              read_file(dir / "one/summary.json"));
+  const auto rows = read_lines(dir / "sw" / "sweep.csv");
+  ASSERT_EQ(rows.size(), 3u);
+  EXPECT_EQ(split_csv(rows[0]).at(6), "wilson95_low");
+  EXPECT_EQ(split_csv(rows[2]).at(2), "0.03");
+  EXPECT_TRUE(fs::exists(dir / "sw" / "sweep.png"));
+  sweep.push_back("--resume");  // every point complete: nothing runs, the outputs are written again
+  const CliResult again = run_cli(dir.path(), sweep);
+  ASSERT_EQ(again.exit_code, 0) << again.describe();
+  EXPECT_EQ(read_lines(dir / "sw" / "sweep.csv"), rows);
+}
+
 }  // namespace
 }  // namespace vsgrasp::tests

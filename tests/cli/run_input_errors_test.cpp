@@ -88,6 +88,15 @@ const std::vector<BadRun>& bad_runs() {
       BadRun{"MergeNoShards", {"merge", "m"}, {"shards"}},
       BadRun{"ConfigBadSet", {"config", "--set", "camera.width"}, {"KEY=VALUE"}},
       BadRun{"ConfigMissingFile", {"config", "nope.yaml"}, {"nope.yaml", "not found"}},
+      BadRun{"SweepWithoutAList",
+             {"sweep", "--set", "motion.speed_mps=0.01", "--out", "sw"},
+             {"exactly one", "V1,V2"}},
+      BadRun{"SweepBadValue",
+             {"sweep", "--set", "motion.speed_mps=0.01,9", "--out", "sw"},
+             {"motion.speed_mps=9", "[0, 0.2]"}},
+      BadRun{"SweepUnknownController",
+             {"sweep", "--controllers", "ibvs,pid", "--set", "motion.speed_mps=0.01,0.02", "--out", "sw"},
+             {"pid"}},
       BadRun{"BadUrdf", oracle("x", {"--urdf", "nope.urdf"}), {"nope.urdf"}}};
   return cases;
 }

@@ -120,7 +120,6 @@ void write_file(const std::filesystem::path& path, const std::string& text) {
   if (!out.good()) throw std::runtime_error("cannot write " + path.string());
 }
 
-
 bool reproducible_output(const std::filesystem::path& relative_path) {
   const std::string name = relative_path.filename().string();
   return name != "timing.json" && name != "manifest.json";
