@@ -109,10 +109,11 @@ void write_outputs(const SweepArgs& a, const std::string& key, const std::vector
   std::vector<Series> series;
   for (const auto& c : controllers) series.push_back(lines[c]);
   ChartSpec spec;
-  spec.title = "grasp success rate (Wilson 95 % interval) vs " + key + ", " + std::to_string(a.run.episodes) +
-               " episodes per point, seed " + std::to_string(a.run.seed);
+  spec.title = "grasp success rate, Wilson 95 % interval (" + std::to_string(a.run.episodes) +
+               " episodes per point, seed " + std::to_string(a.run.seed) + ")";
   spec.x_label = numeric ? key : key + " (value index)";
   spec.y_label = "success rate";
+  spec.width = 1000;
   spec.height = 420;
   const cv::Mat img = draw_line_chart(spec, series, {});
   std::vector<unsigned char> png;
