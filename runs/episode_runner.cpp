@@ -25,25 +25,6 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-sim::TrayMotion tray_motion(const Scenario& scenario, const EpisodeSetup& s) {
-  const Eigen::Vector2d heading(std::cos(s.heading_rad), std::sin(s.heading_rad));
-  switch (scenario.motion.type) {
-    case MotionType::kLine:
-      return sim::TrayMotion::line(s.cube_start_xy, heading, s.speed_mps);
-    case MotionType::kAccel:
-      return sim::TrayMotion::constant_acceleration(s.cube_start_xy, heading * s.speed_mps,
-                                                    heading * s.accel_mps2);
-    case MotionType::kCircle: {
-      const Eigen::Vector2d left(-heading.y(), heading.x());
-      const Eigen::Vector2d centre = s.cube_start_xy + left * s.circle_radius_m;
-      const Eigen::Vector2d from_centre = s.cube_start_xy - centre;
-      return sim::TrayMotion::circle(centre, s.circle_radius_m, s.speed_mps / s.circle_radius_m,
-                                     std::atan2(from_centre.y(), from_centre.x()));
-    }
-  }
-  return sim::TrayMotion::stationary(s.cube_start_xy);
-}
-
 sim::WorldConfig world_config(const Scenario& scenario, const EpisodeSetup& setup,
                               const std::string& urdf_path) {
   sim::WorldConfig c;
@@ -51,7 +32,7 @@ sim::WorldConfig world_config(const Scenario& scenario, const EpisodeSetup& setu
   // a table large enough for every path the workspace bands allow
   c.table.centre_xy_m = Eigen::Vector2d(0.42, 0.0);
   c.table.size_xy_m = Eigen::Vector2d(0.54, 1.2);
-  c.tray.motion = tray_motion(scenario, setup);
+  c.tray.motion = tray_motion(setup, scenario.motion.type);
   c.cube.size_m = Eigen::Vector3d(scenario.cube.size_m[0], scenario.cube.size_m[1], scenario.cube.size_m[2]);
   c.cube.mass_kg = scenario.cube.mass_kg;
   c.cube.friction = scenario.cube.friction;
@@ -239,6 +220,8 @@ EpisodeResult run_episode(const Scenario& scenario, const RunOptions& options,
   result.extra["cube_start_xy_m"] = {setup.cube_start_xy.x(), setup.cube_start_xy.y()};
   result.extra["cube_yaw_rad"] = setup.cube_yaw_rad;
   result.extra["heading_rad"] = setup.heading_rad;
+  result.extra["draws"] = setup.draws;
+  if (setup.shuttle) result.extra["shuttle_stroke_m"] = {setup.shuttle_back_m, setup.shuttle_forward_m};
   result.extra["speed_mps"] = setup.speed_mps;
 
   sim::World world(world_config(scenario, setup, resources.urdf_path));

@@ -25,10 +25,47 @@ bool inside_reach(const WorkspaceSpec& w, const Eigen::Vector2d& p) {
          std::abs(azimuth_deg) <= w.reach_azimuth_deg;
 }
 
+/// How far the line from `p` along `d` stays inside the reach band (1 mm steps, then 30 bisections).
+double stroke_inside(const WorkspaceSpec& w, const Eigen::Vector2d& p, const Eigen::Vector2d& d) {
+  constexpr double kStep = 0.001, kMax = 2.0;
+  double in = 0;
+  while (in + kStep <= kMax && inside_reach(w, p + d * (in + kStep))) in += kStep;
+  double out = in + kStep;
+  for (int i = 0; i < 30; ++i) {
+    const double mid = 0.5 * (in + out);
+    (inside_reach(w, p + d * mid) ? in : out) = mid;
+  }
+  return in;
+}
+
 }  // namespace
+
+sim::TrayMotion tray_motion(const EpisodeSetup& s, MotionType type) {
+  const Eigen::Vector2d heading(std::cos(s.heading_rad), std::sin(s.heading_rad));
+  if (s.shuttle) {
+    return sim::TrayMotion::shuttle(s.cube_start_xy, heading, s.speed_mps, s.shuttle_back_m,
+                                    s.shuttle_forward_m);
+  }
+  switch (type) {
+    case MotionType::kLine:
+      return sim::TrayMotion::line(s.cube_start_xy, heading, s.speed_mps);
+    case MotionType::kAccel:
+      return sim::TrayMotion::constant_acceleration(s.cube_start_xy, heading * s.speed_mps,
+                                                    heading * s.accel_mps2);
+    case MotionType::kCircle: {
+      const Eigen::Vector2d left(-heading.y(), heading.x());
+      const Eigen::Vector2d centre = s.cube_start_xy + left * s.circle_radius_m;
+      const Eigen::Vector2d from_centre = s.cube_start_xy - centre;
+      return sim::TrayMotion::circle(centre, s.circle_radius_m, s.speed_mps / s.circle_radius_m,
+                                     std::atan2(from_centre.y(), from_centre.x()));
+    }
+  }
+  return sim::TrayMotion::stationary(s.cube_start_xy);
+}
 
 Eigen::Vector2d path_position(const EpisodeSetup& s, MotionType type, double t) {
   const Eigen::Vector2d heading(std::cos(s.heading_rad), std::sin(s.heading_rad));
+  if (s.shuttle) return tray_motion(s, type).position_xy(t);
   switch (type) {
     case MotionType::kLine:
       return s.cube_start_xy + heading * s.speed_mps * t;
@@ -63,6 +100,14 @@ EpisodeSetup draw_episode_setup(const Scenario& scenario, std::uint64_t seed) {
     s.speed_mps = uniform(rng, scenario.motion.speed_mps);
     s.accel_mps2 = scenario.motion.accel_mps2;
     s.circle_radius_m = scenario.motion.circle_radius_m;
+    if (w.boundary == "shuttle") {
+      const Eigen::Vector2d d(std::cos(s.heading_rad), std::sin(s.heading_rad));
+      s.shuttle = true;
+      s.shuttle_forward_m = stroke_inside(w, s.cube_start_xy, d);
+      s.shuttle_back_m = stroke_inside(w, s.cube_start_xy, -d);
+      if (s.shuttle_back_m + s.shuttle_forward_m >= 0.02) return s;
+      continue;
+    }
     bool fits = true;
     for (double t = 0; t <= w.path_check_s && fits; t += 0.1) {
       fits = inside_reach(w, path_position(s, scenario.motion.type, t));

@@ -5,6 +5,7 @@
 #include <cstdint>
 
 #include "runs/scenario.h"
+#include "sim/tray_motion.h"
 
 namespace vsgrasp::runs {
 
@@ -17,15 +18,21 @@ struct EpisodeSetup {
   double speed_mps = 0;
   double accel_mps2 = 0;
   double circle_radius_m = 0;
-  int draws = 0;  // how many draws the reach check needed
+  int draws = 0;         // how many draws the reach check needed
+  bool shuttle = false;  // workspace.boundary shuttle: the tray reverses at the band's edge
+  double shuttle_back_m = 0, shuttle_forward_m = 0;  // its stroke behind / ahead of the start
 };
+
+/// The tray's motion for a setup (sim::TrayMotion; the cube rides on the tray).
+sim::TrayMotion tray_motion(const EpisodeSetup& setup, MotionType type);
 
 /// Where the cube's centre is at time t for a setup (the tray's path; the cube rides on it).
 Eigen::Vector2d path_position(const EpisodeSetup& setup, MotionType type, double t_s);
 
 /// Draws the setup of an episode: start in the start band, heading/speed/yaw in their intervals,
-/// redrawn until the path stays in the reach band for workspace.path_check_s. Throws ScenarioError if
-/// no draw in 1000 fits (the scenario's bands cannot hold its motion).
+/// redrawn until the path stays in the reach band for workspace.path_check_s (boundary redraw), or until
+/// the line through the start has a stroke of at least 2 cm inside the band (boundary shuttle). Throws
+/// ScenarioError if no draw in 1000 fits (the scenario's bands cannot hold its motion).
 EpisodeSetup draw_episode_setup(const Scenario& scenario, std::uint64_t seed);
 
 }  // namespace vsgrasp::runs

@@ -87,6 +87,22 @@ Json summarise(const Json& header, const std::vector<Json>& results) {
   j["success_rate"] = n ? static_cast<double>(successes) / n : 0.0;
   j["success_rate_wilson95"] = {{"low", ci.low}, {"high", ci.high}};
   j["outcomes"] = outcomes;
+  // what ran: draws per accepted episode (workspace.boundary redraw rejects paths) and the headings
+  const auto draws = numbers(results, "draws");
+  if (!draws.empty()) {
+    double sum = 0, most = 0;
+    for (const double d : draws) sum += d, most = std::max(most, d);
+    j["draws_per_episode"] = {{"mean", sum / draws.size()}, {"max", most}};
+  }
+  const auto headings = numbers(results, "heading_rad");
+  if (!headings.empty()) {
+    std::vector<int> counts(12, 0);
+    for (const double h : headings) {
+      const double deg = std::fmod(std::fmod(h * 180.0 / 3.14159265358979323846, 360.0) + 360.0, 360.0);
+      ++counts[std::min(11, static_cast<int>(deg / 30.0))];
+    }
+    j["heading_deg_histogram"] = {{"bin_deg", 30}, {"counts", counts}};
+  }
   const auto grasp_times = numbers(results, "time_to_grasp_s", true);
   j["median_time_to_grasp_s"] = median_of(grasp_times);
   j["time_to_grasp_s"] = spread_of(grasp_times);

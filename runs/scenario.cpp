@@ -36,6 +36,7 @@ void read_workspace(YamlMap m, WorkspaceSpec& w) {
   w.reach_radius_m = m.interval("reach_radius_m", w.reach_radius_m, 0.3, 0.6);
   w.reach_azimuth_deg = m.number("reach_azimuth_deg", w.reach_azimuth_deg, 0.0, 140.0);
   w.path_check_s = m.number("path_check_s", w.path_check_s, 0.0, 600.0);
+  w.boundary = m.choice("boundary", w.boundary, {"redraw", "shuttle"});
   m.finish();
 }
 
@@ -164,6 +165,11 @@ void validate(const Scenario& s) {
                         std::to_string(s.controller.firl.sigma_max) + ")");
   }
   const auto& w = s.workspace;
+  if (w.boundary == "shuttle" && s.motion.type != MotionType::kLine) {
+    throw ScenarioError(
+        where + ": key 'workspace.boundary' is 'shuttle', which applies to 'motion.type: line' only (got '" +
+        to_string(s.motion.type) + "'; use boundary: redraw)");
+  }
   if (w.start_radius_m.min < w.reach_radius_m.min || w.start_radius_m.max > w.reach_radius_m.max) {
     throw ScenarioError(where +
                         ": key 'workspace.start_radius_m' must lie inside 'workspace.reach_radius_m'");

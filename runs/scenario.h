@@ -36,6 +36,11 @@ struct WorkspaceSpec {
   Interval reach_radius_m{0.41, 0.53};  // the cube's path must stay in this band for path_check_s
   double reach_azimuth_deg = 60.0;      // |azimuth| limit of that band
   double path_check_s = 8.0;
+  /// What keeps the cube in reach: "redraw" (start and heading are redrawn until the straight path stays
+  /// in the band for path_check_s: fast motions keep only near-tangential headings) or "shuttle" (motion
+  /// type line only: the tray reverses where the line through the start leaves the band, like a shuttle
+  /// table, so every drawn heading runs).
+  std::string boundary = "redraw";
 };
 
 struct CameraSpec {

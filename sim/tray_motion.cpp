@@ -50,6 +50,31 @@ TrayMotion TrayMotion::circle(const Eigen::Vector2d& centre_m, double radius_m, 
   return m;
 }
 
+TrayMotion TrayMotion::shuttle(const Eigen::Vector2d& start_m, const Eigen::Vector2d& direction,
+                               double speed_mps, double back_m, double forward_m) {
+  if (!(back_m >= 0 && forward_m >= 0 && back_m + forward_m > 0)) {
+    throw std::invalid_argument("TrayMotion::shuttle: the stroke must be > 0 m, got back " +
+                                std::to_string(back_m) + " m, forward " + std::to_string(forward_m) + " m");
+  }
+  TrayMotion m = line(start_m, direction, speed_mps);
+  m.kind = Kind::kShuttle;
+  m.shuttle_back_m = back_m;
+  m.shuttle_forward_m = forward_m;
+  return m;
+}
+
+namespace {
+
+/// Shuttle: the distance travelled, folded into the stroke: (offset from the start, +1 / -1 direction).
+std::pair<double, double> shuttle_state(const TrayMotion& m, double t) {
+  const double stroke = m.shuttle_back_m + m.shuttle_forward_m;
+  const double unfolded = std::fmod(m.shuttle_back_m + m.velocity0_mps.norm() * t, 2 * stroke);
+  return unfolded <= stroke ? std::pair{unfolded - m.shuttle_back_m, 1.0}
+                            : std::pair{2 * stroke - unfolded - m.shuttle_back_m, -1.0};
+}
+
+}  // namespace
+
 Eigen::Vector2d TrayMotion::position_xy(double t) const {
   switch (kind) {
     case Kind::kStationary:
@@ -61,6 +86,11 @@ Eigen::Vector2d TrayMotion::position_xy(double t) const {
     case Kind::kCircle: {
       const double a = phase0_rad + angular_speed_radps * t;
       return centre_xy_m + radius_m * Eigen::Vector2d(std::cos(a), std::sin(a));
+    }
+    case Kind::kShuttle: {
+      const double speed = velocity0_mps.norm();
+      if (speed == 0) return start_xy_m;
+      return start_xy_m + velocity0_mps / speed * shuttle_state(*this, t).first;
     }
   }
   return start_xy_m;
@@ -78,6 +108,8 @@ Eigen::Vector2d TrayMotion::velocity_xy(double t) const {
       const double a = phase0_rad + angular_speed_radps * t;
       return radius_m * angular_speed_radps * Eigen::Vector2d(-std::sin(a), std::cos(a));
     }
+    case Kind::kShuttle:
+      return velocity0_mps * shuttle_state(*this, t).second;
   }
   return Eigen::Vector2d::Zero();
 }

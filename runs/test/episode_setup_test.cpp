@@ -26,6 +26,32 @@ TEST(EpisodeSetup, SameSeedSameDrawAndPathStaysInReach) {
   }
 }
 
+// workspace.boundary shuttle: every heading is kept on the first draw, and the tray reverses where the
+// line leaves the reach band, so the cube stays in reach for any time at any speed.
+TEST(EpisodeSetup, ShuttleKeepsEveryHeadingAndStaysInReach) {
+  Scenario s = default_scenario();
+  s.motion.speed_mps = {0.1, 0.1};
+  s.workspace.boundary = "shuttle";
+  int quadrant_counts[4] = {0, 0, 0, 0};
+  for (std::uint64_t i = 0; i < 80; ++i) {
+    const auto a = draw_episode_setup(s, episode_seed(2, i));
+    ASSERT_TRUE(a.shuttle);
+    EXPECT_GE(a.shuttle_back_m + a.shuttle_forward_m, 0.02);
+    EXPECT_LE(a.draws, 2) << "a heading was redrawn";
+    const double deg = std::fmod(a.heading_rad * 180 / M_PI + 360.0, 360.0);
+    ++quadrant_counts[static_cast<int>(deg / 90) % 4];
+    for (double t = 0; t <= 60; t += 0.05) {
+      const Eigen::Vector2d p = path_position(a, s.motion.type, t);
+      EXPECT_GE(p.norm(), s.workspace.reach_radius_m.min - 1e-6);
+      EXPECT_LE(p.norm(), s.workspace.reach_radius_m.max + 1e-6);
+      EXPECT_LE(std::abs(std::atan2(p.y(), p.x())) * 180 / M_PI, s.workspace.reach_azimuth_deg + 1e-4);
+    }
+  }
+  for (int q = 0; q < 4; ++q) EXPECT_GE(quadrant_counts[q], 10) << "headings in quadrant " << q;
+  s.motion.type = MotionType::kCircle;
+  EXPECT_THROW(validate(s), ScenarioError) << "shuttle applies to line motion only";
+}
+
 TEST(EpisodeSetup, PathsMoveAtTheGivenSpeed) {
   EpisodeSetup s;
   s.cube_start_xy = {0.45, 0.0};

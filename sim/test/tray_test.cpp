@@ -14,6 +14,7 @@ TEST(TrayMotion, VelocityIsDerivativeOfPosition) {
       TrayMotion::constant_acceleration({0.4, 0}, {0.01, -0.02}, {0.003, 0.001}),
       TrayMotion::circle({0.45, 0}, 0.05, 0.3, 0.7),
       TrayMotion::stationary({0.45, 0.01}),
+      TrayMotion::shuttle({0.45, 0}, {0, 1}, 0.01, 0.02, 0.03),
   };
   for (const TrayMotion& m : kinds) {
     for (double t : {0.0, 1.3, 7.9}) {
@@ -25,6 +26,27 @@ TEST(TrayMotion, VelocityIsDerivativeOfPosition) {
   EXPECT_NEAR(TrayMotion::line({0, 0}, {3, 4}, 0.01).velocity_xy(2).norm(), 0.01, 1e-15);
   EXPECT_THROW(TrayMotion::line({0, 0}, {0, 0}, 0.01), std::invalid_argument);
   EXPECT_THROW(TrayMotion::circle({0, 0}, 0, 1), std::invalid_argument);
+}
+
+// A shuttle runs forward to its far end, reverses, runs to its back end, and so on, at constant speed.
+TEST(TrayMotion, ShuttleReversesAtBothEndsAndStaysInItsStroke) {
+  const TrayMotion m = TrayMotion::shuttle({0.45, 0.1}, {3, 4}, 0.02, 0.01, 0.05);
+  const Eigen::Vector2d d(0.6, 0.8);
+  double lo = 0, hi = 0;
+  for (double t = 0; t < 30; t += 0.01) {
+    const double s = (m.position_xy(t) - Eigen::Vector2d(0.45, 0.1)).dot(d);
+    lo = std::min(lo, s);
+    hi = std::max(hi, s);
+    EXPECT_NEAR(m.velocity_xy(t).norm(), 0.02, 1e-15);
+  }
+  EXPECT_NEAR(lo, -0.01, 1e-3);
+  EXPECT_NEAR(hi, 0.05, 1e-3);
+  EXPECT_GT(m.velocity_xy(1.0).dot(d), 0) << "starts forward";
+  EXPECT_LT(m.velocity_xy(3.5).dot(d), 0) << "reversed after 0.05 m";
+  EXPECT_NEAR((m.position_xy(2.5) - Eigen::Vector2d(0.45, 0.1)).dot(d), 0.05, 1e-12)
+      << "the far end at 2.5 s";
+  EXPECT_THROW(TrayMotion::shuttle({0, 0}, {1, 0}, 0.01, 0, 0), std::invalid_argument);
+  EXPECT_THROW(TrayMotion::shuttle({0, 0}, {1, 0}, 0.01, -0.01, 0.02), std::invalid_argument);
 }
 
 TEST(Tray, CarriesCubeAt10mmPerSecondFor10s) {
