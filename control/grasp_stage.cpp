@@ -280,6 +280,7 @@ bool GraspStage::step_search(Frame& f) {
     return false;
   }
   const double a = cfg_.search_sweep_deg * kPi / 180.0;
+  const double centre = cfg_.search_centre_deg * kPi / 180.0;
   const double w = cfg_.search_sweep_degps * kPi / 180.0 / std::max(a, 1e-6);
   double dt = 0.0;
   if (std::isnan(search_last_s_)) {
@@ -287,7 +288,7 @@ bool GraspStage::step_search(Frame& f) {
     // the image centre's ray on the expected face plane; + when that ray misses it)
     const Eigen::Vector3d c =
         point_on_plane(arm_.base_T_camera(f.q), k_, Eigen::Vector2d(k_.cx, k_.cy), cfg_.search_face_z_m);
-    search_phase_rad_ = c.allFinite() && std::atan2(c.y(), c.x()) > 0 ? kPi : 0.0;
+    search_phase_rad_ = c.allFinite() && std::atan2(c.y(), c.x()) > centre ? kPi : 0.0;
   } else {
     dt = f.t - search_last_s_;
   }
@@ -310,17 +311,17 @@ bool GraspStage::step_search(Frame& f) {
       return false;
     }
   }
-  // 2. nothing in view: the survey pose, the waist sweeping +-A (a sinusoid whose peak rate is the sweep
-  // rate); after a blob it starts at the blob's azimuth, moving on toward that side
+  // 2. nothing in view: the survey pose, the waist sweeping centre +- A (a sinusoid whose peak rate is the
+  // sweep rate); after a blob it starts at the blob's azimuth, moving on toward that side
   if (!sweeping_) {
-    const double az_b = std::atan2(blob_target_m_.y(), blob_target_m_.x());
+    const double az_b = std::atan2(blob_target_m_.y(), blob_target_m_.x()) - centre;
     const double s = std::asin(std::clamp(az_b / std::max(a, 1e-6), -1.0, 1.0));
     search_phase_rad_ = az_b >= 0 ? s : kPi - s;
     sweeping_ = true;
   } else {
     search_phase_rad_ += w * dt;
   }
-  const double az = a * std::sin(search_phase_rad_);
+  const double az = centre + a * std::sin(search_phase_rad_);
   jaw_yaw_rad_ = az + kPi / 2;
   const IkResult r = position(f, Eigen::Vector3d(cfg_.search_radius_m * std::cos(az),
                                                  cfg_.search_radius_m * std::sin(az), cfg_.search_height_m));

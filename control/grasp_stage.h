@@ -72,9 +72,11 @@ struct GraspStageConfig {
   double unreachable_s = 0.5;         // no IK solution for the pre-grasp this long: unreachable/joint_limit
   double velocity_window_s = 0.3;     // cube velocity from a line fit over this much of the face track
   double lead_s = 0.06;               // position targets look this far ahead on the estimated motion
-  // survey pose of the search: TCP radius and height, waist sweep amplitude and rate
+  // survey pose of the search: TCP radius and height, waist sweep centre, amplitude and rate (the sweep
+  // covers centre +- amplitude; runs/ibvs_episode_controller.cpp sets them from the scenario's workspace)
   double search_radius_m = 0.50;
   double search_height_m = 0.32;
+  double search_centre_deg = 0.0;
   double search_sweep_deg = 40.0;
   double search_sweep_degps = 60.0;
   // steering toward a partial view in the search: the face plane height assumed before the first full

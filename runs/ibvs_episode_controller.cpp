@@ -69,6 +69,16 @@ control::GraspStageConfig grasp_stage_config(const Scenario& s) {
   // measurement of this episode
   const sim::WorldConfig world;
   g.search_face_z_m = world.table.top_z_m + world.tray.size_m.z() + s.cube.size_m[2];
+  // the workspace prior a real cell has (not this episode's cube): the survey sweeps the start band's
+  // azimuths with a 5 degree margin at its outer radius, and partial-view targets stay within the reach
+  // band widened by 5 cm inward and 3 cm outward (the shipped bands give the former constants 0.50 m,
+  // +-40 degrees, 0.36-0.56 m)
+  const WorkspaceSpec& w = s.workspace;
+  g.search_radius_m = w.start_radius_m.max;
+  g.search_centre_deg = 0.5 * (w.start_azimuth_deg.min + w.start_azimuth_deg.max);
+  g.search_sweep_deg = 0.5 * (w.start_azimuth_deg.max - w.start_azimuth_deg.min) + 5.0;
+  g.search_min_radius_m = w.reach_radius_m.min - 0.05;
+  g.search_max_radius_m = w.reach_radius_m.max + 0.03;
   return g;
 }
 
