@@ -323,8 +323,13 @@ bool GraspStage::step_search(Frame& f) {
   }
   const double az = centre + a * std::sin(search_phase_rad_);
   jaw_yaw_rad_ = az + kPi / 2;
-  const IkResult r = position(f, Eigen::Vector3d(cfg_.search_radius_m * std::cos(az),
-                                                 cfg_.search_radius_m * std::sin(az), cfg_.search_height_m));
+  // the survey radius, pulled in (1 cm steps, not below the target band) where the arm cannot reach it
+  const auto survey = [&](double radius) {
+    return Eigen::Vector3d(radius * std::cos(az), radius * std::sin(az), cfg_.search_height_m);
+  };
+  double radius = cfg_.search_radius_m;
+  while (radius - 0.01 >= cfg_.search_min_radius_m && !ik(survey(radius), f.q).ok()) radius -= 0.01;
+  const IkResult r = position(f, survey(radius));
   if (!r.ok()) return fail(f, failure_of(r.status), "search pose: " + r.message);
   return false;
 }

@@ -77,6 +77,9 @@ control::GraspStageConfig grasp_stage_config(const Scenario& s) {
   g.search_radius_m = w.start_radius_m.max;
   g.search_centre_deg = 0.5 * (w.start_azimuth_deg.min + w.start_azimuth_deg.max);
   g.search_sweep_deg = 0.5 * (w.start_azimuth_deg.max - w.start_azimuth_deg.min) + 5.0;
+  // a wider sweep runs faster, up to 120 deg/s peak (J1's Table 1 limit is 140), so one sweep takes about
+  // as long as the shipped +-40 degrees at 60 deg/s
+  g.search_sweep_degps = std::clamp(60.0 * g.search_sweep_deg / 40.0, 60.0, 120.0);
   g.search_min_radius_m = w.reach_radius_m.min - 0.05;
   g.search_max_radius_m = w.reach_radius_m.max + 0.03;
   return g;

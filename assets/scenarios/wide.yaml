@@ -1,7 +1,9 @@
-# The paper's 10 mm/s motion with the cube starting anywhere in +-100 degrees of azimuth about J1 (the
-# allowed start band is +-140): the search sweeps the scenario's start band (controller, docs/closed_loop.md),
-# not a fixed +-40 degrees.
+# The paper's 10 mm/s motion over a wide workspace: the cube starts anywhere in +-120 degrees of azimuth
+# about J1 at 0.38-0.56 m and must stay within +-135 degrees at 0.36-0.57 m. The search sweeps the
+# scenario's start band (docs/closed_loop.md), not a fixed +-40 degrees.
 name: wide
 workspace:
-  start_azimuth_deg: {min: -100, max: 100}
-  reach_azimuth_deg: 125
+  start_azimuth_deg: {min: -120, max: 120}
+  reach_azimuth_deg: 135
+  start_radius_m: {min: 0.38, max: 0.56}
+  reach_radius_m: {min: 0.36, max: 0.57}

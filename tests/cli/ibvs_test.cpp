@@ -49,13 +49,13 @@ TEST(CliIbvs, PaperScenarioTwoEpisodesGraspedWithFeaturesFramesAndPlot) {
   }
 }
 
-// The search covers the scenario's workspace: a cube starting at 85-95 degrees of azimuth (far outside
+// The search covers the scenario's workspace: a cube starting at 105-115 degrees of azimuth (far outside
 // the shipped start band the old fixed +-40 degree sweep was tuned to) is found and grasped.
 TEST(CliIbvs, SearchFindsACubeAtTheEdgeOfAWideWorkspace) {
   ScratchDir dir("ibvs_wide");
   const CliResult r = run_cli(dir.path(), {"run", "--controller", "ibvs", "--scenario",
                                            std::string(VSGRASP_ASSETS_DIR) + "/scenarios/wide.yaml", "--set",
-                                           "workspace.start_azimuth_deg={min: 85, max: 95}", "--episodes",
+                                           "workspace.start_azimuth_deg={min: 105, max: 115}", "--episodes",
                                            "2", "--seed", "3", "--quiet", "--out", "out"});
   ASSERT_EQ(r.exit_code, 0) << r.describe();
   const auto summary = nlohmann::json::parse(read_file(dir / "out" / "summary.json"));
