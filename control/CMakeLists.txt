@@ -10,7 +10,7 @@ add_library(vsgrasp_control STATIC
   pregrasp.cpp
   top_down_ik.cpp)
 target_include_directories(vsgrasp_control PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(vsgrasp_control PUBLIC Eigen3::Eigen PkgConfig::URDFDOM vsgrasp_perception)
+target_link_libraries(vsgrasp_control PUBLIC Eigen3::Eigen PkgConfig::URDFDOM vsgrasp_perception vsgrasp_common)
 
 vsgrasp_add_unit_tests(control_tests LIBS vsgrasp_control SOURCES
   test/kinematics_test.cpp

@@ -10,22 +10,12 @@
 
 namespace vsgrasp::control {
 
-void check_intrinsics(const render::Intrinsics& k) {
-  if (!(k.fx > 0 && k.fy > 0 && k.width > 0 && k.height > 0))
-    throw std::invalid_argument("camera intrinsics need fx, fy > 0 and a positive image size, got fx " +
-                                std::to_string(k.fx) + " fy " + std::to_string(k.fy) + " size " +
-                                std::to_string(k.width) + "x" + std::to_string(k.height));
-}
-
 Eigen::Vector2d project_px(const render::Intrinsics& k, const Eigen::Vector3d& p) {
-  if (!(p.z() > 0.0))
+  const auto uv = project_optical(k, p);
+  if (!uv)
     throw std::invalid_argument(
         "project_px: point is not in front of the camera (z = " + std::to_string(p.z()) + " m)");
-  return {k.fx * p.x() / p.z() + k.cx, k.fy * p.y() / p.z() + k.cy};
-}
-
-Eigen::Vector2d normalised(const render::Intrinsics& k, const Eigen::Vector2d& px) {
-  return {(px.x() - k.cx) / k.fx, (px.y() - k.cy) / k.fy};
+  return *uv;
 }
 
 PointInteraction point_interaction(double x, double y, double z) {

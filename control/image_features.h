@@ -23,15 +23,11 @@ using Features8 = Eigen::Matrix<double, 2 * kNumCorners, 1>;
 /// Interaction matrix of one point: 2x6, columns [v_x v_y v_z w_x w_y w_z] of the camera twist.
 using PointInteraction = Eigen::Matrix<double, 2, 6>;
 
-/// Throws std::invalid_argument unless fx, fy > 0 and width, height > 0.
-void check_intrinsics(const render::Intrinsics& k);
+// check_intrinsics, normalised and the projection itself: common/pinhole_camera.h (the one camera model).
 
-/// Pinhole projection of p_c (optical frame, z forward, m) to pixels: u = fx x/z + cx, v = fy y/z + cy.
-/// Requires p_c.z() > 0 (throws std::invalid_argument otherwise).
+/// project_optical of p_c (optical frame, z forward, m) for points that must be in front of the camera:
+/// throws std::invalid_argument when p_c.z() <= 0.
 Eigen::Vector2d project_px(const render::Intrinsics& k, const Eigen::Vector3d& p_c);
-
-/// Normalised image coordinates (x, y) = ((u - cx)/fx, (v - cy)/fy).
-Eigen::Vector2d normalised(const render::Intrinsics& k, const Eigen::Vector2d& px);
 
 /// Point interaction matrix in normalised coordinates (DESIGN.md section 9), x' = L [v; w] for the camera
 /// twist (v, w) expressed in the camera frame:

@@ -2,7 +2,7 @@
 # libOpenGL (GL_GLEXT_PROTOTYPES), no loader library.
 add_library(vsgrasp_render STATIC projection.cpp meshes.cpp egl_context.cpp renderer.cpp)
 target_include_directories(vsgrasp_render PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(vsgrasp_render PUBLIC Eigen3::Eigen PRIVATE OpenGL::EGL OpenGL::OpenGL)
+target_link_libraries(vsgrasp_render PUBLIC Eigen3::Eigen vsgrasp_common PRIVATE OpenGL::EGL OpenGL::OpenGL)
 
 add_executable(render_probe render_probe.cpp)
 target_link_libraries(render_probe PRIVATE vsgrasp_render)

@@ -9,9 +9,7 @@
 
 namespace vsgrasp::render {
 
-/// Checks that intrinsics are usable: width, height > 0, fx, fy > 0, 0 < near_m < far_m.
-/// Throws std::invalid_argument naming the bad value.
-void check_intrinsics(const Intrinsics& k);
+// check_intrinsics, project_optical and normalised: common/pinhole_camera.h.
 
 /// OpenGL projection matrix (eye frame → clip) for intrinsics K and an image W×H, DESIGN.md section 3:
 /// P00 = 2fx/W, P11 = 2fy/H, P02 = 1 − 2(cx+0.5)/W, P12 = 2(cy+0.5)/H − 1,
@@ -24,8 +22,8 @@ Eigen::Matrix4d gl_projection(const Intrinsics& k);
 /// V = diag(1, −1, −1, 1) · world_T_optical⁻¹.
 Eigen::Matrix4d gl_view(const Eigen::Isometry3d& world_T_optical);
 
-/// Analytic pinhole projection of a world point p_w [m] to pixels (u, v): u = fx x/z + cx,
-/// v = fy y/z + cy with (x, y, z) = optical_T_world · p_w. Empty when z ≤ 0 (behind the camera).
+/// The pinhole projection (project_optical) of a world point p_w [m]: (x, y, z) = optical_T_world · p_w.
+/// Empty when z ≤ 0 (behind the camera).
 std::optional<Eigen::Vector2d> project(const Camera& camera, const Eigen::Vector3d& p_w);
 
 /// Metric depth (optical z [m]) from an OpenGL window depth d ∈ [0, 1] for near n and far f:

@@ -6,20 +6,12 @@
 #include <string>
 #include <vector>
 
+#include "common/pinhole_camera.h"
+
 namespace vsgrasp::render {
 
-/// Pinhole intrinsics in pixels, DESIGN.md section 3: u right, v down, the centre of pixel (i, j) is at
-/// (i, j). Projection of a point p_c in the optical frame (x right, y down, z forward):
-/// u = fx x/z + cx, v = fy y/z + cy.
-struct Intrinsics {
-  double fx = 0, fy = 0, cx = 0, cy = 0;
-  int width = 0, height = 0;
-  double near_m = 0.01, far_m = 5.0;
-
-  /// Square pixels from a vertical field of view: fy = (H/2)/tan(fov/2), cx = (W-1)/2, cy = (H-1)/2.
-  static Intrinsics from_vertical_fov(int width, int height, double fov_y_rad, double near_m = 0.01,
-                                      double far_m = 5.0);
-};
+/// Pinhole intrinsics in pixels: the project's one camera model (common/pinhole_camera.h).
+using Intrinsics = vsgrasp::PinholeIntrinsics;
 
 /// A camera: intrinsics and the pose of its optical frame in the world (world_T_optical).
 struct Camera {
