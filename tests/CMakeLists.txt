@@ -1,4 +1,4 @@
-# Cross-module and end-to-end tests (docs/testing.md) and benchmarks (benchmarks are programs, not ctest tests).
+# Cross-module and end-to-end tests (docs/testing.md) and benchmarks (programs; bench_all has a --quick smoke test).
 add_subdirectory(bench)
 # slurm/: a real single-node Slurm runs an array of shards and the merge (docs/cluster.md)
 add_subdirectory(slurm)
