@@ -4,4 +4,4 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
 exec "${VSGRASP_BUILD_DIR:-build}/runs/vsgrasp" run --controller firl --scenario assets/scenarios/paper.yaml \
-  --episodes 20 --seed 1 --fig7 --out out/default --overwrite "$@"
+  --episodes 20 --seed 1 --fig7 --jobs 0 --out out/default --overwrite "$@"
