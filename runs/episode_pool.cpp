@@ -85,7 +85,18 @@ bool read_line(int fd, std::string& buffer, std::string& line) {
 
 }  // namespace
 
-EpisodeWorker::EpisodeWorker(const EpisodeJob& job) : job_(job), renderer_(render::Renderer::create()) {
+namespace {
+
+/// A renderer that keeps its device report to itself: the run prints it once (gl_info()["summary"]).
+std::unique_ptr<render::Renderer> quiet_renderer() {
+  render::RendererOptions options;
+  options.log = [](const std::string&) {};
+  return render::Renderer::create(options);
+}
+
+}  // namespace
+
+EpisodeWorker::EpisodeWorker(const EpisodeJob& job) : job_(job), renderer_(quiet_renderer()) {
   resources_.renderer = renderer_.get();
   resources_.urdf_path = job.urdf_path;
   resources_.firl = job.firl;
@@ -97,7 +108,7 @@ Json EpisodeWorker::gl_info() const {
   const auto& i = renderer_->info();
   return {{"display", i.display},     {"egl_vendor", i.egl_vendor},   {"egl_version", i.egl_version},
           {"gl_vendor", i.gl_vendor}, {"gl_renderer", i.gl_renderer}, {"gl_version", i.gl_version},
-          {"software", i.software}};
+          {"software", i.software},   {"summary", i.summary()}};
 }
 
 EpisodeReport EpisodeWorker::run(int episode) {

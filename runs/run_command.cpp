@@ -117,6 +117,7 @@ Json run_batch(const RunRequest& args) {
   job.episode_dir = [&folder](int e) { return folder.output.episode_dir(e); };
   // the EGL contexts (one per worker); throws render::EglError (what to install or set) if none works
   EpisodePool pool(job, jobs);
+  if (!args.quiet) std::cerr << "[render] " << pool.gl_info().value("summary", std::string()) << "\n";
   folder.write_manifest({p.identity, p.header, p.shard, &p.scenario, jobs, pool.gl_info()});
 
   ResultsLog log(folder.output.staging_dir() / "results.jsonl");
