@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "runs/line_chart.h"
+#include "runs/trajectory_schema.h"
 
 namespace vsgrasp::runs {
 namespace {
@@ -54,7 +55,7 @@ Table read_csv(const std::filesystem::path& file) {
 
 std::vector<Band> phase_bands(const Table& t, const std::vector<double>& time,
                               const std::filesystem::path& file) {
-  const size_t c = t.index("phase", file);
+  const size_t c = t.index(trajectory::kPhase, file);
   const cv::Scalar shades[2] = {cv::Scalar(248, 240, 232), cv::Scalar(232, 244, 248)};
   std::vector<Band> bands;
   for (size_t i = 0; i < t.rows.size(); ++i) {
@@ -72,22 +73,25 @@ std::vector<Band> phase_bands(const Table& t, const std::vector<double>& time,
 
 void write_episode_plot(const std::filesystem::path& trajectory_csv, const std::filesystem::path& png) {
   const Table t = read_csv(trajectory_csv);
-  const auto time = t.numbers("time_s", trajectory_csv);
+  const auto time = t.numbers(trajectory::kTime, trajectory_csv);
   const auto bands = phase_bands(t, time, trajectory_csv);
 
   const std::string episode = trajectory_csv.parent_path().filename().string();
   ChartSpec errors{episode + ": image error (eq. 14) and corner detection error", "time [s]", "px"};
   const cv::Mat top = draw_line_chart(
       errors,
-      {Series{"image error e", time, t.numbers("image_err_px", trajectory_csv), cv::Scalar(200, 60, 20)},
-       Series{"detected vs true corners", time, t.numbers("det_err_px", trajectory_csv),
+      {Series{"image error e", time, t.numbers(trajectory::kImageErrorPx, trajectory_csv),
+              cv::Scalar(200, 60, 20)},
+       Series{"detected vs true corners", time, t.numbers(trajectory::kDetectionErrorPx, trajectory_csv),
               cv::Scalar(30, 140, 30)}},
       bands);
 
-  const auto tx = t.numbers("tcp_x_m", trajectory_csv), ty = t.numbers("tcp_y_m", trajectory_csv),
-             tz = t.numbers("tcp_z_m", trajectory_csv);
-  const auto cx = t.numbers("cube_x_m", trajectory_csv), cy = t.numbers("cube_y_m", trajectory_csv),
-             cz = t.numbers("cube_z_m", trajectory_csv);
+  const auto tx = t.numbers(trajectory::kTcpX, trajectory_csv),
+             ty = t.numbers(trajectory::kTcpY, trajectory_csv),
+             tz = t.numbers(trajectory::kTcpZ, trajectory_csv);
+  const auto cx = t.numbers(trajectory::kCubeX, trajectory_csv),
+             cy = t.numbers(trajectory::kCubeY, trajectory_csv),
+             cz = t.numbers(trajectory::kCubeZ, trajectory_csv);
   std::vector<double> horizontal(time.size()), height(time.size());
   for (size_t i = 0; i < time.size(); ++i) {
     horizontal[i] = 1e3 * std::hypot(tx[i] - cx[i], ty[i] - cy[i]);

@@ -18,6 +18,7 @@
 #include "runs/judge.h"
 #include "runs/oracle_controller.h"
 #include "runs/scenario_error.h"
+#include "runs/trajectory_schema.h"
 #include "sim/world.h"
 
 namespace vsgrasp::runs {
@@ -56,35 +57,6 @@ std::optional<std::string> arm_collision(const sim::World& world) {
     if (a_arm != b_arm) return (a_arm ? c.body_a : c.body_b) + " hit " + (a_arm ? c.body_b : c.body_a);
   }
   return std::nullopt;
-}
-
-// prefix + index + suffix (appending, not `"q" + std::to_string(j)`: GCC 12 -Wrestrict false positive)
-std::string indexed(const char* prefix, int index, const char* suffix = "") {
-  std::string name(prefix);
-  name += std::to_string(index);
-  name += suffix;
-  return name;
-}
-
-std::vector<std::string> trajectory_columns() {
-  std::vector<std::string> cols = {"time_s", "phase"};
-  for (int j = 1; j <= control::kNumArmJoints; ++j) cols.push_back(indexed("q", j, "_rad"));
-  for (int j = 1; j <= control::kNumArmJoints; ++j) cols.push_back(indexed("qd", j, "_radps"));
-  for (int j = 1; j <= control::kNumArmJoints; ++j) cols.push_back(indexed("cmd", j));
-  for (const char* c :
-       {"opening_m", "cube_x_m", "cube_y_m", "cube_z_m", "cube_qw", "cube_qx", "cube_qy", "cube_qz",
-        "tcp_x_m", "tcp_y_m", "tcp_z_m", "left_force_n", "right_force_n", "face_status"}) {
-    cols.push_back(c);
-  }
-  for (const char* prefix : {"det", "true", "pred", "ref"}) {
-    for (int i = 0; i < 4; ++i) {
-      cols.push_back(indexed((std::string(prefix) + "_u").c_str(), i));
-      cols.push_back(indexed((std::string(prefix) + "_v").c_str(), i));
-    }
-  }
-  cols.push_back("det_err_px");
-  cols.push_back("image_err_px");
-  return cols;
 }
 
 std::string face_status_name(const perception::CornerDetection& d) {
@@ -134,7 +106,7 @@ struct StepTruth {
   Eigen::Isometry3d cube_pose, tcp_pose;
 };
 
-/// One trajectory.csv row (columns: trajectory_columns()).
+/// One trajectory.csv row, in the order of trajectory::trajectory_columns() (runs/trajectory_schema.h).
 void write_trajectory_row(CsvWriter& log, const sim::World& world, const std::string& phase,
                           const CameraFrame& shot, const ControlCommand& cmd, const StepTruth& truth) {
   const Eigen::VectorXd q = world.joint_positions(), qd = world.joint_velocities();
@@ -248,7 +220,7 @@ EpisodeResult run_episode(const Scenario& scenario, const RunOptions& options,
   if (options.frames_every > 0) std::filesystem::create_directories(frames_dir);
 
   std::optional<CsvWriter> log;
-  if (options.write_trajectory) log.emplace(episode_dir / "trajectory.csv", trajectory_columns());
+  if (options.write_trajectory) log.emplace(episode_dir / "trajectory.csv", trajectory::trajectory_columns());
   Fig7Recorder fig7;
   std::optional<HoldJudge> judge;
   double lift_start_cube_z = 0;
