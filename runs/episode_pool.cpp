@@ -17,6 +17,7 @@
 
 #include "common/user_input_error.h"
 #include "runs/episode_plot.h"
+#include "runs/fd_write.h"
 #include "runs/results_log.h"
 #include "runs/run_output.h"
 #include "runs/scenario_error.h"
@@ -26,16 +27,6 @@ namespace vsgrasp::runs {
 namespace {
 
 using Json = nlohmann::ordered_json;
-
-void write_all(int fd, const std::string& bytes) {
-  std::size_t done = 0;
-  while (done < bytes.size()) {
-    const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) throw std::runtime_error(std::string("worker pipe: ") + std::strerror(errno));
-    done += static_cast<std::size_t>(n);
-  }
-}
 
 /// Reads into `buffer` until it holds a whole line; returns it (without '\n'), or false at EOF.
 bool read_line(int fd, std::string& buffer, std::string& line) {
@@ -59,17 +50,18 @@ bool read_line(int fd, std::string& buffer, std::string& line) {
   int code = 0;
   try {
     EpisodeWorker worker(job);
-    write_all(out, Json{{"hello", worker.gl_info()}}.dump() + "\n");
+    write_all(out, Json{{"hello", worker.gl_info()}}.dump() + "\n", "worker pipe");
     std::string buffer, line;
     while (read_line(in, buffer, line)) {
       const EpisodeReport r = worker.run(std::stoi(line));
-      write_all(out, Json{{"episode", r.episode}, {"line", r.line}, {"timing", r.timing}}.dump() + "\n");
+      write_all(out, Json{{"episode", r.episode}, {"line", r.line}, {"timing", r.timing}}.dump() + "\n",
+                "worker pipe");
     }
   } catch (const std::exception& e) {
     const bool user = dynamic_cast<const UserInputError*>(&e) != nullptr;
     code = user ? 2 : 1;
     try {
-      write_all(out, Json{{"error", e.what()}, {"user_input", user}}.dump() + "\n");
+      write_all(out, Json{{"error", e.what()}, {"user_input", user}}.dump() + "\n", "worker pipe");
     } catch (...) {
     }
   }
@@ -82,10 +74,6 @@ bool read_line(int fd, std::string& buffer, std::string& line) {
   if (message.value("user_input", false)) throw ScenarioError(text);
   throw std::runtime_error(text);
 }
-
-}  // namespace
-
-namespace {
 
 /// A renderer that keeps its device report to itself: the run prints it once (gl_info()["summary"]).
 std::unique_ptr<render::Renderer> quiet_renderer() {
@@ -208,7 +196,7 @@ void EpisodePool::run(const std::vector<int>& episodes,
     if (queue.empty()) return;
     c.busy_with = queue.front();
     queue.pop_front();
-    write_all(c.to_child, std::to_string(c.busy_with) + "\n");
+    write_all(c.to_child, std::to_string(c.busy_with) + "\n", "worker pipe");
   };
   for (Child& c : children_) give_work(c);
   for (;;) {

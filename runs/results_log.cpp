@@ -7,6 +7,7 @@
 #include <cstring>
 #include <stdexcept>
 
+#include "runs/fd_write.h"
 #include "runs/scenario_error.h"
 
 namespace vsgrasp::runs {
@@ -15,16 +16,6 @@ namespace fs = std::filesystem;
 namespace {
 
 std::string errno_text() { return std::strerror(errno); }
-
-void write_all(int fd, const std::string& bytes, const fs::path& path) {
-  std::size_t done = 0;
-  while (done < bytes.size()) {
-    const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) throw std::runtime_error("cannot append to " + path.string() + ": " + errno_text());
-    done += static_cast<std::size_t>(n);
-  }
-}
 
 }  // namespace
 
@@ -38,7 +29,9 @@ ResultsLog::~ResultsLog() {
 }
 
 void ResultsLog::append(const std::string& line) {
-  write_all(fd_, line + "\n", path_);  // one write: a kill leaves a whole line or a torn last one
+  write_all(
+      fd_, line + "\n",
+      "cannot append to " + path_.string());  // one write: a kill leaves a whole line or a torn last one
   if (::fsync(fd_) != 0) throw std::runtime_error("cannot fsync " + path_.string() + ": " + errno_text());
 }
 

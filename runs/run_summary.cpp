@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <numbers>
 #include <string>
 
 #include "runs/firl_settings.h"
@@ -98,7 +99,7 @@ Json summarise(const Json& header, const std::vector<Json>& results) {
   if (!headings.empty()) {
     std::vector<int> counts(12, 0);
     for (const double h : headings) {
-      const double deg = std::fmod(std::fmod(h * 180.0 / 3.14159265358979323846, 360.0) + 360.0, 360.0);
+      const double deg = std::fmod(std::fmod(h * 180.0 / std::numbers::pi, 360.0) + 360.0, 360.0);
       ++counts[std::min(11, static_cast<int>(deg / 30.0))];
     }
     j["heading_deg_histogram"] = {{"bin_deg", 30}, {"counts", counts}};
