@@ -33,15 +33,15 @@ pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)
 find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
 
 # Debian's libopencv-*-dev module packages ship no CMake config (that is in the full libopencv-dev): link
-# the three modules we use directly.
+# the modules we use directly.
 find_path(OPENCV_INCLUDE_DIR opencv2/core.hpp PATH_SUFFIXES opencv4 REQUIRED)
-foreach(module core imgproc imgcodecs)
+foreach(module core imgproc imgcodecs calib3d)
   find_library(OPENCV_${module}_LIBRARY opencv_${module} REQUIRED)
 endforeach()
 add_library(vsgrasp_opencv INTERFACE)
 target_include_directories(vsgrasp_opencv SYSTEM INTERFACE ${OPENCV_INCLUDE_DIR})
 target_link_libraries(vsgrasp_opencv INTERFACE ${OPENCV_core_LIBRARY} ${OPENCV_imgproc_LIBRARY}
-                                               ${OPENCV_imgcodecs_LIBRARY})
+                                               ${OPENCV_imgcodecs_LIBRARY} ${OPENCV_calib3d_LIBRARY})
 
 # Where the assets live, for tests and the CLI's defaults.
 set(VSGRASP_ASSETS_DIR "${CMAKE_SOURCE_DIR}/assets")

@@ -1,6 +1,5 @@
 #include "perception/corner_detector.h"
 
-#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -8,87 +7,18 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "perception/face_geometry.h"
+
 namespace vsgrasp::perception {
 namespace {
 
+using geometry::EdgeFit;
+using geometry::fit_line;
+using geometry::intersect;
+using geometry::max_area_quad;
+using geometry::signed_area;
 using Vec2 = Eigen::Vector2d;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-double cross2(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
-
-// Shoelace area; > 0 means clockwise on screen (u right, v down).
-double signed_area(const std::vector<Vec2>& p) {
-  double a = 0;
-  for (std::size_t i = 0; i < p.size(); ++i) a += cross2(p[i], p[(i + 1) % p.size()]);
-  return 0.5 * a;
-}
-
-// The largest-area quadrilateral with vertices among a convex polygon's (clockwise on screen), O(n²):
-// for a diagonal (i, k) the best third vertex j ∈ (i, k) and fourth l ∈ (k, i) maximise their triangles
-// independently, and both move forward monotonically as k advances (distance to a chord is unimodal along
-// a convex arc).
-std::vector<Vec2> max_area_quad(const std::vector<Vec2>& p) {
-  const int n = static_cast<int>(p.size());
-  if (n <= 4) return p;
-  const auto at = [&](int i) -> const Vec2& { return p[i % n]; };
-  const auto tri = [&](int a, int b, int c) { return cross2(at(b) - at(a), at(c) - at(a)); };  // ≥ 0
-  double best = -1;
-  std::array<int, 4> idx{0, 1, 2, 3};
-  for (int i = 0; i < n; ++i) {
-    int j = i + 1, l = i + 3;
-    for (int k = i + 2; k < i + n - 1; ++k) {
-      if (j >= k) j = k - 1;
-      while (j + 1 < k && tri(i, j + 1, k) >= tri(i, j, k)) ++j;
-      if (l <= k) l = k + 1;
-      while (l + 1 < i + n && tri(k, l + 1, i) >= tri(k, l, i)) ++l;
-      const double area = tri(i, j, k) + tri(k, l, i);
-      if (area > best) {
-        best = area;
-        idx = {i, j, k, l};
-      }
-    }
-  }
-  return {at(idx[0]), at(idx[1]), at(idx[2]), at(idx[3])};
-}
-
-struct EdgeFit {
-  Vec2 point = Vec2::Zero();  // a point on the line (centroid of the edge points)
-  Vec2 dir = Vec2::UnitX();   // unit direction
-  double rms_px = 0, max_dev_px = 0;
-  int points = 0, missing = 0;
-};
-
-// Total least squares line through the points: centroid and principal direction.
-void fit_line(const std::vector<Vec2>& pts, EdgeFit& fit) {
-  Vec2 c = Vec2::Zero();
-  for (const Vec2& p : pts) c += p;
-  c /= static_cast<double>(pts.size());
-  Eigen::Matrix2d cov = Eigen::Matrix2d::Zero();
-  for (const Vec2& p : pts) cov += (p - c) * (p - c).transpose();
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es(cov);
-  Vec2 d = es.eigenvectors().col(1);  // largest eigenvalue
-  if (d.dot(fit.dir) < 0) d = -d;     // keep the corner-to-corner orientation
-  fit.point = c;
-  fit.dir = d;
-  const Vec2 n(d.y(), -d.x());
-  double ss = 0, mx = 0;
-  for (const Vec2& p : pts) {
-    const double r = std::abs((p - c).dot(n));
-    ss += r * r;
-    mx = std::max(mx, r);
-  }
-  fit.rms_px = std::sqrt(ss / pts.size());
-  fit.max_dev_px = mx;
-  fit.points = static_cast<int>(pts.size());
-}
-
-bool intersect(const EdgeFit& a, const EdgeFit& b, Vec2& out) {
-  const double den = cross2(a.dir, b.dir);
-  if (std::abs(den) < 1e-6) return false;
-  const double t = cross2(b.point - a.point, b.dir) / den;
-  out = a.point + t * a.dir;
-  return true;
-}
 
 }  // namespace
 
@@ -132,10 +62,12 @@ CornerDetector::CornerDetector(const CornerDetectorOptions& options)
             s >= options_.min_channel_sum && (c / s - chroma).norm() <= options_.chroma_tolerance;
         lut_[(r << 10) | (g << 5) | b] = face ? 255 : 0;
       }
+  if (options_.method == CornerMethod::kShading) shaded_.emplace(options_);
 }
 
 CornerDetection CornerDetector::detect(const RgbImageView& image) {
   image.check();
+  if (shaded_) return shaded_->detect(image);
   const int w = image.width, h = image.height;
   CornerDetection det;
   for (auto& p : det.px) p = Vec2(kNaN, kNaN);

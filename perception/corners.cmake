@@ -1,7 +1,12 @@
 # Corner extraction and ordering (included by perception/CMakeLists.txt).
 list(APPEND PERCEPTION_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/corner_detector.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/face_geometry.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/shaded_face_segmenter.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/grey_edge_refiner.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/shaded_corner_detector.cpp
   ${CMAKE_CURRENT_LIST_DIR}/corner_tracker.cpp)
 list(APPEND PERCEPTION_TEST_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/test/corner_detector_test.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/test/corner_tracker_test.cpp)
+  ${CMAKE_CURRENT_LIST_DIR}/test/corner_tracker_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/test/shaded_corner_detector_test.cpp)

@@ -1,7 +1,7 @@
 # runs: the episode runner and the vsgrasp CLI (sees every module).
 set(RUNS_SOURCES
   yaml_reader.cpp scenario.cpp outcome.cpp judge.cpp run_output.cpp episode_setup.cpp episode_result.cpp csv_writer.cpp
-  oracle_controller.cpp episode_runner.cpp run_command.cpp camera_rig.cpp frame_export.cpp
+  oracle_controller.cpp episode_runner.cpp run_command.cpp camera_rig.cpp frame_export.cpp video_writer.cpp
   closed_loop_factory.cpp ibvs_episode_controller.cpp line_chart.cpp episode_plot.cpp
   firl_settings.cpp firl_servo.cpp firl_episode_controller.cpp fig7.cpp train_command.cpp learning_curve.cpp
   provenance.cpp critic_command.cpp scenario_overrides.cpp scenario_yaml.cpp
@@ -11,7 +11,7 @@ set(RUNS_SOURCES
 add_library(vsgrasp_runs STATIC ${RUNS_SOURCES})
 target_include_directories(vsgrasp_runs PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(vsgrasp_runs PUBLIC Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json CLI11::CLI11
-                                          vsgrasp_sim vsgrasp_render vsgrasp_control vsgrasp_perception
+                                          vsgrasp_sim vsgrasp_render vsgrasp_sensor vsgrasp_control vsgrasp_perception
                                           vsgrasp_opencv vsgrasp_learning vsgrasp_common)
 
 add_executable(vsgrasp main.cpp)

@@ -7,38 +7,17 @@
 #include <limits>
 #include <numbers>
 
+#include "common/normal_quantiles.h"
 #include "sim/ground_truth.h"
 
 namespace vsgrasp::runs {
 namespace {
 
-constexpr double kDeg = std::numbers::pi / 180.0;
-
-/// 65 536 equal-probability quantiles of the standard normal: q[i] = Φ⁻¹((i + ½) / 65 536), by bisection
-/// on Φ(x) = erfc(−x/√2)/2 (computed once). Indexing it with 16 uniform random bits draws N(0, 1) by
-/// inverse-CDF sampling at 16-bit resolution (tails cut at ±4.3σ), the same on every standard library.
-const std::array<float, 65536>& normal_quantiles() {
-  static const std::array<float, 65536> table = [] {
-    std::array<float, 65536> q{};
-    for (std::size_t i = 0; i < q.size(); ++i) {
-      const double p = (static_cast<double>(i) + 0.5) / 65536.0;
-      double lo = -9.0, hi = 9.0;
-      for (int it = 0; it < 48; ++it) {
-        const double mid = 0.5 * (lo + hi);
-        (0.5 * std::erfc(-mid / std::numbers::sqrt2) < p ? lo : hi) = mid;
-      }
-      q[i] = static_cast<float>(0.5 * (lo + hi));
-    }
-    return q;
-  }();
-  return table;
-}
-
 /// Adds N(0, std_grey²) to every channel and rounds back to 8 bits; four draws per 64-bit word of `rng`.
 /// ≈ 2 ns per value (a Box–Muller draw per value cost ≈ 20× the render at 640×480).
 void add_noise(std::vector<std::uint8_t>& rgb, double std_grey, std::mt19937_64& rng) {
   if (std_grey <= 0) return;
-  const std::array<float, 65536>& q = normal_quantiles();
+  const std::array<float, 65536>& q = vsgrasp::normal_quantiles();
   const float s = static_cast<float>(std_grey);
   std::uint64_t word = 0;
   int left = 0;
@@ -95,21 +74,80 @@ perception::FaceBlob face_blob(const perception::CornerDetection& d) {
 
 }  // namespace
 
-void apply_perception_colours(sim::WorldConfig& c) {
-  c.cube.top_rgb = Eigen::Vector3f(0.1f, 0.8f, 0.2f);
-  c.cube.rgb = Eigen::Vector3f(0.8f, 0.15f, 0.1f);
-  c.tray.rgb = Eigen::Vector3f(0.35f, 0.4f, 0.6f);
-  c.table.rgb = Eigen::Vector3f(0.6f, 0.55f, 0.5f);
+Eigen::Vector3f rgb_of(const std::vector<double>& rgb) {
+  return Eigen::Vector3d(rgb[0], rgb[1], rgb[2]).cast<float>();
 }
 
-CameraRig::CameraRig(render::Renderer& renderer, const CameraSpec& spec, std::uint64_t seed)
-    : renderer_(renderer),
-      spec_(spec),
-      intrinsics_(render::Intrinsics::from_vertical_fov(spec.width, spec.height, spec.fov_y_deg * kDeg)),
-      noise_rng_(seed ^ 0x6a09e667f3bcc909ULL) {
+void apply_scene_colours(const SceneSpec& scene, sim::WorldConfig& c) {
+  c.cube.rgb = rgb_of(scene.cube_rgb);
+  c.cube.top_rgb = scene.cube_top_rgb.empty() ? c.cube.rgb : rgb_of(scene.cube_top_rgb);
+  c.tray.rgb = rgb_of(scene.tray_rgb);
+  c.table.rgb = rgb_of(scene.table_rgb);
+}
+
+void apply_perception_colours(sim::WorldConfig& c) { apply_scene_colours(SceneSpec{}, c); }
+
+void place_light(const SceneSpec& scene, const render::Camera& camera, render::Scene& frame) {
+  if (frame.lighting.type != render::LightType::kPoint) return;
+  const auto& o = scene.light_offset_m;
+  frame.lighting.position_m = camera.world_T_optical * Eigen::Vector3d(o[0], o[1], o[2]);
+}
+
+render::Lighting scene_lighting(const SceneSpec& scene, const EpisodeLight& light) {
+  render::Lighting l;
+  if (scene.lighting != "lit") return l;  // flat: the renderer's fixed per-vertex shading
+  l.mode = render::LightingMode::kLit;
+  l.intensity = static_cast<float>(light.intensity);
+  l.ambient = static_cast<float>(scene.ambient);
+  l.diffuse = static_cast<float>(scene.diffuse);
+  l.specular = static_cast<float>(scene.specular);
+  l.shininess = static_cast<float>(scene.shininess);
+  l.shadows = scene.shadows;
+  l.shadow_map_size = scene.shadow_map_size;
+  if (scene.light_mount == "camera") l.type = render::LightType::kPoint;  // placed per frame (place_light)
+  return l;
+}
+
+perception::CornerDetectorOptions detector_options(const Scenario& scenario) {
   perception::CornerDetectorOptions options;
-  options.face_rgb = Eigen::Vector3f(0.1f, 0.8f, 0.2f);
-  detector_ = perception::CornerDetector(options);
+  const SceneSpec& scene = scenario.scene;
+  if (scenario.perception.method == "shading") {
+    options.method = perception::CornerMethod::kShading;
+    options.shading.object_rgb = rgb_of(scene.cube_rgb);
+  } else {
+    options.face_rgb = rgb_of(scene.cube_top_rgb);
+  }
+  return options;
+}
+
+CameraRig::CameraRig(render::Renderer& renderer, const Scenario& scenario, const EpisodeLight& light,
+                     std::uint64_t seed)
+    : renderer_(renderer),
+      spec_(scenario.camera),
+      scene_spec_(scenario.scene),
+      intrinsics_(camera_intrinsics(scenario.camera)),
+      lighting_(scene_lighting(scenario.scene, light)),
+      light_dir_(scenario.scene.lighting == "lit" ? light.direction() : render::Scene{}.light_dir),
+      detector_(detector_options(scenario)),
+      noise_rng_(seed ^ 0x6a09e667f3bcc909ULL),
+      sensor_(intrinsics_, sensor_spec(scenario.camera), seed) {
+  if (sensor_.spec().distortion.any())
+    undistort_.emplace(intrinsics_, sensor_.spec().distortion.coefficients());
+}
+
+Eigen::Vector2d CameraRig::exposure_shift(const sim::World& world, const render::Camera& camera) {
+  const Eigen::Isometry3d cube = world.cube_pose();
+  const Eigen::Vector3d top = cube * Eigen::Vector3d(0, 0, 0.5 * world.config().cube.size_m.z());
+  Eigen::Vector2d shift = Eigen::Vector2d::Zero();
+  if (previous_camera_) {
+    const auto now = project_optical(intrinsics_, camera.world_T_optical.inverse() * top);
+    const auto before = project_optical(intrinsics_, previous_camera_->inverse() * previous_top_);
+    if (now && before)
+      shift = sensor::exposure_shift_px(*now, *before, camera_frame_period_s(spec_), spec_.exposure_s);
+  }
+  previous_camera_ = camera.world_T_optical;
+  previous_top_ = top;
+  return shift;
 }
 
 const CameraFrame& CameraRig::capture(const sim::World& world) {
@@ -121,10 +159,21 @@ const CameraFrame& CameraRig::capture(const sim::World& world) {
   frame_.time_s = world.time_s();
   frame_.camera.intrinsics = intrinsics_;
   frame_.camera.world_T_optical = world.frame_pose("camera_optical");
-  renderer_.render_into(world.visual_scene(), frame_.camera, render::RenderOutputs::kRgb, frame_.image);
+  render::Scene scene = world.visual_scene();
+  scene.lighting = lighting_;
+  scene.light_dir = light_dir_;
+  place_light(scene_spec_, frame_.camera, scene);
+  renderer_.render_into(scene, frame_.camera, render::RenderOutputs::kRgb, frame_.image);
   add_noise(frame_.image.rgb, spec_.pixel_noise_std, noise_rng_);
+  const auto ts = Clock::now();
+  if (sensor_.spec().any()) sensor_.apply(frame_.image.rgb, exposure_shift(world, frame_.camera));
   const auto t1 = Clock::now();
-  const perception::RgbImageView view{frame_.image.rgb.data(), frame_.image.width, frame_.image.height, 0};
+  perception::RgbImageView view{frame_.image.rgb.data(), frame_.image.width, frame_.image.height, 0};
+  if (undistort_) {  // perception sees the ideal pinhole image of the calibrated camera
+    const cv::Mat raw(frame_.image.height, frame_.image.width, CV_8UC3, frame_.image.rgb.data());
+    undistort_->apply(raw, undistorted_);
+    view.data = undistorted_.data;
+  }
   frame_.detection = tracker_.update(detector_.detect(view));
   frame_.measurement.time_s = frame_.time_s;
   for (int i = 0; i < 4; ++i) {
@@ -135,6 +184,7 @@ const CameraFrame& CameraRig::capture(const sim::World& world) {
   const auto t2 = Clock::now();
   frame_.true_px = sim::true_corner_pixels(world, frame_.camera);
   timing_.render_s += seconds(t0, t1);
+  timing_.sensor_s += seconds(ts, t1);
   timing_.perception_s += seconds(t1, t2);
   timing_.truth_s += seconds(t2, Clock::now());
   ++timing_.frames;
@@ -142,7 +192,11 @@ const CameraFrame& CameraRig::capture(const sim::World& world) {
 }
 
 render::RenderResult CameraRig::overview(const sim::World& world) {
-  return renderer_.render(world.visual_scene(), overview_camera(intrinsics_), render::RenderOutputs::kRgb);
+  render::Scene scene = world.visual_scene();
+  scene.lighting = lighting_;
+  scene.light_dir = light_dir_;
+  place_light(scene_spec_, frame_.camera, scene);  // the ring light where the eye-in-hand camera last was
+  return renderer_.render(scene, overview_camera(intrinsics_), render::RenderOutputs::kRgb);
 }
 
 std::optional<double> detection_error_px(const CameraFrame& frame) {

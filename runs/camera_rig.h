@@ -11,22 +11,35 @@
 #include "perception/corner_detector.h"
 #include "perception/corner_measurement.h"
 #include "perception/corner_tracker.h"
+#include "perception/image_undistorter.h"
+#include "runs/episode_setup.h"
 #include "runs/scenario.h"
 #include "sim/render/renderer.h"
+#include "sim/sensor/camera_sensor.h"
 #include "sim/world.h"
 
 namespace vsgrasp::runs {
 
-/// Colours that keep the corner detector's assumptions (docs/perception.md): a green top face, nothing
-/// else green, nothing but the fingers and the arm dark.
+/// The scene's colours (scene.cube_rgb, cube_top_rgb, tray_rgb, table_rgb) in the world's config.
+void apply_scene_colours(const SceneSpec& scene, sim::WorldConfig& config);
+/// The default scene's colours, which keep the top-colour detector's assumptions (docs/perception.md): a
+/// green top face, nothing else green, nothing but the fingers and the arm dark.
 void apply_perception_colours(sim::WorldConfig& config);
+
+/// The renderer's lighting for a scenario's scene and an episode's light (flat: the fixed light).
+render::Lighting scene_lighting(const SceneSpec& scene, const EpisodeLight& light);
+/// scene.light_mount camera: puts the point light of `frame` at the camera (light_offset_m in its optical
+/// frame); a directional light is left as it is.
+void place_light(const SceneSpec& scene, const render::Camera& camera, render::Scene& frame);
+/// The corner detector a scenario asks for (perception.method and the scene's colours).
+perception::CornerDetectorOptions detector_options(const Scenario& scenario);
 
 /// One camera frame: the rendered eye-in-hand image, what perception found, and (for logs and tests
 /// only) the true corner pixels.
 struct CameraFrame {
   double time_s = 0;
   render::Camera camera;
-  render::RenderResult image;                             // after pixel noise
+  render::RenderResult image;                             // after pixel noise and the sensor model
   perception::CornerDetection detection;                  // tracked (stable corner indices)
   perception::CornerMeasurement measurement;              // what the controllers get
   std::array<std::optional<Eigen::Vector2d>, 4> true_px;  // ground truth, cube order
@@ -34,18 +47,21 @@ struct CameraFrame {
 
 /// Wall time spent in the rig, summed over its frames [s].
 struct CaptureTiming {
-  double render_s = 0;      // render + readback + pixel noise
-  double perception_s = 0;  // corner detection + identity tracking
+  double render_s = 0;      // render + readback + pixel noise + sensor model
+  double sensor_s = 0;      // of which the sensor model (camera.exposure_s ... read_noise_e)
+  double perception_s = 0;  // lens undistortion + corner detection + identity tracking
   double truth_s = 0;       // ground-truth corner projection (logging only)
   int frames = 0;
 };
 
 class CameraRig {
  public:
-  /// `renderer` is shared over the run's episodes; `seed` drives the pixel noise.
-  CameraRig(render::Renderer& renderer, const CameraSpec& spec, std::uint64_t seed);
+  /// `renderer` is shared over the run's episodes; `seed` drives the noise; `light` is the episode's.
+  CameraRig(render::Renderer& renderer, const Scenario& scenario, const EpisodeLight& light,
+            std::uint64_t seed);
 
-  /// Renders the eye-in-hand view of `world`, adds noise, detects and tracks the corners.
+  /// Renders the eye-in-hand view of `world`, applies noise and the sensor model, undistorts (with the
+  /// calibrated lens) for perception, detects and tracks the corners.
   const CameraFrame& capture(const sim::World& world);
   /// Renders the overview camera (for export only).
   render::RenderResult overview(const sim::World& world);
@@ -55,12 +71,23 @@ class CameraRig {
   const CaptureTiming& timing() const { return timing_; }
 
  private:
+  /// The image motion of the cube's top centre during the exposure (the blur's one global shift).
+  Eigen::Vector2d exposure_shift(const sim::World& world, const render::Camera& camera);
+
   render::Renderer& renderer_;
   CameraSpec spec_;
+  SceneSpec scene_spec_;
   render::Intrinsics intrinsics_;
+  render::Lighting lighting_;
+  Eigen::Vector3d light_dir_;
   perception::CornerDetector detector_;
   perception::CornerTracker tracker_;
   std::mt19937_64 noise_rng_;
+  sensor::CameraSensor sensor_;
+  std::optional<perception::ImageUndistorter> undistort_;  // the calibrated lens, inverted for perception
+  cv::Mat undistorted_;
+  std::optional<Eigen::Isometry3d> previous_camera_;
+  Eigen::Vector3d previous_top_ = Eigen::Vector3d::Zero();
   CameraFrame frame_;
   CaptureTiming timing_;
 };

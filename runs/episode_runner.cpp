@@ -6,6 +6,7 @@
 #include <limits>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <numbers>
 #include <optional>
 
 #include "control/arm_kinematics.h"
@@ -19,6 +20,7 @@
 #include "runs/oracle_controller.h"
 #include "runs/scenario_error.h"
 #include "runs/trajectory_schema.h"
+#include "runs/video_writer.h"
 #include "sim/world.h"
 
 namespace vsgrasp::runs {
@@ -39,7 +41,7 @@ sim::WorldConfig world_config(const Scenario& scenario, const EpisodeSetup& setu
   c.cube.friction = scenario.cube.friction;
   c.cube.yaw_rad = setup.cube_yaw_rad;
   c.gripper.force_n = scenario.grasp.close_force_n;
-  apply_perception_colours(c);
+  apply_scene_colours(scenario.scene, c);
   return c;
 }
 
@@ -88,6 +90,7 @@ nlohmann::ordered_json timing_json(const EpisodeResult& result, const EpisodeTim
   t["real_time_factor"] = result.wall_s > 0 ? result.sim_time_s / result.wall_s : 0.0;
   t["physics_s"] = timing.physics_s;
   t["render_s"] = rig.render_s;
+  t["sensor_s"] = rig.sensor_s;  // part of render_s
   t["perception_s"] = rig.perception_s;
   t["control_s"] = timing.control_s;
   t["logging_s"] = timing.logging_s;
@@ -195,11 +198,17 @@ EpisodeResult run_episode(const Scenario& scenario, const RunOptions& options,
   result.extra["draws"] = setup.draws;
   if (setup.shuttle) result.extra["shuttle_stroke_m"] = {setup.shuttle_back_m, setup.shuttle_forward_m};
   result.extra["speed_mps"] = setup.speed_mps;
+  if (scenario.scene.lighting == "lit") {
+    constexpr double kToDeg = 180.0 / std::numbers::pi;
+    result.extra["light_elevation_deg"] = setup.light.elevation_rad * kToDeg;
+    result.extra["light_azimuth_deg"] = setup.light.azimuth_rad * kToDeg;
+    result.extra["light_intensity"] = setup.light.intensity;
+  }
 
   sim::World world(world_config(scenario, setup, resources.urdf_path));
   const auto arm = resources.urdf_path.empty() ? control::ArmKinematics::rvm2()
                                                : control::ArmKinematics::from_urdf_file(resources.urdf_path);
-  CameraRig camera(*resources.renderer, scenario.camera, seed);
+  CameraRig camera(*resources.renderer, scenario, setup.light, seed);
   std::optional<OracleController> oracle;
   std::unique_ptr<EpisodeController> closed_loop;
   if (options.controller == "oracle") {
@@ -218,6 +227,12 @@ EpisodeResult run_episode(const Scenario& scenario, const RunOptions& options,
   const double cube_height = scenario.cube.size_m[2];
   const std::filesystem::path frames_dir = episode_dir / "frames";
   if (options.frames_every > 0) std::filesystem::create_directories(frames_dir);
+  std::optional<VideoWriter> eye_video, overview_video;  // --video: every camera frame
+  if (options.video) {
+    const FrameRate rate{static_cast<int>(kPhysicsRateHz), steps_per_frame};
+    eye_video.emplace(episode_dir / "eye.mp4", rate);
+    overview_video.emplace(episode_dir / "overview.mp4", rate);
+  }
 
   std::optional<CsvWriter> log;
   if (options.write_trajectory) log.emplace(episode_dir / "trajectory.csv", trajectory::trajectory_columns());
@@ -239,6 +254,12 @@ EpisodeResult run_episode(const Scenario& scenario, const RunOptions& options,
     result.extra["camera_frames"] = frame_index;
     result.extra["frames_with_face"] = detected_frames;
     result.extra["mean_detection_error_px"] = det_err_count ? det_err_sum / det_err_count : kNaN;
+    if (eye_video) {  // ffmpeg's failures throw (the run stops), they are no outcome
+      const auto te = Clock::now();
+      eye_video->finish();
+      overview_video->finish();
+      timing.export_s += seconds_since(te);
+    }
     if (options.fig7 && fig7.ready()) {
       const auto te = Clock::now();
       fig7.write(episode_dir / "fig7.png",
@@ -308,10 +329,19 @@ EpisodeResult run_episode(const Scenario& scenario, const RunOptions& options,
         det_err_sum += *err;
         ++det_err_count;
       }
-      if (options.frames_every > 0 && frame_index % options.frames_every == 0) {
+      const bool png = options.frames_every > 0 && frame_index % options.frames_every == 0;
+      if (png || eye_video) {  // the same overlaid images for the PNGs and the videos
         const auto te = Clock::now();
-        write_eye_frame(frames_dir, frame_index, *shot, to_string(phase()), closed_loop ? &cmd : nullptr);
-        write_overview_frame(frames_dir, frame_index, camera.overview(world), to_string(phase()));
+        const cv::Mat eye = eye_frame_image(*shot, to_string(phase()), closed_loop ? &cmd : nullptr);
+        const cv::Mat overview = overview_frame_image(camera.overview(world), to_string(phase()));
+        if (png) {
+          write_frame_png(frames_dir, "eye", frame_index, eye);
+          write_frame_png(frames_dir, "overview", frame_index, overview);
+        }
+        if (eye_video) {
+          eye_video->add(eye);
+          overview_video->add(overview);
+        }
         timing.export_s += seconds_since(te);
       }
       ++frame_index;

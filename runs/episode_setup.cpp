@@ -85,13 +85,30 @@ Eigen::Vector2d path_position(const EpisodeSetup& s, MotionType type, double t) 
   return s.cube_start_xy;
 }
 
+EpisodeLight draw_episode_light(const SceneSpec& scene, std::uint64_t seed) {
+  std::mt19937_64 rng(seed ^
+                      0x3c6ef372fe94f82bULL);  // a stream of its own: the cube's draws stay as they were
+  EpisodeLight l;
+  l.elevation_rad = uniform(rng, scene.light_elevation_deg) * kDeg;
+  l.azimuth_rad = uniform(rng, scene.light_azimuth_deg) * kDeg;
+  l.intensity = uniform(rng, scene.light_intensity);
+  return l;
+}
+
+Eigen::Vector3d EpisodeLight::direction() const {
+  return -Eigen::Vector3d(std::cos(elevation_rad) * std::cos(azimuth_rad),
+                          std::cos(elevation_rad) * std::sin(azimuth_rad), std::sin(elevation_rad));
+}
+
 EpisodeSetup draw_episode_setup(const Scenario& scenario, std::uint64_t seed) {
   std::mt19937_64 rng(seed);
   const WorkspaceSpec& w = scenario.workspace;
+  const EpisodeLight light = draw_episode_light(scenario.scene, seed);
   for (int draw = 1; draw <= 1000; ++draw) {
     EpisodeSetup s;
     s.seed = seed;
     s.draws = draw;
+    s.light = light;
     const double r = uniform(rng, w.start_radius_m);
     const double azimuth = uniform(rng, w.start_azimuth_deg) * kDeg;
     s.cube_start_xy = Eigen::Vector2d(r * std::cos(azimuth), r * std::sin(azimuth));

@@ -9,6 +9,16 @@
 
 namespace vsgrasp::runs {
 
+/// The lit scene's light for one episode (scene.light_*), drawn from the episode seed on a stream of its own.
+struct EpisodeLight {
+  double elevation_rad = 0, azimuth_rad = 0;  // where the light comes from, above the horizontal / from +x
+  double intensity = 1;
+  /// The light's direction of travel (from the light towards the scene), world frame, unit.
+  Eigen::Vector3d direction() const;
+};
+
+EpisodeLight draw_episode_light(const SceneSpec& scene, std::uint64_t seed);
+
 /// One episode's initial conditions (world frame, SI units).
 struct EpisodeSetup {
   std::uint64_t seed = 0;
@@ -21,6 +31,7 @@ struct EpisodeSetup {
   int draws = 0;         // how many draws the reach check needed
   bool shuttle = false;  // workspace.boundary shuttle: the tray reverses at the band's edge
   double shuttle_back_m = 0, shuttle_forward_m = 0;  // its stroke behind / ahead of the start
+  EpisodeLight light;                                // scene.lighting lit only
 };
 
 /// The tray's motion for a setup (sim::TrayMotion; the cube rides on the tray).

@@ -42,8 +42,7 @@ void draw_label(cv::Mat& image, const std::string& text, int row) {
   cv::putText(image, text, at, cv::FONT_HERSHEY_SIMPLEX, 0.5, cv::Scalar(255, 255, 255), 1, cv::LINE_AA);
 }
 
-void write_eye_frame(const std::filesystem::path& dir, int frame_index, const CameraFrame& frame,
-                     const std::string& phase, const ControlCommand* command) {
+cv::Mat eye_frame_image(const CameraFrame& frame, const std::string& phase, const ControlCommand* command) {
   cv::Mat image = to_bgr_image(frame.image);
   const bool features = command && command->has_features;
   if (features) {
@@ -84,14 +83,18 @@ void write_eye_frame(const std::filesystem::path& dir, int frame_index, const Ca
       image,
       features ? "o detected  + true  <> predicted  [] reference" : "o detected   + true (ground truth)",
       features ? 3 : 2);
-  write_png(frame_path(dir, "eye", frame_index), image);
+  return image;
 }
 
-void write_overview_frame(const std::filesystem::path& dir, int frame_index,
-                          const render::RenderResult& image, const std::string& phase) {
+cv::Mat overview_frame_image(const render::RenderResult& image, const std::string& phase) {
   cv::Mat bgr = to_bgr_image(image);
   draw_label(bgr, "overview   phase " + phase, 0);
-  write_png(frame_path(dir, "overview", frame_index), bgr);
+  return bgr;
+}
+
+void write_frame_png(const std::filesystem::path& dir, const char* camera, int frame_index,
+                     const cv::Mat& image) {
+  write_png(frame_path(dir, camera, frame_index), image);
 }
 
 }  // namespace vsgrasp::runs

@@ -1,6 +1,6 @@
-// PNG export of camera frames (OpenCV imgcodecs): the eye-in-hand image with overlays — detected corners
-// (numbered by identity), true corners (ground truth, thin crosses), the face status and the grasp
-// phase — and the overview image.
+// Camera frames with overlays, drawn once for the PNG export (OpenCV imgcodecs) and the video writer:
+// the eye-in-hand image with detected corners (numbered by identity), true corners (ground truth, thin
+// crosses), the face status and the grasp phase, and the overview image.
 #pragma once
 
 #include <filesystem>
@@ -21,13 +21,15 @@ void draw_label(cv::Mat& image, const std::string& text, int row);
 /// std::runtime_error naming the file.
 void write_png_atomically(const std::filesystem::path& path, const cv::Mat& image);
 
-/// Writes `dir`/eye_NNNNNN.png with overlays. `frame_index` numbers the camera frames of the episode;
-/// `command` (closed-loop controllers) adds the predicted and reference corners and the image error.
-void write_eye_frame(const std::filesystem::path& dir, int frame_index, const CameraFrame& frame,
-                     const std::string& phase, const ControlCommand* command = nullptr);
+/// The eye-in-hand image with the overlays of the exported frames (PNG and video): detected, true and
+/// (with `command`) predicted and reference corners, face status, phase, image error.
+cv::Mat eye_frame_image(const CameraFrame& frame, const std::string& phase,
+                        const ControlCommand* command = nullptr);
+/// The overview image with its phase label.
+cv::Mat overview_frame_image(const render::RenderResult& image, const std::string& phase);
 
-/// Writes `dir`/overview_NNNNNN.png.
-void write_overview_frame(const std::filesystem::path& dir, int frame_index,
-                          const render::RenderResult& image, const std::string& phase);
+/// Writes `dir`/`camera`_NNNNNN.png ("eye", "overview"); `frame_index` numbers the episode's camera frames.
+void write_frame_png(const std::filesystem::path& dir, const char* camera, int frame_index,
+                     const cv::Mat& image);
 
 }  // namespace vsgrasp::runs

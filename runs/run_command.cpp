@@ -24,6 +24,7 @@
 #include "runs/run_summary.h"
 #include "runs/scenario_overrides.h"
 #include "runs/seeding.h"
+#include "runs/video_writer.h"
 #include "sim/urdf_model.h"
 
 namespace vsgrasp::runs {
@@ -49,6 +50,7 @@ PreparedRun prepare(const RunRequest& args) {
   if (args.speed_mps >= 0) overrides.push_back({"motion.speed_mps", Json(args.speed_mps).dump()});
   p.scenario = load_scenario(args.scenario_file, overrides);
   check_run_options(args.options);
+  if (args.options.video) find_video_encoder();  // now, not after the first episode (exit 1 if missing)
   if (!args.urdf_path.empty()) {
     sim::load_urdf(args.urdf_path);  // throws UrdfError naming the file and the problem
     control::ArmKinematics::from_urdf_file(args.urdf_path);
@@ -196,6 +198,9 @@ void add_run_flags(CLI::App* cmd, RunRequest* args) {
       ->check(kFiniteNumber & CLI::Range(0.0, 0.2));
   cmd->add_option("--frames", args->options.frames_every, "export every K-th camera frame as PNG (0: none)")
       ->check(CLI::Range(0, 1000000));
+  cmd->add_flag("--video", args->options.video,
+                "write episode_NNNN/eye.mp4 and overview.mp4: every camera frame with the overlays of "
+                "--frames, H.264 at the camera rate (needs the ffmpeg program)");
   cmd->add_flag("--log-steps", args->options.log_steps, "log every physics step in trajectory.csv");
   cmd->add_flag("--fig7", args->options.fig7,
                 "write episode_NNNN/fig7.png: first and last servoing frame (the paper's Fig. 7)");

@@ -44,6 +44,7 @@ Json run_identity(const Scenario& scenario, const RunOptions& options, std::uint
   j["frames_every"] = options.frames_every;
   j["log_steps"] = options.log_steps;
   j["fig7"] = options.fig7;
+  j["video"] = options.video;
   const std::string urdf = urdf_path.empty() ? default_urdf() : urdf_path;
   j["urdf"] = urdf;
   j["urdf_hash"] = file_hash(urdf);

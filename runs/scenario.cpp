@@ -1,8 +1,12 @@
 #include "runs/scenario.h"
 
+#include <Eigen/Core>
 #include <cmath>
+#include <numbers>
+#include <sstream>
 
 #include "runs/scenario_overrides.h"
+#include "sim/sensor/lens_distortion.h"
 
 namespace vsgrasp::runs {
 namespace {
@@ -46,6 +50,36 @@ void read_camera(YamlMap m, CameraSpec& c) {
   c.fov_y_deg = m.number("fov_y_deg", c.fov_y_deg, 10.0, 120.0);
   c.rate_hz = m.number("rate_hz", c.rate_hz, 1.0, 240.0);
   c.pixel_noise_std = m.number("pixel_noise_std", c.pixel_noise_std, 0.0, 50.0);
+  c.exposure_s = m.number("exposure_s", c.exposure_s, 0.0, 0.1);
+  c.distortion = m.numbers("distortion", c.distortion, -1.0, 1.0);
+  c.shot_noise = m.boolean("shot_noise", c.shot_noise);
+  c.gain_e_per_dn = m.number("gain_e_per_dn", c.gain_e_per_dn, 0.1, 1000.0);
+  c.read_noise_e = m.number("read_noise_e", c.read_noise_e, 0.0, 10000.0);
+  m.finish();
+}
+
+void read_scene(YamlMap m, SceneSpec& s) {
+  s.lighting = m.choice("lighting", s.lighting, {"flat", "lit"});
+  s.light_mount = m.choice("light_mount", s.light_mount, {"world", "camera"});
+  s.light_offset_m = m.numbers("light_offset_m", s.light_offset_m, -0.2, 0.2);
+  s.light_elevation_deg = m.interval("light_elevation_deg", s.light_elevation_deg, 5.0, 90.0);
+  s.light_azimuth_deg = m.interval("light_azimuth_deg", s.light_azimuth_deg, -360.0, 360.0);
+  s.light_intensity = m.interval("light_intensity", s.light_intensity, 0.0, 3.0);
+  s.ambient = m.number("ambient", s.ambient, 0.0, 1.0);
+  s.diffuse = m.number("diffuse", s.diffuse, 0.0, 2.0);
+  s.specular = m.number("specular", s.specular, 0.0, 2.0);
+  s.shininess = m.number("shininess", s.shininess, 1.0, 1000.0);
+  s.shadows = m.boolean("shadows", s.shadows);
+  s.shadow_map_size = m.integer("shadow_map_size", s.shadow_map_size, 256, 4096);
+  s.cube_rgb = m.numbers("cube_rgb", s.cube_rgb, 0.0, 1.0);
+  s.cube_top_rgb = m.numbers_or_word("cube_top_rgb", s.cube_top_rgb, 3, "same", 0.0, 1.0);
+  s.tray_rgb = m.numbers("tray_rgb", s.tray_rgb, 0.0, 1.0);
+  s.table_rgb = m.numbers("table_rgb", s.table_rgb, 0.0, 1.0);
+  m.finish();
+}
+
+void read_perception(YamlMap m, PerceptionSpec& p) {
+  p.method = m.choice("method", p.method, {"top_colour", "shading"});
   m.finish();
 }
 
@@ -104,7 +138,90 @@ void read_controller(YamlMap m, ControllerSpec& c) {
   m.finish();
 }
 
+// Chromaticity (r, g, b) / (r + g + b): what the colour segmentation compares (shading-invariant).
+Eigen::Vector3d chromaticity(const std::vector<double>& rgb) {
+  const Eigen::Vector3d c(rgb[0], rgb[1], rgb[2]);
+  return c.sum() > 0 ? Eigen::Vector3d(c / c.sum()) : Eigen::Vector3d(1.0 / 3, 1.0 / 3, 1.0 / 3);
+}
+
+std::string rgb_text(const std::vector<double>& rgb) {
+  std::ostringstream t;
+  t << "[" << rgb[0] << ", " << rgb[1] << ", " << rgb[2] << "]";
+  return t.str();
+}
+
+/// The segmented colour must differ in chromaticity from its neighbours by twice the detector's
+/// tolerance (perception::CornerDetectorOptions::chroma_tolerance = 0.07).
+void check_colour_apart(const std::string& where, const std::string& key, const std::vector<double>& rgb,
+                        const std::string& other_key, const std::vector<double>& other) {
+  constexpr double kMinChromaDistance = 0.14;
+  const double d = (chromaticity(rgb) - chromaticity(other)).norm();
+  if (d < kMinChromaDistance) {
+    std::ostringstream msg;
+    msg << where << ": key '" << key << "' " << rgb_text(rgb) << " is too close in colour to '" << other_key
+        << "' " << rgb_text(other) << " for the corner detector (chromaticity distance " << d
+        << ", needs >= " << kMinChromaDistance << "): choose more distinct colours";
+    throw ScenarioError(msg.str());
+  }
+}
+
+void validate_camera_and_scene(const Scenario& s, const std::string& where) {
+  const CameraSpec& c = s.camera;
+  if (c.exposure_s > camera_frame_period_s(c) + 1e-12) {
+    std::ostringstream msg;
+    msg << where << ": key 'camera.exposure_s' (" << c.exposure_s << ") must not exceed the camera period ("
+        << camera_frame_period_s(c) << " s at camera.rate_hz " << c.rate_hz << ")";
+    throw ScenarioError(msg.str());
+  }
+  const sensor::LensDistortion lens = lens_distortion(c);
+  if (const auto why = sensor::distortion_folds(camera_intrinsics(c), lens)) {
+    throw ScenarioError(where + ": key 'camera.distortion' does not describe a usable lens: " + *why +
+                        " (allowed: coefficients in [-1, 1] whose map stays one-to-one over the image; "
+                        "cheap webcams have k1 about -0.3 to 0.1)");
+  }
+  const SceneSpec& sc = s.scene;
+  if (s.perception.method == "top_colour") {
+    if (sc.cube_top_rgb.empty())
+      throw ScenarioError(where +
+                          ": key 'perception.method' is 'top_colour', but 'scene.cube_top_rgb' is 'same' "
+                          "(a one-colour cube has no top colour to segment): use perception.method: "
+                          "shading, or give the top face its own colour");
+    check_colour_apart(where, "scene.cube_top_rgb", sc.cube_top_rgb, "scene.cube_rgb", sc.cube_rgb);
+    check_colour_apart(where, "scene.cube_top_rgb", sc.cube_top_rgb, "scene.tray_rgb", sc.tray_rgb);
+    check_colour_apart(where, "scene.cube_top_rgb", sc.cube_top_rgb, "scene.table_rgb", sc.table_rgb);
+  } else {
+    check_colour_apart(where, "scene.cube_rgb", sc.cube_rgb, "scene.tray_rgb", sc.tray_rgb);
+    check_colour_apart(where, "scene.cube_rgb", sc.cube_rgb, "scene.table_rgb", sc.table_rgb);
+  }
+}
+
 }  // namespace
+
+render::Intrinsics camera_intrinsics(const CameraSpec& camera) {
+  return render::Intrinsics::from_vertical_fov(camera.width, camera.height,
+                                               camera.fov_y_deg * std::numbers::pi / 180.0);
+}
+
+sensor::LensDistortion lens_distortion(const CameraSpec& camera) {
+  const auto& d = camera.distortion;
+  sensor::LensDistortion lens;
+  lens.k1 = d[0];
+  lens.k2 = d[1];
+  lens.p1 = d[2];
+  lens.p2 = d[3];
+  lens.k3 = d[4];
+  return lens;
+}
+
+sensor::SensorSpec sensor_spec(const CameraSpec& camera) {
+  sensor::SensorSpec spec;
+  spec.exposure_s = camera.exposure_s;
+  spec.distortion = lens_distortion(camera);
+  spec.shot_noise = camera.shot_noise;
+  spec.gain_e_per_dn = camera.gain_e_per_dn;
+  spec.read_noise_e = camera.read_noise_e;
+  return spec;
+}
 
 std::string to_string(MotionType type) {
   switch (type) {
@@ -136,6 +253,8 @@ Scenario load_scenario(const std::string& path, const std::vector<ScenarioOverri
   read_motion(root.map("motion"), s.motion);
   read_workspace(root.map("workspace"), s.workspace);
   read_camera(root.map("camera"), s.camera);
+  read_scene(root.map("scene"), s.scene);
+  read_perception(root.map("perception"), s.perception);
   read_grasp(root.map("grasp"), s.grasp);
   read_judge(root.map("judge"), s.judge);
   read_controller(root.map("controller"), s.controller);
@@ -164,6 +283,7 @@ void validate(const Scenario& s) {
                         ") must not exceed 'controller.firl.sigma_max' (" +
                         std::to_string(s.controller.firl.sigma_max) + ")");
   }
+  validate_camera_and_scene(s, where);
   const auto& w = s.workspace;
   if (w.boundary == "shuttle" && s.motion.type != MotionType::kLine) {
     throw ScenarioError(

@@ -9,6 +9,8 @@
 #include <vector>
 
 #include "runs/yaml_reader.h"
+#include "sim/render/scene.h"
+#include "sim/sensor/sensor_spec.h"
 
 namespace vsgrasp::runs {
 
@@ -48,7 +50,47 @@ struct CameraSpec {
   int height = 480;
   double fov_y_deg = 60.0;
   double rate_hz = 50.0;         // paper: Ts = 0.02 s
-  double pixel_noise_std = 0.0;  // Gaussian noise added to each channel, grey levels
+  double pixel_noise_std = 0.0;  // Gaussian noise added to each channel, grey levels (the simple model)
+  /// The sensor model (sim/sensor, docs/sensor.md): blur over exposure_s, lens distortion
+  /// [k1, k2, p1, p2, k3] (OpenCV's model; perception undistorts with the same, calibrated, values),
+  /// shot noise, read noise [e-] with gain [e- per grey level], 8-bit quantisation.
+  double exposure_s = 0.0;
+  std::vector<double> distortion{0.0, 0.0, 0.0, 0.0, 0.0};
+  bool shot_noise = false;
+  double gain_e_per_dn = 20.0;
+  double read_noise_e = 0.0;
+};
+
+/// How the scene looks (docs/scenarios.md). flat: one colour per face, lit per vertex by a fixed light
+/// (the existing figures); lit: per-pixel Lambert + Blinn-Phong with shadows from one directional light
+/// whose elevation, azimuth and intensity are drawn per episode from these intervals.
+struct SceneSpec {
+  std::string lighting = "flat";
+  /// lit: "world": a directional light fixed in the cell (elevation, azimuth below); "camera": a point
+  /// light on the camera (a ring light around the lens, light_offset_m in the optical frame), which moves
+  /// with the hand: its shadows fall behind what the camera sees.
+  std::string light_mount = "world";
+  std::vector<double> light_offset_m{0.0, 0.0, 0.0};
+  Interval light_elevation_deg{55.0, 85.0};  // above the horizontal
+  Interval light_azimuth_deg{0.0, 360.0};    // from world +x towards +y, where the light comes from
+  Interval light_intensity{0.9, 1.1};        // scale of the diffuse and specular terms
+  double ambient = 0.35;
+  double diffuse = 0.65;
+  double specular = 0.1;
+  double shininess = 32.0;
+  bool shadows = true;
+  int shadow_map_size = 1024;  // texels per side of the shadow map (cost on llvmpipe: docs/render.md)
+  std::vector<double> cube_rgb{0.8, 0.15, 0.1};
+  /// The +z face's own colour (the existing figures' green), or empty (`same` in YAML): one colour cube.
+  std::vector<double> cube_top_rgb{0.1, 0.8, 0.2};
+  std::vector<double> tray_rgb{0.35, 0.4, 0.6};
+  std::vector<double> table_rgb{0.6, 0.55, 0.5};
+};
+
+/// What the corner detector segments (docs/perception.md): top_colour: the top face's own colour (needs
+/// scene.cube_top_rgb); shading: the cube's colour for its silhouette and the lit top face's brightness.
+struct PerceptionSpec {
+  std::string method = "top_colour";
 };
 
 struct GraspSpec {
@@ -118,6 +160,8 @@ struct Scenario {
   MotionSpec motion;
   WorkspaceSpec workspace;
   CameraSpec camera;
+  SceneSpec scene;
+  PerceptionSpec perception;
   GraspSpec grasp;
   JudgeSpec judge;
   ControllerSpec controller;
@@ -152,5 +196,11 @@ Scenario load_scenario(const std::string& path, const std::vector<ScenarioOverri
 void validate(const Scenario& scenario);
 
 std::string to_string(MotionType type);
+
+/// The eye-in-hand camera's pinhole intrinsics (square pixels, centred principal point).
+render::Intrinsics camera_intrinsics(const CameraSpec& camera);
+/// camera.distortion as the sensor's lens, and the whole sensor model of camera.* (sim/sensor).
+sensor::LensDistortion lens_distortion(const CameraSpec& camera);
+sensor::SensorSpec sensor_spec(const CameraSpec& camera);
 
 }  // namespace vsgrasp::runs

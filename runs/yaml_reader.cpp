@@ -222,6 +222,32 @@ std::vector<double> YamlMap::numbers(const std::string& key, const std::vector<d
   return out;
 }
 
+std::vector<double> YamlMap::numbers_or_word(const std::string& key, const std::vector<double>& fallback,
+                                             std::size_t size, const std::string& word, double lo,
+                                             double hi) {
+  const YAML::Node value = get(key);
+  std::vector<double> out = fallback;
+  if (value.IsDefined() && !value.IsNull()) {
+    if (value.IsScalar() && value.Scalar() == word) {
+      out.clear();
+    } else {
+      if (!value.IsSequence() || value.size() != size) {
+        std::string expect = "expected '";
+        expect += word;
+        expect += "' or a list of " + std::to_string(size) + " numbers in " + range_text(lo, hi);
+        fail(key, value, expect + ", got " + describe(value));
+      }
+      out.clear();
+      for (const auto& item : value) out.push_back(parse_number(key, item, lo, hi));
+    }
+  }
+  if (out.empty())
+    record(key, word);
+  else
+    record(key, out);
+  return out;
+}
+
 YamlMap YamlMap::map(const std::string& key) {
   const YAML::Node value = get(key);
   if (value.IsDefined() && !value.IsNull() && !value.IsMap()) {

@@ -49,6 +49,10 @@ class YamlMap {
   /// A fixed-length list of numbers, each within [lo, hi].
   std::vector<double> numbers(const std::string& key, const std::vector<double>& fallback, double lo,
                               double hi);
+  /// Either the word `word` (returned as an empty list) or a list of `size` numbers within [lo, hi];
+  /// `fallback` is empty (the word) or such a list.
+  std::vector<double> numbers_or_word(const std::string& key, const std::vector<double>& fallback,
+                                      std::size_t size, const std::string& word, double lo, double hi);
   YamlMap map(const std::string& key);
   bool has(const std::string& key) const;
 

@@ -7,10 +7,11 @@ cd "$(dirname "$0")/.."
 packages=(
   build-essential cmake pkg-config
   libeigen3-dev libbullet-dev liburdfdom-dev liburdfdom-tools
-  libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev
+  libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev libopencv-calib3d-dev
   libegl-dev libgl-dev libopengl-dev libegl-mesa0 libgl1-mesa-dri libglx-mesa0
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libfuzzylite-dev libtinyxml-dev
   libgtest-dev
+  ffmpeg  # `vsgrasp run --video` (libx264) and ffprobe for its tests
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -12,9 +12,10 @@ set_tests_properties(Urdf.CheckUrdfAcceptsRvm2 PROPERTIES PASS_REGULAR_EXPRESSIO
 if(TARGET vsgrasp_runs AND TARGET vsgrasp)
   # cross/: independent formulations against each other (kinematics vs Bullet, projection vs renderer+detector)
   vsgrasp_add_unit_tests(cross_tests LIBS vsgrasp_runs vsgrasp_control vsgrasp_sim vsgrasp_render
-                         vsgrasp_perception SOURCES
+                         vsgrasp_perception vsgrasp_bench_accuracy SOURCES
     cross/kinematics_cross_test.cpp
-    cross/projection_cross_test.cpp)
+    cross/projection_cross_test.cpp
+    cross/corner_accuracy_test.cpp)
 
   # mutation/: seeded mutants of the shipped URDF, scenarios and rule base through their loaders
   vsgrasp_add_unit_tests(mutation_tests LIBS vsgrasp_runs vsgrasp_sim vsgrasp_learning vsgrasp_cli_test_support
@@ -33,7 +34,8 @@ if(TARGET vsgrasp_runs AND TARGET vsgrasp)
     cli/ibvs_test.cpp
     cli/parallel_runs_test.cpp
     cli/run_input_errors_test.cpp
-    cli/firl_test.cpp)
+    cli/firl_test.cpp
+    cli/video_test.cpp)
   add_dependencies(cli_tests vsgrasp)
 
   vsgrasp_add_unit_tests(golden_tests LIBS vsgrasp_cli_test_support vsgrasp_runs SOURCES

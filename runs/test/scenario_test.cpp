@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include "runs/camera_rig.h"
+#include "runs/episode_setup.h"
+
 #include <filesystem>
 #include <fstream>
 
@@ -135,8 +138,68 @@ TEST_F(ScenarioFile, ControllerSectionIsStrict) {
   EXPECT_NE(msg.find("controller.visual_min_height_m"), std::string::npos) << msg;
 }
 
+TEST_F(ScenarioFile, SceneAndSensorKeysAreRead) {
+  const Scenario s =
+      load_scenario(write("scene: {lighting: lit, light_elevation_deg: {min: 60, max: 70}, shadows: false,\n"
+                          "        cube_top_rgb: [0.2, 0.7, 0.2]}\n"
+                          "camera: {exposure_s: 0.01, distortion: [-0.1, 0.01, 0, 0, 0], shot_noise: true,\n"
+                          "         gain_e_per_dn: 8, read_noise_e: 16}\n"));
+  EXPECT_EQ(s.scene.lighting, "lit");
+  EXPECT_DOUBLE_EQ(s.scene.light_elevation_deg.min, 60.0);
+  EXPECT_FALSE(s.scene.shadows);
+  EXPECT_DOUBLE_EQ(s.scene.cube_top_rgb[1], 0.7);
+  const sensor::SensorSpec spec = sensor_spec(s.camera);
+  EXPECT_DOUBLE_EQ(spec.exposure_s, 0.01);
+  EXPECT_DOUBLE_EQ(spec.distortion.k1, -0.1);
+  EXPECT_TRUE(spec.shot_noise);
+  EXPECT_DOUBLE_EQ(spec.read_noise_e / spec.gain_e_per_dn, 2.0);
+}
+
+TEST_F(ScenarioFile, CameraMountedLightIsAPointLightAtTheCamera) {
+  const Scenario s =
+      load_scenario(write("scene: {lighting: lit, light_mount: camera, light_offset_m: [0, 0.02, 0]}\n"));
+  const render::Lighting lighting = scene_lighting(s.scene, EpisodeLight{});
+  EXPECT_EQ(lighting.mode, render::LightingMode::kLit);
+  EXPECT_EQ(lighting.type, render::LightType::kPoint);
+  render::Camera camera;
+  camera.world_T_optical.translation() = Eigen::Vector3d(0.4, 0.1, 0.3);
+  camera.world_T_optical.linear() = Eigen::AngleAxisd(0.5, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  render::Scene frame;
+  frame.lighting = lighting;
+  place_light(s.scene, camera, frame);
+  EXPECT_TRUE(frame.lighting.position_m.isApprox(camera.world_T_optical * Eigen::Vector3d(0, 0.02, 0)));
+  const Scenario world_light = load_scenario(write("scene: {lighting: lit}\n"));
+  EXPECT_EQ(scene_lighting(world_light.scene, EpisodeLight{}).type, render::LightType::kDirectional);
+  EXPECT_NE(error_of("scene: {light_mount: ceiling}\n").find("{world, camera}"), std::string::npos);
+}
+
+TEST_F(ScenarioFile, SceneAndSensorValuesAreChecked) {
+  std::string msg = error_of("camera: {exposure_s: -0.001}\n");
+  EXPECT_NE(msg.find("'camera.exposure_s'"), std::string::npos) << msg;
+  msg = error_of("camera: {exposure_s: 0.03}\n");  // longer than the 20 ms period
+  EXPECT_NE(msg.find("camera.exposure_s"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("camera period"), std::string::npos) << msg;
+  msg = error_of("camera: {distortion: [-0.6, 0, 0, 0, 0]}\n");  // folds inside the image corners
+  EXPECT_NE(msg.find("camera.distortion"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("folds"), std::string::npos) << msg;
+  msg = error_of("camera: {distortion: [0.1, 0]}\n");
+  EXPECT_NE(msg.find("list of 5 numbers"), std::string::npos) << msg;
+  msg = error_of("scene: {lighting: raytraced}\n");
+  EXPECT_NE(msg.find("'scene.lighting'"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("{flat, lit}"), std::string::npos) << msg;
+  msg = error_of("scene: {cube_top_rgb: none}\n");
+  EXPECT_NE(msg.find("'same' or a list of 3 numbers"), std::string::npos) << msg;
+  msg = error_of("scene: {cube_top_rgb: same}\nperception: {method: top_colour}\n");
+  EXPECT_NE(msg.find("scene.cube_top_rgb"), std::string::npos) << msg;
+  msg = error_of("scene: {tray_rgb: [0.1, 0.8, 0.2]}\n");  // the tray as green as the top face
+  EXPECT_NE(msg.find("too close in colour"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("scene.tray_rgb"), std::string::npos) << msg;
+  msg = error_of("scene: {light_intensity: -1}\n");
+  EXPECT_NE(msg.find("'scene.light_intensity'"), std::string::npos) << msg;
+}
+
 TEST(ShippedScenarios, AllLoad) {
-  for (const char* name : {"paper", "fast", "accel", "circle"}) {
+  for (const char* name : {"paper", "fast", "accel", "circle", "shuttle", "wide", "realistic"}) {
     const std::string path = std::string(VSGRASP_ASSETS_DIR) + "/scenarios/" + name + ".yaml";
     EXPECT_NO_THROW(load_scenario(path)) << path;
     EXPECT_EQ(load_scenario(path).name, name);

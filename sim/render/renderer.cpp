@@ -12,38 +12,10 @@
 #include "sim/render/gl.h"
 #include "sim/render/meshes.h"
 #include "sim/render/projection.h"
+#include "sim/render/shaders.h"
 
 namespace vsgrasp::render {
 namespace {
-
-// Lighting per vertex and a flat colour per triangle: every face of a box is one exact colour, and the
-// fragment stage (the cost on software rasterisers) only writes it.
-const char* kVertexShader = R"(#version 330 core
-layout(location = 0) in vec3 a_pos;
-layout(location = 1) in vec3 a_normal;
-layout(location = 2) in float a_top;
-uniform mat4 u_mvp;
-uniform mat3 u_rot;
-uniform vec3 u_rgb;
-uniform vec3 u_top_rgb;
-uniform float u_has_top;
-uniform vec3 u_light;  // unit vector towards the light, world frame
-uniform vec2 u_shade;  // ambient, diffuse
-flat out vec3 v_color;
-void main() {
-  gl_Position = u_mvp * vec4(a_pos, 1.0);
-  vec3 n = normalize(u_rot * a_normal);
-  float l = u_shade.x + u_shade.y * max(dot(n, u_light), 0.0);
-  vec3 base = (a_top * u_has_top > 0.5) ? u_top_rgb : u_rgb;
-  v_color = clamp(base * l, 0.0, 1.0);
-}
-)";
-
-const char* kFragmentShader = R"(#version 330 core
-flat in vec3 v_color;
-out vec4 frag;
-void main() { frag = vec4(v_color, 1.0); }
-)";
 
 std::string hex(unsigned code) {
   char buf[16];
@@ -98,27 +70,31 @@ void rgba_to_rgb(const std::uint32_t* src, std::size_t n, std::uint8_t* dst) {
   }
 }
 
-// Radius of a sphere about the shape frame's origin that holds the whole primitive [m].
-double bounding_radius(const Primitive& p) {
-  if (p.shape == Shape::kBox) return 0.5 * p.size_m.norm();
-  return std::hypot(p.size_m.x(), 0.5 * p.size_m.z());
+GLuint link(const char* vertex, const char* fragment, const char* what) {
+  const GLuint vs = compile(GL_VERTEX_SHADER, vertex);
+  const GLuint fs = compile(GL_FRAGMENT_SHADER, fragment);
+  const GLuint program = glCreateProgram();
+  glAttachShader(program, vs);
+  glAttachShader(program, fs);
+  glLinkProgram(program);
+  glDeleteShader(vs);
+  glDeleteShader(fs);
+  GLint ok = 0;
+  glGetProgramiv(program, GL_LINK_STATUS, &ok);
+  if (!ok) {
+    glDeleteProgram(program);
+    throw EglError(std::string("EGL/GL: the ") + what + " shader program failed to link on this GL driver");
+  }
+  return program;
 }
 
-// Whether a sphere (centre c in the optical frame [m], radius r [m]) lies wholly outside one plane of the
-// view frustum: near/far at optical z = near_m/far_m, sides through the optical centre at the image
-// borders u = −0.5 − m, W − 0.5 + m, v = −0.5 − m, H − 0.5 + m (m = 2 px margin). Conservative: true
-// only when no point of the sphere can reach a pixel.
-bool outside_frustum(const Eigen::Vector3d& c, double r, const Intrinsics& k) {
-  if (c.z() + r < k.near_m || c.z() - r > k.far_m) return true;
-  const double m = 2.0;
-  // inside the side half-spaces where n·c ≥ 0, e.g. u ≥ −0.5 − m ⇔ fx·x + (cx + 0.5 + m)·z ≥ 0 (z > 0)
-  const Eigen::Vector3d normals[4] = {{k.fx, 0.0, k.cx + 0.5 + m},
-                                      {-k.fx, 0.0, k.width - 0.5 + m - k.cx},
-                                      {0.0, k.fy, k.cy + 0.5 + m},
-                                      {0.0, -k.fy, k.height - 0.5 + m - k.cy}};
-  for (const Eigen::Vector3d& n : normals)
-    if (n.dot(c) < -r * n.norm()) return true;
-  return false;
+// world_T_mesh: the primitive's pose times the scale of its unit mesh
+Eigen::Matrix4d model_matrix(const Primitive& p) {
+  Eigen::Vector3d scale = p.size_m;
+  if (p.shape == Shape::kCylinder) scale = Eigen::Vector3d(p.size_m.x(), p.size_m.x(), p.size_m.z());
+  Eigen::Matrix4d model = p.world_T_shape.matrix();
+  model.block<3, 3>(0, 0) = p.world_T_shape.linear() * scale.asDiagonal();
+  return model;
 }
 
 }  // namespace
@@ -135,18 +111,8 @@ Renderer::Renderer(const RendererOptions& options)
   else
     std::cerr << line << "\n";
 
-  // shader
-  const GLuint vs = compile(GL_VERTEX_SHADER, kVertexShader);
-  const GLuint fs = compile(GL_FRAGMENT_SHADER, kFragmentShader);
-  program_ = glCreateProgram();
-  glAttachShader(program_, vs);
-  glAttachShader(program_, fs);
-  glLinkProgram(program_);
-  glDeleteShader(vs);
-  glDeleteShader(fs);
-  GLint ok = 0;
-  glGetProgramiv(program_, GL_LINK_STATUS, &ok);
-  if (!ok) throw EglError("EGL/GL: shader program failed to link on this GL driver");
+  // flat shader (the lit and depth programs are built at their first use)
+  program_ = link(shaders::kFlatVertex, shaders::kFlatFragment, "flat");
   u_mvp_ = glGetUniformLocation(program_, "u_mvp");
   u_rot_ = glGetUniformLocation(program_, "u_rot");
   u_rgb_ = glGetUniformLocation(program_, "u_rgb");
@@ -184,6 +150,11 @@ Renderer::~Renderer() {
     if (fbo_) glDeleteFramebuffers(1, &fbo_);
     if (color_rb_) glDeleteRenderbuffers(1, &color_rb_);
     if (depth_rb_) glDeleteRenderbuffers(1, &depth_rb_);
+    if (shadow_fbo_) glDeleteFramebuffers(1, &shadow_fbo_);
+    if (shadow_tex_) glDeleteTextures(1, &shadow_tex_);
+    if (depth_program_) glDeleteProgram(depth_program_);
+    for (const LitProgram& lit : lit_)
+      if (lit.program) glDeleteProgram(lit.program);
     if (vbo_) glDeleteBuffers(1, &vbo_);
     if (vao_) glDeleteVertexArrays(1, &vao_);
     if (program_) glDeleteProgram(program_);
@@ -221,6 +192,174 @@ RenderResult Renderer::render(const Scene& scene, const Camera& camera, RenderOu
   return out;
 }
 
+void Renderer::resize_shadow_map(int size) {
+  if (shadow_fbo_ && size == shadow_size_) return;
+  if (!shadow_fbo_) {
+    glGenFramebuffers(1, &shadow_fbo_);
+    glGenTextures(1, &shadow_tex_);
+  }
+  // depth texture with hardware comparison; GL_LINEAR = 2×2 bilinear PCF
+  glBindTexture(GL_TEXTURE_2D, shadow_tex_);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT32F, size, size, 0, GL_DEPTH_COMPONENT, GL_FLOAT, nullptr);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_MODE, GL_COMPARE_REF_TO_TEXTURE);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_FUNC, GL_LEQUAL);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, 0);
+  // depth-only framebuffer, no colour attachment
+  glBindFramebuffer(GL_FRAMEBUFFER, shadow_fbo_);
+  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D, shadow_tex_, 0);
+  glDrawBuffer(GL_NONE);
+  glReadBuffer(GL_NONE);
+  const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
+  if (status != GL_FRAMEBUFFER_COMPLETE)
+    throw EglError("EGL/GL: shadow map framebuffer " + std::to_string(size) + "x" + std::to_string(size) +
+                   " incomplete (glCheckFramebufferStatus " + hex(status) + "). " + egl_remedy());
+  check_gl("shadow map resize");
+  shadow_size_ = size;
+}
+
+const Renderer::LitProgram& Renderer::lit_program(const shaders::LitVariant& variant) {
+  LitProgram& lit = lit_[variant.index()];
+  if (lit.program) return lit;
+  const std::string vs = shaders::lit_vertex(variant), fs = shaders::lit_fragment(variant);
+  const GLuint program = link(vs.c_str(), fs.c_str(), "lit");
+  const auto at = [&](const char* name) { return glGetUniformLocation(program, name); };
+  lit.u_mvp = at("u_mvp");
+  lit.u_model = at("u_model");
+  lit.u_rot = at("u_rot");
+  lit.u_rgb = at("u_rgb");
+  lit.u_top_rgb = at("u_top_rgb");
+  lit.u_has_top = at("u_has_top");
+  lit.u_shadow_T_mesh = at("u_shadow_T_mesh");
+  lit.u_light = at("u_light");
+  lit.u_eye = at("u_eye");
+  lit.u_shade = at("u_shade");
+  lit.u_shadow_map = at("u_shadow_map");
+  lit.u_bias = at("u_bias");
+  glUseProgram(program);
+  if (lit.u_shadow_map >= 0) glUniform1i(lit.u_shadow_map, 0);  // texture unit 0
+  check_gl("lit program");
+  lit.program = program;
+  return lit;
+}
+
+void Renderer::draw_mesh(const Primitive& p) const {
+  if (p.shape == Shape::kBox)
+    glDrawArrays(GL_TRIANGLES, box_first_, box_count_);
+  else
+    glDrawArrays(GL_TRIANGLES, cylinder_first_, cylinder_count_);
+}
+
+void Renderer::flat_pass(const Scene& scene, const Eigen::Matrix4d& proj_view) {
+  glUseProgram(program_);
+  glBindVertexArray(vao_);
+  const Eigen::Vector3f to_light = (-scene.light_dir.normalized()).cast<float>();
+  glUniform3fv(u_light_, 1, to_light.data());
+  glUniform2f(u_shade_, options_.ambient, options_.diffuse);
+  for (const auto& [depth, index] : order_) {
+    const Primitive& p = scene.primitives[index];
+    const Eigen::Matrix4f mvp = (proj_view * model_matrix(p)).cast<float>();
+    const Eigen::Matrix3f rot = p.world_T_shape.linear().cast<float>();
+    glUniformMatrix4fv(u_mvp_, 1, GL_FALSE, mvp.data());  // Eigen is column-major, as GL expects
+    glUniformMatrix3fv(u_rot_, 1, GL_FALSE, rot.data());
+    glUniform3fv(u_rgb_, 1, p.rgb.data());
+    glUniform3fv(u_top_rgb_, 1, p.top_rgb.data());
+    glUniform1f(u_has_top_, (p.shape == Shape::kBox && p.has_top_rgb) ? 1.0f : 0.0f);
+    draw_mesh(p);
+  }
+}
+
+// Depth-only pass from the light into the shadow map: front faces (CCW, no y flip here), nearest to the
+// light first, pushed back by shadow_slope_bias times their depth slope per texel.
+void Renderer::shadow_pass(const Scene& scene) {
+  const Lighting& lighting = scene.lighting;
+  if (!depth_program_) {
+    depth_program_ = link(shaders::kDepthVertex, shaders::kDepthFragment, "shadow depth");
+    u_depth_mvp_ = glGetUniformLocation(depth_program_, "u_mvp");
+  }
+  resize_shadow_map(lighting.shadow_map_size);
+  glBindFramebuffer(GL_FRAMEBUFFER, shadow_fbo_);
+  glViewport(0, 0, shadow_size_, shadow_size_);
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LESS);
+  glEnable(GL_CULL_FACE);
+  glCullFace(GL_BACK);
+  glFrontFace(GL_CCW);
+  glEnable(GL_POLYGON_OFFSET_FILL);
+  glPolygonOffset(lighting.shadow_slope_bias, 0.0f);
+  glClearDepth(1.0);
+  glClear(GL_DEPTH_BUFFER_BIT);
+  glUseProgram(depth_program_);
+  glBindVertexArray(vao_);
+  for (std::size_t index : shadow_.casters) {
+    const Primitive& p = scene.primitives[index];
+    const Eigen::Matrix4f mvp = (shadow_.clip_T_world * model_matrix(p)).cast<float>();
+    glUniformMatrix4fv(u_depth_mvp_, 1, GL_FALSE, mvp.data());
+    draw_mesh(p);
+  }
+  glDisable(GL_POLYGON_OFFSET_FILL);
+  check_gl("shadow pass");
+}
+
+// Two programs: flat normals for boxes, smooth ones for cylinders; the frame's uniforms go to both.
+void Renderer::lit_pass(const Scene& scene, const Camera& camera, const Eigen::Matrix4d& proj_view,
+                        bool shadows) {
+  const Lighting& lighting = scene.lighting;
+  shaders::LitVariant variant;
+  variant.shadows = shadows;
+  variant.specular = lighting.specular * lighting.intensity > 0.0f;
+  variant.point_light = lighting.type == LightType::kPoint;
+  const LitProgram* programs[2];  // [0]: boxes, [1]: cylinders
+  for (int cylinder = 0; cylinder < 2; ++cylinder) {
+    variant.smooth_normals = cylinder == 1;
+    programs[cylinder] = &lit_program(variant);
+  }
+  Eigen::Vector3f light = (-scene.light_dir.normalized()).cast<float>();  // towards the light
+  if (variant.point_light) light = lighting.position_m.cast<float>();
+  const Eigen::Vector3f eye = camera.world_T_optical.translation().cast<float>();
+  const float bias = static_cast<float>(lighting.shadow_bias_m * shadow_.bias_per_m);
+  for (const LitProgram* lit : programs) {
+    glUseProgram(lit->program);
+    glUniform3fv(lit->u_light, 1, light.data());
+    glUniform3fv(lit->u_eye, 1, eye.data());
+    if (shadows) glUniform1f(lit->u_bias, bias);
+  }
+  if (shadows) {
+    glActiveTexture(GL_TEXTURE0);
+    glBindTexture(GL_TEXTURE_2D, shadow_tex_);
+  }
+  glBindVertexArray(vao_);
+  const LitProgram* current = programs[1];  // in use after the loop above
+  for (const auto& [depth, index] : order_) {
+    const Primitive& p = scene.primitives[index];
+    const LitProgram& lit = *programs[p.shape == Shape::kCylinder ? 1 : 0];
+    if (&lit != current) {
+      glUseProgram(lit.program);
+      current = &lit;
+    }
+    const Eigen::Matrix4d model = model_matrix(p);
+    const Eigen::Matrix4f mvp = (proj_view * model).cast<float>();
+    const Eigen::Matrix4f world_T_mesh = model.cast<float>();
+    const Eigen::Matrix3f rot = p.world_T_shape.linear().cast<float>();
+    glUniformMatrix4fv(lit.u_mvp, 1, GL_FALSE, mvp.data());
+    glUniformMatrix4fv(lit.u_model, 1, GL_FALSE, world_T_mesh.data());
+    glUniformMatrix3fv(lit.u_rot, 1, GL_FALSE, rot.data());
+    if (shadows) {
+      const Eigen::Matrix4f shadow_T_mesh = (shadow_.texture_T_world * model).cast<float>();
+      glUniformMatrix4fv(lit.u_shadow_T_mesh, 1, GL_FALSE, shadow_T_mesh.data());
+    }
+    glUniform3fv(lit.u_rgb, 1, p.rgb.data());
+    glUniform3fv(lit.u_top_rgb, 1, p.top_rgb.data());
+    glUniform1f(lit.u_has_top, (p.shape == Shape::kBox && p.has_top_rgb) ? 1.0f : 0.0f);
+    glUniform4f(lit.u_shade, lighting.ambient, lighting.intensity * lighting.diffuse,
+                lighting.intensity * lighting.specular * p.specular, lighting.shininess);
+    draw_mesh(p);
+  }
+}
+
 void Renderer::render_into(const Scene& scene, const Camera& camera, RenderOutputs outputs,
                            RenderResult& out) {
   const Intrinsics& k = camera.intrinsics;
@@ -240,8 +379,31 @@ void Renderer::render_into(const Scene& scene, const Camera& camera, RenderOutpu
       throw std::invalid_argument(msg.str());
     }
   }
+  check_lighting(scene);
+  const bool lit = scene.lighting.mode == LightingMode::kLit;
   context_->make_current();
   resize(k.width, k.height);
+
+  // front to back (by the optical depth of each primitive's centre), so early depth tests skip the
+  // shading of what is hidden: the table and tray, drawn last, cost only their visible pixels
+  // (primitives wholly outside the frustum are left out: they would only cost vertex work)
+  const Eigen::Isometry3d optical_T_world = camera.world_T_optical.inverse();
+  order_.clear();
+  for (std::size_t i = 0; i < scene.primitives.size(); ++i) {
+    const Primitive& p = scene.primitives[i];
+    const Eigen::Vector3d centre = optical_T_world * p.world_T_shape.translation();
+    if (options_.cull_outside_frustum && outside_frustum(centre, bounding_radius(p), k)) continue;
+    order_.emplace_back(centre.z(), i);
+  }
+  std::sort(order_.begin(), order_.end());
+
+  // shadow map (fitted independently of cull_outside_frustum, which thus never changes the image)
+  bool shadows = false;
+  if (lit && scene.lighting.shadows) {
+    shadow_ = fit_shadow_view(scene, camera, scene.lighting.shadow_map_size);
+    shadows = !shadow_.empty;
+    if (shadows) shadow_pass(scene);
+  }
 
   // draw
   glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
@@ -256,41 +418,10 @@ void Renderer::render_into(const Scene& scene, const Camera& camera, RenderOutpu
   glClearColor(bg.x(), bg.y(), bg.z(), 1.0f);
   glClearDepth(1.0);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  glUseProgram(program_);
-  glBindVertexArray(vao_);
-  const Eigen::Vector3f to_light = (-scene.light_dir.normalized()).cast<float>();
-  glUniform3fv(u_light_, 1, to_light.data());
-  glUniform2f(u_shade_, options_.ambient, options_.diffuse);
-  // front to back (by the optical depth of each primitive's centre), so early depth tests skip the
-  // shading of what is hidden: the table and tray, drawn last, cost only their visible pixels
-  // (primitives wholly outside the frustum are left out: they would only cost vertex work)
-  const Eigen::Isometry3d optical_T_world = camera.world_T_optical.inverse();
-  order_.clear();
-  for (std::size_t i = 0; i < scene.primitives.size(); ++i) {
-    const Primitive& p = scene.primitives[i];
-    const Eigen::Vector3d centre = optical_T_world * p.world_T_shape.translation();
-    if (options_.cull_outside_frustum && outside_frustum(centre, bounding_radius(p), k)) continue;
-    order_.emplace_back(centre.z(), i);
-  }
-  std::sort(order_.begin(), order_.end());
-  for (const auto& [depth, index] : order_) {
-    const Primitive& p = scene.primitives[index];
-    Eigen::Vector3d scale = p.size_m;
-    if (p.shape == Shape::kCylinder) scale = Eigen::Vector3d(p.size_m.x(), p.size_m.x(), p.size_m.z());
-    Eigen::Matrix4d model = p.world_T_shape.matrix();
-    model.block<3, 3>(0, 0) = p.world_T_shape.linear() * scale.asDiagonal();
-    const Eigen::Matrix4f mvp = (proj_view * model).cast<float>();
-    const Eigen::Matrix3f rot = p.world_T_shape.linear().cast<float>();
-    glUniformMatrix4fv(u_mvp_, 1, GL_FALSE, mvp.data());  // Eigen is column-major, as GL expects
-    glUniformMatrix3fv(u_rot_, 1, GL_FALSE, rot.data());
-    glUniform3fv(u_rgb_, 1, p.rgb.data());
-    glUniform3fv(u_top_rgb_, 1, p.top_rgb.data());
-    glUniform1f(u_has_top_, (p.shape == Shape::kBox && p.has_top_rgb) ? 1.0f : 0.0f);
-    if (p.shape == Shape::kBox)
-      glDrawArrays(GL_TRIANGLES, box_first_, box_count_);
-    else
-      glDrawArrays(GL_TRIANGLES, cylinder_first_, cylinder_count_);
-  }
+  if (lit)
+    lit_pass(scene, camera, proj_view, shadows);
+  else
+    flat_pass(scene, proj_view);
 
   // read back straight into the result (rows already top-first, see flip_y)
   const int w = k.width, h = k.height;

@@ -1,5 +1,6 @@
-// The offscreen renderer: draws a Scene (boxes and cylinders with flat colours and one directional light)
-// from a Camera into its own framebuffer of exactly the image size (no MSAA) and reads back RGB and depth.
+// The offscreen renderer: draws a Scene (boxes and cylinders, flat-shaded or lit per pixel with shadows,
+// Scene::lighting) from a Camera into its own framebuffer of exactly the image size (no MSAA) and reads
+// back RGB and depth.
 #pragma once
 
 #include <cstdint>
@@ -10,13 +11,16 @@
 #include <vector>
 
 #include "sim/render/egl_context.h"
+#include "sim/render/lighting.h"
 #include "sim/render/scene.h"
+#include "sim/render/shaders.h"
 
 namespace vsgrasp::render {
 
 struct RendererOptions {
   EglOptions egl;
-  /// Shading: colour = rgb · (ambient + diffuse · max(0, n·(−light_dir))), clamped to [0, 1].
+  /// Flat mode (LightingMode::kFlat): colour = rgb · (ambient + diffuse · max(0, n·(−light_dir))),
+  /// clamped to [0, 1]. The lit mode takes its coefficients from Scene::lighting.
   float ambient = 0.45f;
   float diffuse = 0.55f;
   int cylinder_segments = 32;
@@ -59,8 +63,9 @@ class Renderer {
   Renderer& operator=(const Renderer&) = delete;
 
   /// Renders `scene` seen from `camera` (intrinsics.width × height, the framebuffer is resized when the
-  /// size changes). Throws std::invalid_argument for bad intrinsics or primitive sizes (≤ 0), EglError for
-  /// GL errors, an incomplete framebuffer or a black frame.
+  /// size changes) in Scene::lighting's mode; lit with shadows, a depth-only pass into the shadow map
+  /// comes first. Throws std::invalid_argument for bad intrinsics, primitive sizes (≤ 0) or lighting
+  /// (check_lighting, lighting.h), EglError for GL errors, an incomplete framebuffer or a black frame.
   RenderResult render(const Scene& scene, const Camera& camera,
                       RenderOutputs outputs = RenderOutputs::kRgbAndDepth);
 
@@ -71,8 +76,21 @@ class Renderer {
   const EglInfo& info() const { return context_->info(); }
 
  private:
+  /// A lit program (one per shaders::LitVariant) and its uniform locations.
+  struct LitProgram {
+    unsigned program = 0;
+    int u_mvp = -1, u_model = -1, u_rot = -1, u_rgb = -1, u_top_rgb = -1, u_has_top = -1;
+    int u_shadow_T_mesh = -1, u_light = -1, u_eye = -1, u_shade = -1, u_shadow_map = -1, u_bias = -1;
+  };
+
   explicit Renderer(const RendererOptions& options);
   void resize(int width, int height);
+  void resize_shadow_map(int size);
+  const LitProgram& lit_program(const shaders::LitVariant& variant);
+  void draw_mesh(const Primitive& p) const;
+  void flat_pass(const Scene& scene, const Eigen::Matrix4d& proj_view);
+  void shadow_pass(const Scene& scene);
+  void lit_pass(const Scene& scene, const Camera& camera, const Eigen::Matrix4d& proj_view, bool shadows);
 
   RendererOptions options_;
   std::unique_ptr<EglContext> context_;
@@ -81,6 +99,10 @@ class Renderer {
   int fbo_width_ = 0, fbo_height_ = 0;
   int box_first_ = 0, box_count_ = 0, cylinder_first_ = 0, cylinder_count_ = 0;
   int u_mvp_ = -1, u_rot_ = -1, u_rgb_ = -1, u_top_rgb_ = -1, u_has_top_ = -1, u_light_ = -1, u_shade_ = -1;
+  LitProgram lit_[16];  // [LitVariant::index()], each compiled at its first use
+  unsigned depth_program_ = 0, shadow_fbo_ = 0, shadow_tex_ = 0;
+  int u_depth_mvp_ = -1, shadow_size_ = 0;
+  ShadowView shadow_;
   std::vector<std::pair<double, std::size_t>> order_;  // draw order: (optical depth, primitive index)
   std::vector<std::uint32_t> rgba_;                    // RGBA8 readback, one word per pixel
 };

@@ -36,7 +36,7 @@ void append(std::vector<Figure>& all, std::vector<Figure> more) {
 }
 
 // bench_all's sections, in the order they run (--only names one)
-const std::vector<std::string> kSections = {"physics", "render", "compute", "episodes", "jobs"};
+const std::vector<std::string> kSections = {"physics", "render", "look", "compute", "episodes", "jobs"};
 
 // What one bench_all run measured.
 struct Results {
@@ -69,6 +69,10 @@ Results measure(const BenchSettings& settings, const std::string& only, nlohmann
   if (wanted("render")) {
     std::cerr << "bench_all: render and corner extraction...\n";
     append(r.figures, render_figures(settings, machine));
+  }
+  if (wanted("look")) {
+    std::cerr << "bench_all: lit rendering, sensor model, colour-free corners...\n";
+    append(r.figures, look_figures(settings));
   }
   if (wanted("compute")) {
     std::cerr << "bench_all: Kalman, RTRL, critic...\n";

@@ -50,8 +50,9 @@ endforeach()
 expect_type(NUMBER machine cpus_online)
 expect_type(NUMBER machine pinned_cpu)
 
-set(with_floor physics_step kalman_update rtrl_step)
-set(without_floor fuzzy_critic)
+set(with_floor physics_step kalman_update rtrl_step render_lit_640x480 render_lit_shadows_640x480
+               corner_extraction_shading_640x480)
+set(without_floor fuzzy_critic sensor_noise_640x480 sensor_blur_noise_640x480)
 foreach(size 320x240 640x480)
   list(APPEND with_floor render_${size} render_clear_readback_${size} corner_extraction_${size}
        closed_loop_frame_${size})

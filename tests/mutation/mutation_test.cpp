@@ -99,6 +99,13 @@ std::vector<double> numbers_of(const runs::Scenario& s) {
                      s.camera.fov_y_deg,
                      s.camera.rate_hz,
                      s.camera.pixel_noise_std,
+                     s.camera.exposure_s,
+                     s.camera.gain_e_per_dn,
+                     s.camera.read_noise_e,
+                     s.scene.ambient,
+                     s.scene.diffuse,
+                     s.scene.specular,
+                     s.scene.shininess,
                      s.grasp.approach_height_m,
                      s.grasp.descend_speed_mps,
                      s.grasp.lift_m,
@@ -122,8 +129,12 @@ std::vector<double> numbers_of(const runs::Scenario& s) {
                      s.controller.firl.input_scale_px});
   for (const auto* i :
        {&s.cube.yaw_deg, &s.motion.speed_mps, &s.motion.direction_deg, &s.workspace.start_radius_m,
-        &s.workspace.start_azimuth_deg, &s.workspace.reach_radius_m})
+        &s.workspace.start_azimuth_deg, &s.workspace.reach_radius_m, &s.scene.light_elevation_deg,
+        &s.scene.light_azimuth_deg, &s.scene.light_intensity})
     add_iv(*i);
+  for (const auto* list : {&s.camera.distortion, &s.scene.cube_rgb, &s.scene.cube_top_rgb, &s.scene.tray_rgb,
+                           &s.scene.table_rgb})
+    v.insert(v.end(), list->begin(), list->end());
   return v;
 }
 
@@ -132,7 +143,7 @@ TEST(Mutation, ScenarioMutantsAreRefusedOrFiniteAndDuplicateKeysRefused) {
   fs::create_directories(dir);
   std::mt19937_64 rng(77);
   int refused = 0, accepted = 0, duplicates = 0;
-  for (const char* name : {"paper.yaml", "fast.yaml", "accel.yaml", "circle.yaml"}) {
+  for (const char* name : {"paper.yaml", "fast.yaml", "accel.yaml", "circle.yaml", "realistic.yaml"}) {
     const std::string original = read_file(fs::path(VSGRASP_ASSETS_DIR) / "scenarios" / name);
     for (int m = 0; m < 50; ++m) {
       std::string what, mutant;
