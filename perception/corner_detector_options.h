@@ -64,6 +64,12 @@ struct ShadingOptions {
   /// A median departure of more than this on an edge with no side face unmixed means a band lies between
   /// the top and the edge found: a side face too close to the top's brightness, left in (kNotAQuad).
   double max_edge_asymmetry = 0.03;
+  /// The top face's known aspect, long / short edge (a cell knows the part it grasps; 1 for the cube);
+  /// 0 = unknown, no check. A found quad whose pairs of opposite edges have a length ratio off this by a
+  /// factor above max_aspect_deviation (either way) is refused (kNotAQuad): with a shadow across the top,
+  /// the lit part alone is a narrower quad.
+  double top_aspect = 0.0;
+  double max_aspect_deviation = 1.5;
   /// Occluder test: every 2 px along each edge, the mean smoothed colour (occluder_probe_px − 2) …
   /// occluder_probe_px px beyond the silhouette (past a side face seen beyond the edge) looks like the
   /// gripper when its largest channel is ≤ occluder_max_value and its chromaticity within

@@ -151,6 +151,17 @@ CornerDetection ShadedCornerDetector::detect(const RgbImageView& image) {
   det.reason = "side face as bright as the top";
   for (int k = 0; k < 4; ++k)
     if (edges[k].side_k == 0 && std::abs(edges[k].asymmetry) > opt.max_edge_asymmetry) return det;
+  // a quad whose mean edge lengths, pair against pair, differ from the top's known aspect by more than
+  // max_aspect_deviation is part of the top (a shadow edge across it), not the top
+  if (opt.top_aspect > 0) {
+    const auto len = [&](int k) { return (quad[(k + 1) % 4] - quad[k]).norm(); };
+    const double pair_a = len(0) + len(2), pair_b = len(1) + len(3);
+    const double r = std::max(pair_a, pair_b) / std::min(pair_a, pair_b);
+    if (std::max(r / opt.top_aspect, opt.top_aspect / r) > opt.max_aspect_deviation) {
+      det.reason = "outline unlike the top face's shape";
+      return det;
+    }
+  }
 
   // 6. order: clockwise on screen from the topmost corner; confidence from the two edges at each corner
   //    (falls with the normalised residual above 1 and with < 10 support points)

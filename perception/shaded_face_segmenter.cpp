@@ -72,6 +72,10 @@ ShadedFaceSegmenter::ShadedFaceSegmenter(const ShadingOptions& shading, int min_
         "CornerDetector (kShading): object_rgb's chromaticity must lie at least 2·chroma_tolerance from "
         "grey; chroma_tolerance, smoothing_sigma_px, min_face_contrast, max_edge_chi, outlier_sigma must "
         "be > 0 and search_half_width_px in [3, 16]");
+  if (!(opt_.top_aspect == 0 || opt_.top_aspect >= 1) || !(opt_.max_aspect_deviation >= 1))
+    throw std::invalid_argument(
+        "CornerDetector (kShading): top_aspect must be 0 (unknown) or >= 1 (long / short edge), "
+        "max_aspect_deviation >= 1");
 }
 
 bool ShadedFaceSegmenter::is_object(float r, float g, float b) const {

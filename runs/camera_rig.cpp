@@ -114,6 +114,8 @@ perception::CornerDetectorOptions detector_options(const Scenario& scenario) {
   if (scenario.perception.method == "shading") {
     options.method = perception::CornerMethod::kShading;
     options.shading.object_rgb = rgb_of(scene.cube_rgb);
+    const double sx = scenario.cube.size_m[0], sy = scenario.cube.size_m[1];
+    options.shading.top_aspect = std::max(sx, sy) / std::min(sx, sy);
   } else {
     options.face_rgb = rgb_of(scene.cube_top_rgb);
   }

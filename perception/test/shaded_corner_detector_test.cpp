@@ -162,6 +162,29 @@ TEST(ShadedCornerDetector, CleanImagesAreSubPixel) {
   EXPECT_LE(a.max, 0.75);
 }
 
+// The known aspect of the top: a square top is found when the detector expects a square and refused
+// (kNotAQuad) when it expects a 2:1 rectangle — the check that refuses the lit part of a shadowed top.
+TEST(ShadedCornerDetector, OutlineUnlikeTheKnownTopAspectIsRefused) {
+  LitCubeSpec s;
+  s.world_T_cube = Eigen::AngleAxisd(0.4, Eigen::Vector3d::UnitZ()) * Eigen::Isometry3d::Identity();
+  s.world_T_cam = test::camera_looking_down(Eigen::Vector3d(0, 0, s.height_m), 0.27, 0.0, 0.0, 0.3);
+  s.noise_sigma = 2.0;
+  s.seed = 41;
+  const LitCubeImage img = test::render_lit_cube(s);
+  CornerDetectorOptions square = shading_options();
+  square.shading.top_aspect = 1.0;
+  EXPECT_TRUE(CornerDetector(square).detect(view(img)).complete);
+  CornerDetectorOptions oblong = shading_options();
+  oblong.shading.top_aspect = 2.0;
+  const CornerDetection det = CornerDetector(oblong).detect(view(img));
+  EXPECT_FALSE(det.complete);
+  EXPECT_EQ(det.status, FaceStatus::kNotAQuad);
+  EXPECT_EQ(det.reason, "outline unlike the top face's shape");
+  CornerDetectorOptions bad = shading_options();
+  bad.shading.top_aspect = 0.5;
+  EXPECT_THROW(CornerDetector{bad}, std::invalid_argument);
+}
+
 // Straight above the cube no side is visible: the silhouette is the top (a single brightness mode).
 TEST(ShadedCornerDetector, NoSideVisible) {
   CornerDetector detector(shading_options());
