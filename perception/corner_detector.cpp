@@ -263,10 +263,7 @@ CornerDetection CornerDetector::detect(const RgbImageView& image) {
     }
 
   // 8. order: clockwise on screen from the topmost corner; confidence from the two edges at each corner
-  int first = 0;
-  for (int k = 1; k < 4; ++k)
-    if (quad[k].y() < quad[first].y() || (quad[k].y() == quad[first].y() && quad[k].x() < quad[first].x()))
-      first = k;
+  const int first = geometry::topmost_corner(quad.data());
   const auto edge_quality = [&](const EdgeFit& f) {
     const double excess = std::max(0.0, f.rms_px - 0.3) / 0.2;
     return std::min(1.0, f.points / 10.0) / (1.0 + excess * excess);

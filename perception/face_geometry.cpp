@@ -71,4 +71,12 @@ bool intersect(const EdgeFit& a, const EdgeFit& b, Vec2& out) {
   return true;
 }
 
+int topmost_corner(const Vec2* quad) {
+  int first = 0;
+  for (int k = 1; k < 4; ++k)
+    if (quad[k].y() < quad[first].y() || (quad[k].y() == quad[first].y() && quad[k].x() < quad[first].x()))
+      first = k;
+  return first;
+}
+
 }  // namespace vsgrasp::perception::geometry

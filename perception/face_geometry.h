@@ -29,6 +29,10 @@ struct EdgeFit {
 /// like fit.dir on entry; fills rms_px, max_dev_px and points.
 void fit_line(const std::vector<Vec2>& pts, EdgeFit& fit);
 
+/// Where the detectors' corner order starts: the index of the topmost corner of a clockwise-on-screen
+/// quad (the leftmost of equally high ones); corners k = first, first + 1, ... are then clockwise.
+int topmost_corner(const Vec2* quad);
+
 /// The intersection of two fitted lines; false when they are (nearly) parallel.
 bool intersect(const EdgeFit& a, const EdgeFit& b, Vec2& out);
 

@@ -72,11 +72,11 @@ perception::FaceBlob face_blob(const perception::CornerDetection& d) {
   return b;
 }
 
-}  // namespace
-
 Eigen::Vector3f rgb_of(const std::vector<double>& rgb) {
   return Eigen::Vector3d(rgb[0], rgb[1], rgb[2]).cast<float>();
 }
+
+}  // namespace
 
 void apply_scene_colours(const SceneSpec& scene, sim::WorldConfig& c) {
   c.cube.rgb = rgb_of(scene.cube_rgb);
