@@ -8,7 +8,7 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/lens.cmake)
 if(PERCEPTION_SOURCES)
   add_library(vsgrasp_perception STATIC ${PERCEPTION_SOURCES})
   target_include_directories(vsgrasp_perception PUBLIC ${CMAKE_SOURCE_DIR})
-  target_link_libraries(vsgrasp_perception PUBLIC Eigen3::Eigen vsgrasp_opencv)
+  target_link_libraries(vsgrasp_perception PUBLIC Eigen3::Eigen vsgrasp_opencv vsgrasp_common)
 endif()
 if(PERCEPTION_TEST_SOURCES)
   # Corner tests render real images, so they link the renderer (tests may depend on everything).

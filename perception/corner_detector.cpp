@@ -63,9 +63,18 @@ CornerDetector::CornerDetector(const CornerDetectorOptions& options)
         lut_[(r << 10) | (g << 5) | b] = face ? 255 : 0;
       }
   if (options_.method == CornerMethod::kShading) shaded_.emplace(options_);
+  if (options_.method == CornerMethod::kModel) model_.emplace(options_);
+}
+
+CornerDetection CornerDetector::detect(const RgbImageView& image, const Eigen::Vector3d& up_in_camera) {
+  if (!model_) return detect(image);
+  image.check();
+  return model_->detect(image, up_in_camera);
 }
 
 CornerDetection CornerDetector::detect(const RgbImageView& image) {
+  if (model_)
+    throw std::invalid_argument("CornerDetector (kModel): detect() needs the camera's up direction");
   image.check();
   if (shaded_) return shaded_->detect(image);
   const int w = image.width, h = image.height;

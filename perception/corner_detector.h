@@ -12,6 +12,7 @@
 #include "perception/corner_detection.h"
 #include "perception/corner_detector_options.h"
 #include "perception/image_view.h"
+#include "perception/model_corner_detector.h"
 #include "perception/shaded_corner_detector.h"
 
 namespace vsgrasp::perception {
@@ -27,13 +28,25 @@ class CornerDetector {
   /// Detects the face in `image` (throws std::invalid_argument via RgbImageView::check()). Never throws
   /// for image content: an unusable view is a status (kNotFound, kCutByBorder, kOccluded, kNotAQuad)
   /// with complete = false and no visible corner.
+  /// kModel needs the camera's attitude: throws std::invalid_argument here, use the overload below.
   CornerDetection detect(const RgbImageView& image);
+  /// The same with the table's upward normal in the camera's optical frame, as the arm's joint readings
+  /// give it (kModel uses it; the other methods ignore it).
+  CornerDetection detect(const RgbImageView& image, const Eigen::Vector3d& up_in_camera);
 
   /// The binary face mask of the last detect() call (255 = face colour; kShading: the top face), for
   /// overlays and tests.
-  const cv::Mat& last_mask() const { return shaded_ ? shaded_->top_mask() : mask_; }
+  /// (kModel: the silhouette).
+  const cv::Mat& last_mask() const {
+    return shaded_ ? shaded_->top_mask() : model_ ? model_->silhouette_mask() : mask_;
+  }
   /// kShading only (else null): the last call's silhouette, top face and noise estimate.
-  const ShadedSegmentation* last_segmentation() const { return shaded_ ? &shaded_->segmentation() : nullptr; }
+  /// kModel: the silhouette and the noise estimate.
+  const ShadedSegmentation* last_segmentation() const {
+    return shaded_ ? &shaded_->segmentation() : model_ ? &model_->segmentation() : nullptr;
+  }
+  /// kModel only (else null): the last call's fitted cube pose.
+  const CuboidFit* last_model_fit() const { return model_ ? &model_->last_fit() : nullptr; }
   const CornerDetectorOptions& options() const { return options_; }
 
  private:
@@ -41,6 +54,7 @@ class CornerDetector {
   std::vector<std::uint8_t> lut_;  // 32×32×32 colour classes, 255 = face
   cv::Mat mask_;
   std::optional<ShadedCornerDetector> shaded_;  // present for CornerMethod::kShading
+  std::optional<ModelCornerDetector> model_;    // present for CornerMethod::kModel
 };
 
 }  // namespace vsgrasp::perception

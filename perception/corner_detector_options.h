@@ -4,6 +4,8 @@
 
 #include <Eigen/Core>
 
+#include "common/pinhole_camera.h"
+
 namespace vsgrasp::perception {
 
 enum class CornerMethod {
@@ -14,6 +16,10 @@ enum class CornerMethod {
   /// top brighter than the sides. Silhouette by chromaticity, top face by brightness, sub-pixel edges from
   /// grey levels. Lit, noisy, blurred images.
   kShading,
+  /// The cube has one body colour; its pose on the table is fitted to its silhouette (chromaticity, as
+  /// kShading's) with the camera's attitude from the arm's joint readings and the cube's known size, and
+  /// the top corners are the fitted cube's. Needs no shading contrast: survives shadows on the cube.
+  kModel,
 };
 
 /// kShading's options. Brightness = a pixel's amount of the object colour in the basis (object colour,
@@ -86,12 +92,37 @@ struct ShadingOptions {
   bool grey_level_edges = true;
 };
 
+/// kModel's options (the silhouette test is ShadingOptions'; docs/perception.md, "Model method").
+struct ModelOptions {
+  /// The (undistorted) image's camera; its width and height must match the images.
+  PinholeIntrinsics intrinsics;
+  /// The cube's edge lengths: top face x, y and height [m] (a cell knows the part it grasps).
+  Eigen::Vector3d cube_size_m = Eigen::Vector3d(0.05, 0.05, 0.03);
+  /// Sub-pixel boundary: profiles ± profile_half_width_px across the fitted outline, none within
+  /// vertex_exclusion_px of its vertices, no step below min_contrast grey levels (or 4 σ).
+  double profile_half_width_px = 6.0;
+  double vertex_exclusion_px = 4.0;
+  double min_contrast = 15.0;
+  /// A boundary point fits when |residual| ≤ max(min_outlier_px, outlier_sigma · σ) (σ = its noise plus
+  /// model_error_px); the silhouette is the cube's alone when at most max_unsupported_fraction of all
+  /// profiles, and of any outline edge's (≥ 12 profiles) at most max_edge_unsupported_fraction, lack a
+  /// fitting point, and the inliers' normalised RMS is ≤ max_chi. Otherwise kOccluded / kNotAQuad.
+  double min_outlier_px = 2.0;
+  double outlier_sigma = 4.0;
+  double model_error_px = 0.3;
+  double max_unsupported_fraction = 0.08;
+  double max_edge_unsupported_fraction = 0.2;
+  double max_chi = 3.0;
+};
+
 struct CornerDetectorOptions {
   /// Which cue finds the top face; kTopColour is today's method and the default (its output is unchanged).
   CornerMethod method = CornerMethod::kTopColour;
   /// Options of kShading only (the shared ones below are used by both: min_area_px, border_margin_px,
   /// second_blob_fraction, min_hole_fraction, min_hole_px).
   ShadingOptions shading;
+  /// Options of kModel only (it also uses shading's silhouette test and smoothing).
+  ModelOptions model;
 
   // --- kTopColour (and shared) ---
   /// The top face's colour, linear RGB in [0, 1]. Only its chromaticity (r, g, b)/(r + g + b) is used, so

@@ -209,7 +209,9 @@ bool ShadedFaceSegmenter::silhouette_blob() {
 // The top face: the silhouette's pixels at most max(min_face_contrast / 2, 3 σ) below the top's
 // brightness (σ: the smoothed brightness's noise), and those with a saturated channel. The brightness has the
 // white highlight removed, so the top is uniform up to noise.
-bool ShadedFaceSegmenter::split_top(const RgbImageView& image) {
+// The per-channel noise: the MAD of horizontal neighbours' brightness differences inside the silhouette
+// (1 px in; the few edge pixels among them do not move the median). Leaves the eroded silhouette in eroded_.
+void ShadedFaceSegmenter::measure_noise(const RgbImageView& image) {
   const cv::Rect& roi = seg_.roi;
   cv::erode(seg_.silhouette, eroded_, cv::Mat(), cv::Point(-1, -1), 1);
   std::vector<int> diffs(257, 0);  // |Δb| of horizontal neighbours in the raw image, 0.25 level bins
@@ -225,7 +227,6 @@ bool ShadedFaceSegmenter::split_top(const RgbImageView& image) {
       ++n_diffs;
     }
   }
-  // noise: MAD of neighbour differences (the few edge pixels among them do not move the median)
   double acc = 0, mad = 0;
   for (int i = 0; i <= 256; ++i) {
     acc += diffs[i];
@@ -237,6 +238,11 @@ bool ShadedFaceSegmenter::split_top(const RgbImageView& image) {
   // per channel: the brightness's noise is the channels' times |dual_|; at least 8-bit quantisation's
   seg_.noise_sigma = std::max(0.3, 1.4826 * mad / std::sqrt(2.0) / dual_.norm());
   seg_.smoothed_noise_sigma = seg_.noise_sigma * gaussian_noise_gain(opt_.smoothing_sigma_px);
+}
+
+bool ShadedFaceSegmenter::split_top(const RgbImageView& image) {
+  const cv::Rect& roi = seg_.roi;
+  measure_noise(image);
 
   // the mask's brightness: smoothed on to mask_smoothing_sigma_px in all (the noise sets the threshold;
   // the mask only seeds the quad, the edges come from the profiles)
@@ -376,6 +382,21 @@ const ShadedSegmentation& ShadedFaceSegmenter::segment(const RgbImageView& image
   full(roi).convertTo(scratch_, CV_32FC3);
   if (!silhouette_blob()) return seg_;
   split_top(image);
+  return seg_;
+}
+
+const ShadedSegmentation& ShadedFaceSegmenter::segment_silhouette(const RgbImageView& image) {
+  seg_.status = FaceStatus::kNotFound;
+  seg_.reason = {};
+  seg_.top_contour.clear();
+  seg_.top_area_px = 0;
+  seg_.sides_seen = false;
+  coarse_region(image);
+  if (seg_.status != FaceStatus::kFound) return seg_;
+  const cv::Mat full(image.height, image.width, CV_8UC3, const_cast<std::uint8_t*>(image.data),
+                     image.stride());
+  full(seg_.roi).convertTo(scratch_, CV_32FC3);
+  if (silhouette_blob()) measure_noise(image);
   return seg_;
 }
 

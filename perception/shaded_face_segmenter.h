@@ -43,6 +43,8 @@ class ShadedFaceSegmenter {
                       double min_hole_fraction, int min_hole_px);
 
   const ShadedSegmentation& segment(const RgbImageView& image);
+  /// The silhouette and the noise only (kModel): top, side_core and top_contour stay empty.
+  const ShadedSegmentation& segment_silhouette(const RgbImageView& image);
   const ShadedSegmentation& last() const { return seg_; }
 
   /// The per-pixel silhouette test on one RGB value (0..255 per channel).
@@ -53,6 +55,7 @@ class ShadedFaceSegmenter {
  private:
   void coarse_region(const RgbImageView& image);
   bool silhouette_blob();
+  void measure_noise(const RgbImageView& image);
   bool split_top(const RgbImageView& image);
   double top_level(double brightness_noise);
 

@@ -111,11 +111,16 @@ render::Lighting scene_lighting(const SceneSpec& scene, const EpisodeLight& ligh
 perception::CornerDetectorOptions detector_options(const Scenario& scenario) {
   perception::CornerDetectorOptions options;
   const SceneSpec& scene = scenario.scene;
+  const double sx = scenario.cube.size_m[0], sy = scenario.cube.size_m[1];
   if (scenario.perception.method == "shading") {
     options.method = perception::CornerMethod::kShading;
     options.shading.object_rgb = rgb_of(scene.cube_rgb);
-    const double sx = scenario.cube.size_m[0], sy = scenario.cube.size_m[1];
     options.shading.top_aspect = std::max(sx, sy) / std::min(sx, sy);
+  } else if (scenario.perception.method == "model") {
+    options.method = perception::CornerMethod::kModel;
+    options.shading.object_rgb = rgb_of(scene.cube_rgb);
+    options.model.intrinsics = camera_intrinsics(scenario.camera);
+    options.model.cube_size_m = Eigen::Vector3d(sx, sy, scenario.cube.size_m[2]);
   } else {
     options.face_rgb = rgb_of(scene.cube_top_rgb);
   }
@@ -123,8 +128,9 @@ perception::CornerDetectorOptions detector_options(const Scenario& scenario) {
 }
 
 CameraRig::CameraRig(render::Renderer& renderer, const Scenario& scenario, const EpisodeLight& light,
-                     std::uint64_t seed)
+                     std::uint64_t seed, const control::ArmKinematics& arm)
     : renderer_(renderer),
+      arm_(arm),
       spec_(scenario.camera),
       scene_spec_(scenario.scene),
       intrinsics_(camera_intrinsics(scenario.camera)),
@@ -176,7 +182,9 @@ const CameraFrame& CameraRig::capture(const sim::World& world) {
     undistort_->apply(raw, undistorted_);
     view.data = undistorted_.data;
   }
-  frame_.detection = tracker_.update(detector_.detect(view));
+  // the camera's attitude as the arm knows it: forward kinematics of the joint readings (kModel uses it)
+  const Eigen::Matrix3d world_R_camera = arm_.base_T_camera(world.joint_positions()).linear();
+  frame_.detection = tracker_.update(detector_.detect(view, world_R_camera.transpose().col(2)));
   frame_.measurement.time_s = frame_.time_s;
   for (int i = 0; i < 4; ++i) {
     frame_.measurement.px[i] = frame_.detection.px[i];

@@ -8,6 +8,7 @@
 #include <optional>
 #include <random>
 
+#include "control/arm_kinematics.h"
 #include "perception/corner_detector.h"
 #include "perception/corner_measurement.h"
 #include "perception/corner_tracker.h"
@@ -57,8 +58,10 @@ struct CaptureTiming {
 class CameraRig {
  public:
   /// `renderer` is shared over the run's episodes; `seed` drives the noise; `light` is the episode's.
+  /// `arm` gives the camera's attitude from the joint readings (perception.method model); it must outlive
+  /// the rig.
   CameraRig(render::Renderer& renderer, const Scenario& scenario, const EpisodeLight& light,
-            std::uint64_t seed);
+            std::uint64_t seed, const control::ArmKinematics& arm);
 
   /// Renders the eye-in-hand view of `world`, applies noise and the sensor model, undistorts (with the
   /// calibrated lens) for perception, detects and tracks the corners.
@@ -75,6 +78,7 @@ class CameraRig {
   Eigen::Vector2d exposure_shift(const sim::World& world, const render::Camera& camera);
 
   render::Renderer& renderer_;
+  const control::ArmKinematics& arm_;
   CameraSpec spec_;
   SceneSpec scene_spec_;
   render::Intrinsics intrinsics_;

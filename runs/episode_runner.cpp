@@ -208,7 +208,7 @@ EpisodeResult run_episode(const Scenario& scenario, const RunOptions& options,
   sim::World world(world_config(scenario, setup, resources.urdf_path));
   const auto arm = resources.urdf_path.empty() ? control::ArmKinematics::rvm2()
                                                : control::ArmKinematics::from_urdf_file(resources.urdf_path);
-  CameraRig camera(*resources.renderer, scenario, setup.light, seed);
+  CameraRig camera(*resources.renderer, scenario, setup.light, seed, arm);
   std::optional<OracleController> oracle;
   std::unique_ptr<EpisodeController> closed_loop;
   if (options.controller == "oracle") {

@@ -79,7 +79,7 @@ void read_scene(YamlMap m, SceneSpec& s) {
 }
 
 void read_perception(YamlMap m, PerceptionSpec& p) {
-  p.method = m.choice("method", p.method, {"top_colour", "shading"});
+  p.method = m.choice("method", p.method, {"top_colour", "shading", "model"});
   m.finish();
 }
 
@@ -190,6 +190,11 @@ void validate_camera_and_scene(const Scenario& s, const std::string& where) {
     check_colour_apart(where, "scene.cube_top_rgb", sc.cube_top_rgb, "scene.tray_rgb", sc.tray_rgb);
     check_colour_apart(where, "scene.cube_top_rgb", sc.cube_top_rgb, "scene.table_rgb", sc.table_rgb);
   } else {
+    if (s.perception.method == "model" && !sc.cube_top_rgb.empty())
+      throw ScenarioError(where +
+                          ": key 'perception.method' is 'model', which fits the cube to its one-colour "
+                          "silhouette, but 'scene.cube_top_rgb' gives the top a colour of its own: set "
+                          "scene.cube_top_rgb: same");
     check_colour_apart(where, "scene.cube_rgb", sc.cube_rgb, "scene.tray_rgb", sc.tray_rgb);
     check_colour_apart(where, "scene.cube_rgb", sc.cube_rgb, "scene.table_rgb", sc.table_rgb);
   }

@@ -30,4 +30,4 @@ scene:
   cube_rgb: [0.8, 0.15, 0.1]
   cube_top_rgb: same                        # one colour on every face
 perception:
-  method: shading
+  method: model   # the cube fitted to its silhouette: the hand's shadow on the top does not matter

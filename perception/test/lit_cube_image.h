@@ -378,4 +378,44 @@ inline bool cube_inside(const LitCubeSpec& s, double margin_px) {
   return true;
 }
 
+/// `n` random views (random_lit_view) with the whole cube at least 3 px inside the image; blur: a random
+/// direction and a length in [2, 4] px (false = none); noise σ per channel.
+inline std::vector<LitCubeSpec> random_views(int n, std::uint64_t seed, double sigma, bool blur) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u01(0.0, 1.0);
+  std::vector<LitCubeSpec> out;
+  while (static_cast<int>(out.size()) < n) {
+    LitCubeSpec s = random_lit_view(rng);
+    const double a = 2 * M_PI * u01(rng), len = 2.0 + 2.0 * u01(rng);
+    if (!cube_inside(s, 3.0)) continue;
+    s.blur_px = blur ? Eigen::Vector2d(len * std::cos(a), len * std::sin(a)) : Eigen::Vector2d::Zero();
+    s.noise_sigma = sigma;
+    s.seed = seed * 1000 + out.size();
+    out.push_back(s);
+  }
+  return out;
+}
+
+// A dark finger: a rectangle of half-sizes (along, across) turned by `angle`, centred at `c`.
+inline Poly finger(const Eigen::Vector2d& c, double angle, double half_along, double half_across) {
+  const Eigen::Vector2d a(std::cos(angle), std::sin(angle)), b(-a.y(), a.x());
+  return {c - half_along * a - half_across * b, c + half_along * a - half_across * b,
+          c + half_along * a + half_across * b, c - half_along * a + half_across * b};
+}
+
+// The top face's edge k in the image: midpoint, unit direction, outward normal (away from the centre).
+struct ImageEdge {
+  Eigen::Vector2d mid, dir, out;
+  double len;
+};
+inline ImageEdge image_edge(const LitCubeImage& img, int k) {
+  const Eigen::Vector2d a = img.top_px[k], b = img.top_px[(k + 1) % 4];
+  Eigen::Vector2d centre = Eigen::Vector2d::Zero();
+  for (const Eigen::Vector2d& c : img.top_px) centre += 0.25 * c;
+  ImageEdge e{0.5 * (a + b), (b - a).normalized(), Eigen::Vector2d::Zero(), (b - a).norm()};
+  e.out = Eigen::Vector2d(-e.dir.y(), e.dir.x());
+  if ((e.mid - centre).dot(e.out) < 0) e.out = -e.out;
+  return e;
+}
+
 }  // namespace vsgrasp::perception::test

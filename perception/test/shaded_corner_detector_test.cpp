@@ -9,15 +9,23 @@
 #include <map>
 
 #include "perception/corner_detector.h"
+#include "perception/test/corner_scoring.h"
 #include "perception/test/corner_test_scene.h"
 #include "perception/test/lit_cube_image.h"
 
 namespace vsgrasp::perception {
 namespace {
 
+using test::Accuracy;
+using test::corner_errors;
+using test::describe;
+using test::finger;
+using test::image_edge;
+using test::ImageEdge;
 using test::LitCubeImage;
 using test::LitCubeSpec;
 using test::Poly;
+using test::random_views;
 using V2 = Eigen::Vector2d;
 
 CornerDetectorOptions shading_options() {
@@ -28,85 +36,8 @@ CornerDetectorOptions shading_options() {
 
 RgbImageView view(const LitCubeImage& img) { return RgbImageView{img.rgb.data(), img.width, img.height, 0}; }
 
-// Per-corner errors [px] of a complete detection against the true corners (matched by nearest); empty
-// when the matching is not one-to-one.
-std::vector<double> corner_errors(const CornerDetection& det, const std::array<V2, 4>& truth) {
-  std::vector<double> err;
-  std::array<bool, 4> used{};
-  for (int k = 0; k < 4; ++k) {
-    int best = 0;
-    for (int j = 1; j < 4; ++j)
-      if ((det.px[j] - truth[k]).norm() < (det.px[best] - truth[k]).norm()) best = j;
-    if (used[best]) return {};
-    used[best] = true;
-    err.push_back((det.px[best] - truth[k]).norm());
-  }
-  return err;
-}
-
-// `n` random views with the whole cube at least 3 px inside the image; blur: a random direction and a
-// length in [2, 4] px (0 = none); noise σ per channel.
-std::vector<LitCubeSpec> random_views(int n, std::uint64_t seed, double sigma, bool blur) {
-  std::mt19937_64 rng(seed);
-  std::uniform_real_distribution<double> u01(0.0, 1.0);
-  std::vector<LitCubeSpec> out;
-  while (static_cast<int>(out.size()) < n) {
-    LitCubeSpec s = test::random_lit_view(rng);
-    const double a = 2 * M_PI * u01(rng), len = 2.0 + 2.0 * u01(rng);
-    if (!test::cube_inside(s, 3.0)) continue;
-    s.blur_px = blur ? V2(len * std::cos(a), len * std::sin(a)) : V2::Zero();
-    s.noise_sigma = sigma;
-    s.seed = seed * 1000 + out.size();
-    out.push_back(s);
-  }
-  return out;
-}
-
-struct Accuracy {
-  int views = 0, found = 0;
-  double rms = 0, max = 0, ms_per_frame = 0;
-  std::map<std::string, int> refused;  // status: reason → count
-};
-
 Accuracy measure(const std::vector<LitCubeImage>& images, CornerDetector& detector) {
-  Accuracy a;
-  double ss = 0, seconds = 0;
-  int n = 0;
-  for (const LitCubeImage& img : images) {
-    const auto t0 = std::chrono::steady_clock::now();
-    const CornerDetection det = detector.detect(view(img));
-    seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    ++a.views;
-    if (!det.complete) {
-      std::string key(to_string(det.status));
-      key += ": ";
-      key += det.reason;
-      ++a.refused[key];
-      continue;
-    }
-    const std::vector<double> e = corner_errors(det, img.top_px);
-    if (e.size() != 4) {
-      ++a.refused["corners not one-to-one with the truth"];
-      continue;
-    }
-    ++a.found;
-    for (double x : e) {
-      ss += x * x;
-      a.max = std::max(a.max, x);
-      ++n;
-    }
-  }
-  a.rms = n ? std::sqrt(ss / n) : 0.0;
-  a.ms_per_frame = 1e3 * seconds / std::max(1, a.views);
-  return a;
-}
-
-std::string describe(const Accuracy& a) {
-  std::ostringstream s;
-  s << "found " << a.found << "/" << a.views << ", RMS " << a.rms << " px, max " << a.max << " px, "
-    << a.ms_per_frame << " ms/frame";
-  for (const auto& [why, count] : a.refused) s << "; " << count << "× " << why;
-  return s.str();
+  return test::measure(images, [&](const LitCubeImage& img) { return detector.detect(view(img)); });
 }
 
 // The 100 views of the accuracy goal (σ = 5, blur 2–4 px), drawn once for the tests that share them.
@@ -238,28 +169,6 @@ TEST(ShadedCornerDetector, TopCutByBorderIsRefused) {
   }
   ASSERT_EQ(views, 20);
   EXPECT_GE(cut, 17);  // kNotFound only for slivers below min_area_px
-}
-
-// A dark finger: a rectangle of half-sizes (along, across) turned by `angle`, centred at `c`.
-Poly finger(const V2& c, double angle, double half_along, double half_across) {
-  const V2 a(std::cos(angle), std::sin(angle)), b(-a.y(), a.x());
-  return {c - half_along * a - half_across * b, c + half_along * a - half_across * b,
-          c + half_along * a + half_across * b, c - half_along * a + half_across * b};
-}
-
-// The top face's edge k in the image: midpoint, unit direction, outward normal (away from the centre).
-struct ImageEdge {
-  V2 mid, dir, out;
-  double len;
-};
-ImageEdge image_edge(const LitCubeImage& img, int k) {
-  const V2 a = img.top_px[k], b = img.top_px[(k + 1) % 4];
-  V2 centre = V2::Zero();
-  for (const V2& c : img.top_px) centre += 0.25 * c;
-  ImageEdge e{0.5 * (a + b), (b - a).normalized(), V2::Zero(), (b - a).norm()};
-  e.out = V2(-e.dir.y(), e.dir.x());
-  if ((e.mid - centre).dot(e.out) < 0) e.out = -e.out;
-  return e;
 }
 
 // Views with fingers placed by `place` (from the clean image's true corners); all must be refused, at

@@ -191,6 +191,11 @@ TEST_F(ScenarioFile, SceneAndSensorValuesAreChecked) {
   EXPECT_NE(msg.find("'same' or a list of 3 numbers"), std::string::npos) << msg;
   msg = error_of("scene: {cube_top_rgb: same}\nperception: {method: top_colour}\n");
   EXPECT_NE(msg.find("scene.cube_top_rgb"), std::string::npos) << msg;
+  msg = error_of("perception: {method: model}\n");  // the default cube has a green top
+  EXPECT_NE(msg.find("'perception.method' is 'model'"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("scene.cube_top_rgb: same"), std::string::npos) << msg;
+  msg = error_of("perception: {method: edges}\n");
+  EXPECT_NE(msg.find("{top_colour, shading, model}"), std::string::npos) << msg;
   msg = error_of("scene: {tray_rgb: [0.1, 0.8, 0.2]}\n");  // the tray as green as the top face
   EXPECT_NE(msg.find("too close in colour"), std::string::npos) << msg;
   EXPECT_NE(msg.find("scene.tray_rgb"), std::string::npos) << msg;

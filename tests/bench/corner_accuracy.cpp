@@ -113,7 +113,8 @@ AccuracyRow measure_corner_accuracy(render::Renderer& renderer, const AccuracyCa
     }
     sensor.apply(image.rgb, Eigen::Vector2d::Zero());  // the scenario's own blur is replaced by blur_px
     const perception::CornerDetection d =
-        detector.detect(perception::RgbImageView{image.rgb.data(), image.width, image.height, 0});
+        detector.detect(perception::RgbImageView{image.rgb.data(), image.width, image.height, 0},
+                        camera.world_T_optical.linear().transpose().col(2));
     wall_s += std::chrono::duration<double>(Clock::now() - t0).count();
     ++frames;
     for (std::size_t i = 0; i < clean.size(); ++i) changed += clean[i] != image.rgb[i];

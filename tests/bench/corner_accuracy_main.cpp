@@ -1,7 +1,7 @@
 // corner_accuracy: issue 9's table of corner accuracy against the ground-truth projection. Rows: look
-// (flat + top colour; lit + shadows with top colour, and with shading on a one-colour cube; lit without
-// shadows, shading, one-colour cube; the light drawn as SceneSpec's defaults) × read noise σ ∈ {0, 2, 5, 10}
-// grey levels × blur {off, on}; or, with --scenario, that scenario's look and sensor with and without
+// (flat + top colour; lit + shadows with top colour; a one-colour cube, lit with and without shadows, with
+// the shading and the model detectors; the light drawn as SceneSpec's defaults) × read noise σ ∈ {0, 2, 5,
+// 10} grey levels × blur {off, on}; or, with --scenario, that scenario's look and sensor with and without
 // blur. Prints a Markdown table and writes it as JSON (--json).
 #include <CLI/CLI.hpp>
 #include <cstdio>
@@ -19,13 +19,15 @@ namespace {
 using vsgrasp::bench::AccuracyCase;
 using vsgrasp::runs::Scenario;
 
-Scenario look(const std::string& lighting, bool one_colour, bool shadows = true) {
+// one_colour_method: empty = the green top and the top-colour detector; else a one-colour cube and this
+// perception.method
+Scenario look(const std::string& lighting, const std::string& one_colour_method, bool shadows = true) {
   Scenario s;
   s.scene.lighting = lighting;
   s.scene.shadows = shadows;
-  if (one_colour) {
+  if (!one_colour_method.empty()) {
     s.scene.cube_top_rgb.clear();
-    s.perception.method = "shading";
+    s.perception.method = one_colour_method;
   }
   return s;
 }
@@ -47,6 +49,8 @@ int main(int argc, char** argv) {
   app.add_option("--json", json_file, "also write the table here");
   std::string dump_dir;
   app.add_option("--dump", dump_dir, "write the first 20 views of each row as PNGs under this folder");
+  std::string only;
+  app.add_option("--only", only, "measure only the grid rows whose look contains this text (e.g. model)");
   CLI11_PARSE(app, argc, argv);
   try {
     std::vector<AccuracyCase> cases;
@@ -56,19 +60,22 @@ int main(int argc, char** argv) {
       cases.push_back({s.name + " | its sensor | on", s, blur_px, poses, seed, ""});
     } else {
       const std::vector<std::pair<std::string, Scenario>> looks = {
-          {"flat, top colour", look("flat", false)},
-          {"lit + shadows, top colour", look("lit", false)},
-          {"lit + shadows, shading, one-colour cube", look("lit", true)},
-          {"lit, no shadows, shading, one-colour cube", look("lit", true, false)}};
+          {"flat, top colour", look("flat", "")},
+          {"lit + shadows, top colour", look("lit", "")},
+          {"lit + shadows, shading, one-colour cube", look("lit", "shading")},
+          {"lit, no shadows, shading, one-colour cube", look("lit", "shading", false)},
+          {"lit + shadows, model, one-colour cube", look("lit", "model")},
+          {"lit, no shadows, model, one-colour cube", look("lit", "model", false)}};
       for (const auto& [name, base] : looks)
-        for (double sigma : {0.0, 2.0, 5.0, 10.0})
-          for (bool blur : {false, true}) {
-            Scenario s = base;
-            s.camera.read_noise_e = sigma * s.camera.gain_e_per_dn;
-            char label[160];
-            std::snprintf(label, sizeof(label), "%s | %g | %s", name.c_str(), sigma, blur ? "on" : "off");
-            cases.push_back({label, s, blur ? blur_px : 0.0, poses, seed, ""});
-          }
+        if (only.empty() || name.find(only) != std::string::npos)
+          for (double sigma : {0.0, 2.0, 5.0, 10.0})
+            for (bool blur : {false, true}) {
+              Scenario s = base;
+              s.camera.read_noise_e = sigma * s.camera.gain_e_per_dn;
+              char label[160];
+              std::snprintf(label, sizeof(label), "%s | %g | %s", name.c_str(), sigma, blur ? "on" : "off");
+              cases.push_back({label, s, blur ? blur_px : 0.0, poses, seed, ""});
+            }
     }
     for (std::size_t i = 0; i < cases.size() && !dump_dir.empty(); ++i)
       cases[i].dump_dir = dump_dir + "/row_" + std::to_string(i);

@@ -1,9 +1,9 @@
-// One row of issue 9's corner accuracy table (tests/bench/corner_accuracy): lit scene without shadows,
-// one-colour cube, the shading detector, read noise σ = 5 grey levels, no blur — corners against the
-// ground-truth projection of the real scene meet the issue's accuracy goal (RMS ≤ 0.5 px, max ≤ 2 px) and
-// no occluded view is accepted with a wrong corner. The share found (goal ≥ 95 %) and the issue's own goal
-// row (blur on, with shadows) are not met: the table in docs/perception.md and issue 9's note. And the noise
-// really reaches the image the detector sees.
+// Rows of issue 9's corner accuracy table (tests/bench/corner_accuracy), corners against the ground-truth
+// projection of the real scene: the issue's goal row (lit with shadows, one-colour cube, read noise σ = 5
+// grey levels, blur on) with the model detector — RMS ≤ 0.5 px, max ≤ 2 px, ≥ 95 % of the unoccluded views
+// found, no occluded view accepted with a wrong corner; the shading detector without shadows and without
+// blur (its share found is below the goal: docs/perception.md). And the noise really reaches the image the
+// detector sees.
 #include <gtest/gtest.h>
 
 #include <memory>
@@ -22,12 +22,12 @@ std::unique_ptr<render::Renderer> renderer_or_skip() {
   }
 }
 
-bench::AccuracyCase lit_shading_sigma5(double blur_px) {
+bench::AccuracyCase lit_sigma5(const char* method, bool shadows, double blur_px) {
   bench::AccuracyCase c;
   c.scenario.scene.lighting = "lit";
-  c.scenario.scene.shadows = false;
+  c.scenario.scene.shadows = shadows;
   c.scenario.scene.cube_top_rgb.clear();
-  c.scenario.perception.method = "shading";
+  c.scenario.perception.method = method;
   c.scenario.camera.read_noise_e = 5.0 * c.scenario.camera.gain_e_per_dn;
   c.blur_px = blur_px;
   c.poses = 60;
@@ -35,10 +35,22 @@ bench::AccuracyCase lit_shading_sigma5(double blur_px) {
   return c;
 }
 
+TEST(CornerAccuracy, GoalRowLitShadowsSigma5BlurModelMeetsTheGoal) {
+  const auto renderer = renderer_or_skip();
+  if (!renderer) GTEST_SKIP() << "EGL cannot start on this machine";
+  const bench::AccuracyRow r = bench::measure_corner_accuracy(*renderer, lit_sigma5("model", true, 2.0));
+  ASSERT_GE(r.unoccluded, 30) << "too few unoccluded views: the pose generator needs fixing";
+  EXPECT_GE(r.found_share(), 0.95) << r.found << " of " << r.unoccluded;
+  EXPECT_LE(r.rms_px, 0.5);
+  EXPECT_LE(r.max_px, 2.0);
+  EXPECT_LE(r.occluded_max_px, 2.0) << "an occluded view was accepted with a corner off by "
+                                    << r.occluded_max_px;
+}
+
 TEST(CornerAccuracy, LitNoShadowsShadingSigma5IsSubPixelAndNeverWrong) {
   const auto renderer = renderer_or_skip();
   if (!renderer) GTEST_SKIP() << "EGL cannot start on this machine";
-  const bench::AccuracyRow r = bench::measure_corner_accuracy(*renderer, lit_shading_sigma5(0.0));
+  const bench::AccuracyRow r = bench::measure_corner_accuracy(*renderer, lit_sigma5("shading", false, 0.0));
   ASSERT_GE(r.unoccluded, 30) << "too few unoccluded views: the pose generator needs fixing";
   // the issue's goal is ≥ 95 % found; measured 88–98 % (seed-dependent, docs/perception.md): this is a
   // regression floor below the goal, not the goal
@@ -52,7 +64,7 @@ TEST(CornerAccuracy, LitNoShadowsShadingSigma5IsSubPixelAndNeverWrong) {
 TEST(CornerAccuracy, TheNoiseChangesTheImageTheDetectorSees) {
   const auto renderer = renderer_or_skip();
   if (!renderer) GTEST_SKIP() << "EGL cannot start on this machine";
-  bench::AccuracyCase c = lit_shading_sigma5(0.0);
+  bench::AccuracyCase c = lit_sigma5("shading", false, 0.0);
   c.poses = 5;
   const bench::AccuracyRow noisy = bench::measure_corner_accuracy(*renderer, c);
   // σ = 5 grey levels moves a byte by ≥ 0.5 grey levels (so that it rounds elsewhere) with p ≈ 0.92
