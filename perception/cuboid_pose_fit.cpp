@@ -117,7 +117,10 @@ CuboidFit fit_cuboid_pose(const CuboidView& view, std::span<const Vec2> pts, std
       }
       const double c = cost_of(rp);
       if (c < cost) {
-        const bool converged = (cost - c) < 1e-9 * (1 + cost) || delta.head<3>().norm() < 1e-9;
+        // converged: the step moves the box by < 1 µm and turns it by < 10 µrad (≪ 0.01 px here)
+        const bool converged =
+            (cost - c) < 1e-9 * (1 + cost) ||
+            (delta.head<3>().norm() < settings.converged_m && std::abs(delta(3)) < settings.converged_rad);
         p = q;
         r.swap(rp);
         cost = c;

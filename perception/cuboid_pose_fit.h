@@ -22,6 +22,7 @@ struct CuboidFit {
 struct CuboidFitSettings {
   double huber_k = 1.5;  // residuals beyond huber_k σ weigh linearly (a notch, a stray pixel)
   int max_iterations = 20;
+  double converged_m = 1e-6, converged_rad = 1e-5;  // a smaller accepted step ends the fit
 };
 
 /// The signed distance of each point from the nearest edge of the outline (> 0 outside) [px]; and, when

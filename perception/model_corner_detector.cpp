@@ -16,7 +16,8 @@ namespace {
 using geometry::Vec2;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kContourSigmaPx = 0.7;  // a binary contour pixel's error (it lies ½ px inside the edge)
-constexpr int kMaxCoarsePoints = 120;    // contour points used by the yaw starts
+constexpr int kMaxCoarsePoints = 60;     // contour points used by the yaw starts
+constexpr int kMaxContourPoints = 300;   // ... and by the fit that follows
 constexpr int kSubPixelPasses = 2;
 
 }  // namespace
@@ -56,15 +57,18 @@ CuboidFit ModelCornerDetector::initial_fit(const CuboidView& view, double area_p
   CuboidFit best;
   CuboidFitSettings quick;
   quick.huber_k = 2.0;
-  quick.max_iterations = 8;
+  quick.max_iterations = 5;
   for (int i = 0; i < starts; ++i) {
     const CuboidPose start = view.pose_on_ray(centroid, height, span * i / starts);
     const CuboidFit f = fit_cuboid_pose(view, coarse_, {}, start, quick);
     if (f.ok && (!best.ok || f.cost < best.cost)) best = f;
   }
   if (!best.ok) return best;
-  sigma_.assign(contour_.size(), kContourSigmaPx);
-  return fit_cuboid_pose(view, contour_, sigma_, best.pose);
+  const std::size_t fine_stride = std::max<std::size_t>(1, contour_.size() / kMaxContourPoints);
+  coarse_.clear();
+  for (std::size_t i = 0; i < contour_.size(); i += fine_stride) coarse_.push_back(contour_[i]);
+  sigma_.assign(coarse_.size(), kContourSigmaPx);
+  return fit_cuboid_pose(view, coarse_, sigma_, best.pose);
 }
 
 CornerDetection ModelCornerDetector::detect(const RgbImageView& image, const Eigen::Vector3d& up_in_camera) {
@@ -137,12 +141,11 @@ CornerDetection ModelCornerDetector::detect(const RgbImageView& image, const Eig
     fit_ = f;
   }
 
-  // 4. does the cube alone explain the silhouette? Every profile of the final outline needs a boundary
-  //    point that fits it; a finger or the hand in front notches it, another red thing bulges it
+  // 4. does the cube alone explain the silhouette? Every profile of the last pass needs a boundary point
+  //    that fits the final outline; a finger or the hand in front notches it, another red thing bulges it
   if (!view.silhouette(fit_.pose, hull_)) return det;
-  sample_silhouette_edges(seg, hull_, sampler, points_);
-  outline_residuals(hull_, points_.px, residual_, &edge_of_);
-  std::vector<int> supported(hull_.size(), 0);
+  outline_residuals(hull_, points_.px, residual_);
+  std::vector<int> supported(points_.profiles.size(), 0);
   double chi_sq = 0;
   int inliers = 0;
   for (std::size_t i = 0; i < points_.px.size(); ++i) {
@@ -155,7 +158,7 @@ CornerDetection ModelCornerDetector::detect(const RgbImageView& image, const Eig
   int profiles = 0, unsupported = 0;
   det.status = FaceStatus::kOccluded;
   det.reason = "silhouette unlike the cube's outline";
-  for (std::size_t e = 0; e < hull_.size(); ++e) {
+  for (std::size_t e = 0; e < points_.profiles.size(); ++e) {
     const int missing = points_.profiles[e] - supported[e];
     profiles += points_.profiles[e];
     unsupported += missing;

@@ -45,7 +45,6 @@ class ModelCornerDetector {
   std::vector<geometry::Vec2> contour_, coarse_, hull_;
   SilhouetteEdgePoints points_;
   std::vector<double> sigma_, residual_;
-  std::vector<int> edge_of_;
 };
 
 }  // namespace vsgrasp::perception

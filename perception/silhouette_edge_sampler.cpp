@@ -9,6 +9,7 @@ namespace {
 using geometry::Vec2;
 constexpr double kStep = 0.5;        // sample spacing across the edge [px]
 constexpr double kLocalReach = 2.5;  // the refinement's colours lie this far either side of the crossing [px]
+constexpr int kColourReach = 9;      // samples either side of the mask's step whose colours are read
 
 // Bilinear colour of the smoothed roi at roi pixel (x, y); false outside it.
 bool colour_at(const cv::Mat& img, double x, double y, Eigen::Vector3f& out) {
@@ -56,12 +57,12 @@ void sample_silhouette_edges(const ShadedSegmentation& seg, const std::vector<Ve
     for (double t = s.vertex_exclusion_px; t <= len - s.vertex_exclusion_px; t += 1.0) {
       ++out.profiles[i];
       const Vec2 q = a + t * d - origin;
-      bool inside_roi = true;
-      for (int k = 0; k < samples && inside_roi; ++k) {
-        const Vec2 p = q + (-s.half_width_px + k * kStep) * nrm;
-        inside_roi = colour_at(seg.smoothed, p.x(), p.y(), col[static_cast<std::size_t>(k)]);
-      }
-      if (!inside_roi) {
+      // both ends inside the roi (with the bilinear neighbour), so every sample between is
+      const Vec2 p_in = q - s.half_width_px * nrm, p_out = q + s.half_width_px * nrm;
+      const auto in_roi = [&](const Vec2& p) {
+        return p.x() >= 0 && p.y() >= 0 && p.x() < seg.smoothed.cols - 1 && p.y() < seg.smoothed.rows - 1;
+      };
+      if (!in_roi(p_in) || !in_roi(p_out)) {
         ++out.missing[i];
         continue;
       }
@@ -71,8 +72,8 @@ void sample_silhouette_edges(const ShadedSegmentation& seg, const std::vector<Ve
       bool was_in = false;
       for (int k = 0; k < samples; ++k) {
         const Vec2 p = q + (-s.half_width_px + k * kStep) * nrm;
-        const bool in = seg.silhouette.at<std::uint8_t>(static_cast<int>(std::lround(p.y())),
-                                                        static_cast<int>(std::lround(p.x()))) != 0;
+        const bool in = seg.silhouette.at<std::uint8_t>(static_cast<int>(p.y() + 0.5),
+                                                        static_cast<int>(p.x() + 0.5)) != 0;
         if (k > 0 && was_in && !in && (best < 0 || std::abs(k - samples / 2) < std::abs(best - samples / 2)))
           best = k - 1;
         was_in = in;
@@ -83,6 +84,13 @@ void sample_silhouette_edges(const ShadedSegmentation& seg, const std::vector<Ve
       }
       double a0 = 1, a1 = 0, contrast = 0;
       double x = best + 0.5;  // in samples
+      // colours only where the refinement looks: kColourReach either side of the step
+      const int c_lo = std::max(0, best - kColourReach),
+                c_hi = std::min(samples - 1, best + 1 + kColourReach);
+      for (int k = c_lo; k <= c_hi; ++k) {
+        const Vec2 p = q + (-s.half_width_px + k * kStep) * nrm;
+        colour_at(seg.smoothed, p.x(), p.y(), col[static_cast<std::size_t>(k)]);
+      }
       // sub-pixel: the ½ crossing between the colours kLocalReach either side of the current estimate
       // (a symmetric blur leaves it on the edge, whatever lies a few pixels on: the cube's shadow, a thin
       // dark side face, a highlight), twice
@@ -90,7 +98,7 @@ void sample_silhouette_edges(const ShadedSegmentation& seg, const std::vector<Ve
       for (int it = 0; it < 2; ++it) {
         const double lo = x - kLocalReach / kStep, hi = x + kLocalReach / kStep;
         kept = false;
-        if (lo < 0 || hi > samples - 1) break;
+        if (lo < c_lo || hi > c_hi) break;
         const Eigen::Vector3f in = colour_along(col, lo), out_c = colour_along(col, hi);
         const Eigen::Vector3f axis = in - out_c;
         const float norm_sq = axis.squaredNorm();

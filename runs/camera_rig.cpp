@@ -85,7 +85,7 @@ void apply_scene_colours(const SceneSpec& scene, sim::WorldConfig& c) {
   c.table.rgb = rgb_of(scene.table_rgb);
 }
 
-void apply_perception_colours(sim::WorldConfig& c) { apply_scene_colours(SceneSpec{}, c); }
+void apply_perception_colours(sim::WorldConfig& c) { apply_scene_colours(published_look(), c); }
 
 void place_light(const SceneSpec& scene, const render::Camera& camera, render::Scene& frame) {
   if (frame.lighting.type != render::LightType::kPoint) return;

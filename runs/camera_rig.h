@@ -23,8 +23,8 @@ namespace vsgrasp::runs {
 
 /// The scene's colours (scene.cube_rgb, cube_top_rgb, tray_rgb, table_rgb) in the world's config.
 void apply_scene_colours(const SceneSpec& scene, sim::WorldConfig& config);
-/// The default scene's colours, which keep the top-colour detector's assumptions (docs/perception.md): a
-/// green top face, nothing else green, nothing but the fingers and the arm dark.
+/// The published look's colours (published_look()), which keep the top-colour detector's assumptions
+/// (docs/perception.md): a green top face, nothing else green, nothing but the fingers and the arm dark.
 void apply_perception_colours(sim::WorldConfig& config);
 
 /// The renderer's lighting for a scenario's scene and an episode's light (flat: the fixed light).

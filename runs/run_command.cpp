@@ -177,7 +177,9 @@ void add_run_flags(CLI::App* cmd, RunRequest* args) {
   cmd->add_option("--predictor", args->options.predictor, "target predictor for closed-loop controllers")
       ->check(CLI::IsMember({"none", "kalman"}))
       ->capture_default_str();
-  cmd->add_option("--scenario", args->scenario_file, "scenario YAML (default: built-in paper set-up)");
+  cmd->add_option("--scenario", args->scenario_file,
+                  "scenario YAML (default: the built-in set-up: paper motion, lit scene with shadows, "
+                  "one-colour cube, model detector)");
   cmd->add_option("--episodes", args->episodes, "number of episodes of the whole run (all shards)")
       ->check(CLI::Range(1, 100000))
       ->capture_default_str();

@@ -242,6 +242,13 @@ std::string to_string(MotionType type) {
 
 Scenario default_scenario() { return Scenario{}; }
 
+SceneSpec published_look() {
+  SceneSpec s;
+  s.lighting = "flat";
+  s.cube_top_rgb = {0.1, 0.8, 0.2};
+  return s;
+}
+
 Scenario load_scenario(const std::string& path, const std::vector<ScenarioOverride>& overrides) {
   YAML::Node tree = path.empty() ? YAML::Node(YAML::NodeType::Map) : YamlMap::parse_file(path);
   std::string label = path.empty() ? "built-in scenario" : path;

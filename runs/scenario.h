@@ -61,11 +61,12 @@ struct CameraSpec {
   double read_noise_e = 0.0;
 };
 
-/// How the scene looks (docs/scenarios.md). flat: one colour per face, lit per vertex by a fixed light
-/// (the existing figures); lit: per-pixel Lambert + Blinn-Phong with shadows from one directional light
-/// whose elevation, azimuth and intensity are drawn per episode from these intervals.
+/// How the scene looks (docs/scenarios.md). lit (the default): per-pixel Lambert + Blinn-Phong with
+/// shadows from one directional light whose elevation, azimuth and intensity are drawn per episode from
+/// these intervals; flat: one colour per face, lit per vertex by a fixed light (the published figures:
+/// published_look()).
 struct SceneSpec {
-  std::string lighting = "flat";
+  std::string lighting = "lit";
   /// lit: "world": a directional light fixed in the cell (elevation, azimuth below); "camera": a point
   /// light on the camera (a ring light around the lens, light_offset_m in the optical frame), which moves
   /// with the hand: its shadows fall behind what the camera sees.
@@ -81,16 +82,22 @@ struct SceneSpec {
   bool shadows = true;
   int shadow_map_size = 1024;  // texels per side of the shadow map (cost on llvmpipe: docs/render.md)
   std::vector<double> cube_rgb{0.8, 0.15, 0.1};
-  /// The +z face's own colour (the existing figures' green), or empty (`same` in YAML): one colour cube.
-  std::vector<double> cube_top_rgb{0.1, 0.8, 0.2};
+  /// The +z face's own colour (the published figures' green: published_look()), or empty (`same` in
+  /// YAML, the default): one colour cube.
+  std::vector<double> cube_top_rgb{};
   std::vector<double> tray_rgb{0.35, 0.4, 0.6};
   std::vector<double> table_rgb{0.6, 0.55, 0.5};
 };
 
-/// What the corner detector segments (docs/perception.md): top_colour: the top face's own colour (needs
-/// scene.cube_top_rgb); shading: the cube's colour for its silhouette and the lit top face's brightness.
+/// The published figures' look: flat shading and the green top face (with perception.method top_colour),
+/// other keys as SceneSpec's defaults. The shipped scenarios but realistic.yaml state it.
+SceneSpec published_look();
+
+/// What the corner detector segments (docs/perception.md): model (the default): the cube fitted to its
+/// silhouette (one-colour cube); top_colour: the top face's own colour (needs scene.cube_top_rgb);
+/// shading: the cube's colour for its silhouette and the lit top face's brightness.
 struct PerceptionSpec {
-  std::string method = "top_colour";
+  std::string method = "model";
 };
 
 struct GraspSpec {

@@ -222,7 +222,9 @@ void train(const TrainArgs& args) {
 void add_train_command(CLI::App& app) {
   auto args = std::make_shared<TrainArgs>();
   CLI::App* cmd = app.add_subcommand("train", "train the FIRL-DRNN learner over a batch of episodes");
-  cmd->add_option("--scenario", args->scenario_file, "scenario YAML (default: built-in paper set-up)");
+  cmd->add_option("--scenario", args->scenario_file,
+                  "scenario YAML (default: the built-in set-up: paper motion, lit scene with shadows, "
+                  "one-colour cube, model detector)");
   cmd->add_option("--rule", args->rule, "learning rule (default: the scenario's controller.firl.rule)")
       ->check(CLI::IsMember({"paper", "srv"}));
   cmd->add_option("--episodes", args->episodes, "episodes")

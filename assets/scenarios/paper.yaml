@@ -16,3 +16,10 @@ camera:
   height: 480
   fov_y_deg: 60
   rate_hz: 50
+# The look of the published figures: flat shading, a green top face and the top-colour detector (new
+# scenarios default to a lit scene with shadows, a one-colour cube and the model detector).
+scene:
+  lighting: flat
+  cube_top_rgb: [0.1, 0.8, 0.2]
+perception:
+  method: top_colour

@@ -7,3 +7,10 @@ workspace:
   reach_azimuth_deg: 135
   start_radius_m: {min: 0.38, max: 0.56}
   reach_radius_m: {min: 0.36, max: 0.57}
+# The look of the published figures: flat shading, a green top face and the top-colour detector (new
+# scenarios default to a lit scene with shadows, a one-colour cube and the model detector).
+scene:
+  lighting: flat
+  cube_top_rgb: [0.1, 0.8, 0.2]
+perception:
+  method: top_colour

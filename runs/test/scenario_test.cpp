@@ -46,6 +46,16 @@ TEST_F(ScenarioFile, EmptyFileGivesTheDefaults) {
   EXPECT_EQ(s.motion.type, MotionType::kLine);
   EXPECT_DOUBLE_EQ(s.motion.speed_mps.min, 0.010);
   EXPECT_EQ(s.camera.width, 640);
+  // issue 9: new scenarios look like a camera's view: lit with shadows, a one-colour cube, the model
+  // detector (the shipped scenarios state the published look)
+  EXPECT_EQ(s.scene.lighting, "lit");
+  EXPECT_TRUE(s.scene.shadows);
+  EXPECT_TRUE(s.scene.cube_top_rgb.empty());
+  EXPECT_EQ(s.perception.method, "model");
+  const Scenario paper = load_scenario(std::string(VSGRASP_ASSETS_DIR) + "/scenarios/paper.yaml");
+  EXPECT_EQ(paper.scene.lighting, "flat");
+  EXPECT_EQ(paper.perception.method, "top_colour");
+  EXPECT_EQ(paper.scene.cube_top_rgb, published_look().cube_top_rgb);
 }
 
 TEST_F(ScenarioFile, ReadsNestedValuesAndIntervals) {
@@ -142,6 +152,7 @@ TEST_F(ScenarioFile, SceneAndSensorKeysAreRead) {
   const Scenario s =
       load_scenario(write("scene: {lighting: lit, light_elevation_deg: {min: 60, max: 70}, shadows: false,\n"
                           "        cube_top_rgb: [0.2, 0.7, 0.2]}\n"
+                          "perception: {method: top_colour}\n"
                           "camera: {exposure_s: 0.01, distortion: [-0.1, 0.01, 0, 0, 0], shot_noise: true,\n"
                           "         gain_e_per_dn: 8, read_noise_e: 16}\n"));
   EXPECT_EQ(s.scene.lighting, "lit");
@@ -191,12 +202,17 @@ TEST_F(ScenarioFile, SceneAndSensorValuesAreChecked) {
   EXPECT_NE(msg.find("'same' or a list of 3 numbers"), std::string::npos) << msg;
   msg = error_of("scene: {cube_top_rgb: same}\nperception: {method: top_colour}\n");
   EXPECT_NE(msg.find("scene.cube_top_rgb"), std::string::npos) << msg;
-  msg = error_of("perception: {method: model}\n");  // the default cube has a green top
+  msg = error_of("scene: {cube_top_rgb: [0.1, 0.8, 0.2]}\nperception: {method: model}\n");
   EXPECT_NE(msg.find("'perception.method' is 'model'"), std::string::npos) << msg;
   EXPECT_NE(msg.find("scene.cube_top_rgb: same"), std::string::npos) << msg;
   msg = error_of("perception: {method: edges}\n");
   EXPECT_NE(msg.find("{top_colour, shading, model}"), std::string::npos) << msg;
-  msg = error_of("scene: {tray_rgb: [0.1, 0.8, 0.2]}\n");  // the tray as green as the top face
+  msg = error_of("scene: {tray_rgb: [0.7, 0.2, 0.1]}\n");  // the tray as red as the one-colour cube
+  EXPECT_NE(msg.find("too close in colour"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("scene.tray_rgb"), std::string::npos) << msg;
+  msg = error_of(
+      "scene: {cube_top_rgb: [0.1, 0.8, 0.2], tray_rgb: [0.1, 0.8, 0.2]}\n"
+      "perception: {method: top_colour}\n");  // the tray as green as the top face
   EXPECT_NE(msg.find("too close in colour"), std::string::npos) << msg;
   EXPECT_NE(msg.find("scene.tray_rgb"), std::string::npos) << msg;
   msg = error_of("scene: {light_intensity: -1}\n");

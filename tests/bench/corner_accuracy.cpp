@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <optional>
 #include <random>
 
 #include <filesystem>
@@ -12,6 +13,7 @@
 
 #include "control/top_down_ik.h"
 #include "perception/corner_detector.h"
+#include "perception/image_undistorter.h"
 #include "runs/camera_rig.h"
 #include "runs/episode_setup.h"
 #include "runs/frame_export.h"
@@ -57,6 +59,10 @@ AccuracyRow measure_corner_accuracy(render::Renderer& renderer, const AccuracyCa
   sensor::SensorSpec blur_only;
   blur_only.exposure_s = 1.0;  // the shift is given directly
   sensor::CameraSensor blur(camera.intrinsics, blur_only, c.seed);
+  std::optional<perception::ImageUndistorter> undistort;
+  if (sensor.spec().distortion.any())
+    undistort.emplace(camera.intrinsics, sensor.spec().distortion.coefficients());
+  cv::Mat undistorted;
 
   const control::TopDownIk ik(control::ArmKinematics::rvm2());
   const double top_z = world.tray_top_z_m() + config.cube.size_m.z();
@@ -112,9 +118,13 @@ AccuracyRow measure_corner_accuracy(render::Renderer& renderer, const AccuracyCa
       blur.apply(image.rgb, shift);
     }
     sensor.apply(image.rgb, Eigen::Vector2d::Zero());  // the scenario's own blur is replaced by blur_px
+    perception::RgbImageView seen{image.rgb.data(), image.width, image.height, 0};
+    if (undistort) {  // as runs::CameraRig: perception sees the ideal pinhole image of the calibrated lens
+      undistort->apply(cv::Mat(image.height, image.width, CV_8UC3, image.rgb.data()), undistorted);
+      seen.data = undistorted.data;
+    }
     const perception::CornerDetection d =
-        detector.detect(perception::RgbImageView{image.rgb.data(), image.width, image.height, 0},
-                        camera.world_T_optical.linear().transpose().col(2));
+        detector.detect(seen, camera.world_T_optical.linear().transpose().col(2));
     wall_s += std::chrono::duration<double>(Clock::now() - t0).count();
     ++frames;
     for (std::size_t i = 0; i < clean.size(); ++i) changed += clean[i] != image.rgb[i];

@@ -23,6 +23,8 @@ using vsgrasp::runs::Scenario;
 // perception.method
 Scenario look(const std::string& lighting, const std::string& one_colour_method, bool shadows = true) {
   Scenario s;
+  s.scene = vsgrasp::runs::published_look();  // the green top and the top-colour detector
+  s.perception.method = "top_colour";
   s.scene.lighting = lighting;
   s.scene.shadows = shadows;
   if (!one_colour_method.empty()) {

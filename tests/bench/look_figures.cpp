@@ -1,6 +1,6 @@
 // bench_all's "look" figures (issue 9's cost): at 640×480 on the real eye-in-hand frame, the lit renderer
 // without and with shadows against the flat renderer, realistic.yaml's sensor model (no floor: the goal
-// is absolute, ≤ 0.5 ms), and the colour-free corner detector against the top-colour one.
+// is absolute, ≤ 0.5 ms), and the colour-free corner detectors (shading, model) against the top-colour one.
 #include <string>
 
 #include "perception/corner_detector.h"
@@ -82,9 +82,19 @@ std::vector<Figure> look_figures(const BenchSettings& s) {
     return 1e-3 * us_per_call(s.frames, [&](int) { d.detect({f.data(), 640, 480, 0}); });
   };
   const bool shading_found = shading.detect({shaded_frame.data(), 640, 480, 0}).complete;
+  runs::Scenario fitted = one_colour;
+  fitted.perception.method = "model";
+  perception::CornerDetectorOptions model_options = runs::detector_options(fitted);
+  model_options.model.intrinsics = view.camera.intrinsics;
+  perception::CornerDetector model(model_options);
+  const Eigen::Vector3d up = view.camera.world_T_optical.linear().transpose().col(2);
+  const auto model_ms = [&] {
+    return 1e-3 * us_per_call(s.frames, [&](int) { model.detect({shaded_frame.data(), 640, 480, 0}, up); });
+  };
+  const bool model_found = model.detect({shaded_frame.data(), 640, 480, 0}, up).complete;
 
   std::vector<double> flat_ms, lit_ms, shadow_ms, sensor_noise_ms, sensor_blur_ms, copies, colour_ms,
-      shaded_ms;
+      shaded_ms, fitted_ms;
   for (int r = 0; r < s.repetitions; ++r) {
     flat_ms.push_back(render_ms(flat));
     lit_ms.push_back(render_ms(lit_plain));
@@ -94,6 +104,7 @@ std::vector<Figure> look_figures(const BenchSettings& s) {
     sensor_blur_ms.push_back(sensor_ms(true) - copies.back());
     colour_ms.push_back(detect_ms(colour, flat_frame));
     shaded_ms.push_back(detect_ms(shading, shaded_frame));
+    fitted_ms.push_back(model_ms());
   }
   const std::string frames = std::to_string(s.frames) + " frames";
   const std::string flat_floor = "floor: the flat renderer (scene.lighting flat) on the same frame";
@@ -116,6 +127,11 @@ std::vector<Figure> look_figures(const BenchSettings& s) {
                            shaded_ms, colour_ms);
   det.extra["found"] = shading_found;
   out.push_back(std::move(det));
+  Figure fit = make_figure({"corner_extraction_model_640x480", "corner extraction, model (lit, noisy)", "ms",
+                            frames, "floor: the top-colour detector on the flat frame"},
+                           fitted_ms, colour_ms);
+  fit.extra["found"] = model_found;
+  out.push_back(std::move(fit));
   return out;
 }
 

@@ -47,6 +47,21 @@ TEST(CornerAccuracy, GoalRowLitShadowsSigma5BlurModelMeetsTheGoal) {
                                     << r.occluded_max_px;
 }
 
+// End to end through a lens: the image distorted by a cheap webcam's barrel lens (k1 = −0.15,
+// k2 = 0.02), undistorted with the calibrated coefficients as the episode runner does, the corners
+// compared with the ideal pinhole projection.
+TEST(CornerAccuracy, ThroughABarrelLensUndistortedModelMeetsTheGoal) {
+  const auto renderer = renderer_or_skip();
+  if (!renderer) GTEST_SKIP() << "EGL cannot start on this machine";
+  bench::AccuracyCase c = lit_sigma5("model", true, 2.0);
+  c.scenario.camera.distortion = {-0.15, 0.02, 0.0, 0.0, 0.0};
+  const bench::AccuracyRow r = bench::measure_corner_accuracy(*renderer, c);
+  ASSERT_GE(r.unoccluded, 30);
+  EXPECT_GE(r.found_share(), 0.95) << r.found << " of " << r.unoccluded;
+  EXPECT_LE(r.rms_px, 0.5);
+  EXPECT_LE(r.max_px, 2.0);
+}
+
 TEST(CornerAccuracy, LitNoShadowsShadingSigma5IsSubPixelAndNeverWrong) {
   const auto renderer = renderer_or_skip();
   if (!renderer) GTEST_SKIP() << "EGL cannot start on this machine";
