@@ -1,5 +1,5 @@
 # common: small pieces every module shares (the user-input error mark, atomic file writes, the pinhole
-# camera model, normal quantiles). Depends on Eigen only.
-add_library(vsgrasp_common STATIC atomic_file.cpp normal_quantiles.cpp pinhole_camera.cpp)
+# camera model, normal quantiles, the reach band). Depends on Eigen only.
+add_library(vsgrasp_common STATIC atomic_file.cpp normal_quantiles.cpp pinhole_camera.cpp reach_band.cpp)
 target_include_directories(vsgrasp_common PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(vsgrasp_common PUBLIC Eigen3::Eigen)

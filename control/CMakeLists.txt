@@ -8,6 +8,7 @@ add_library(vsgrasp_control STATIC
   ibvs_controller.cpp
   image_features.cpp
   pregrasp.cpp
+  shuttle_prediction.cpp
   top_down_ik.cpp)
 target_include_directories(vsgrasp_control PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(vsgrasp_control PUBLIC Eigen3::Eigen PkgConfig::URDFDOM vsgrasp_perception vsgrasp_common)
@@ -19,4 +20,5 @@ vsgrasp_add_unit_tests(control_tests LIBS vsgrasp_control SOURCES
   test/controller_input_test.cpp
   test/ibvs_test.cpp
   test/face_geometry_test.cpp
-  test/grasp_stage_test.cpp)
+  test/grasp_stage_test.cpp
+  test/shuttle_prediction_test.cpp)

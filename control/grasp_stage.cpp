@@ -205,7 +205,13 @@ ServoCommand GraspStage::servo_command(const GraspStageOutput& out, double t) {
 }
 
 Eigen::Vector3d GraspStage::predicted_centre(double t) const {
-  return centre_m_ + velocity_mps_ * (t - centre_t_s_);
+  Eigen::Vector3d p = centre_m_ + velocity_mps_ * (t - centre_t_s_);
+  if (cfg_.reverses_at_reach_edge && t > centre_t_s_) {  // a shuttle table turns back at the band's edge
+    if (const auto xy =
+            shuttle_position(cfg_.reach_band, centre_m_.head<2>(), velocity_mps_.head<2>(), t - centre_t_s_))
+      p.head<2>() = *xy;
+  }
+  return p;
 }
 
 bool GraspStage::fail(Frame& f, GraspFailure failure, const std::string& why) {

@@ -25,6 +25,7 @@
 #include <deque>
 #include <string>
 
+#include "common/reach_band.h"
 #include "control/arm_kinematics.h"
 #include "control/controller_input.h"
 #include "control/face_geometry.h"
@@ -32,6 +33,7 @@
 #include "control/ibvs_controller.h"
 #include "control/pregrasp.h"
 #include "control/servo_law.h"
+#include "control/shuttle_prediction.h"
 #include "control/top_down_ik.h"
 
 namespace vsgrasp::control {
@@ -96,6 +98,12 @@ struct GraspStageConfig {
   int blind_settle_frames = 3;
   double blind_max_s = 3.0;
   int lift_settle_frames = 5;
+  // the band the cube's centre stays in, and whether the tray turns back at its edge (a shuttle table:
+  // scenario workspace.boundary shuttle; runs/ibvs_episode_controller.cpp sets both from the scenario, a
+  // property of the cell, not of this episode). With it, the estimated motion is extrapolated along the
+  // estimated line and folded back at the band's edges (the blind descent follows a reversal).
+  vsgrasp::ReachBand reach_band;
+  bool reverses_at_reach_edge = false;
 };
 
 /// Throws std::invalid_argument naming the field.

@@ -4,6 +4,7 @@
 #include <numbers>
 #include <random>
 
+#include "common/reach_band.h"
 #include "runs/scenario_error.h"
 
 namespace vsgrasp::runs {
@@ -18,24 +19,8 @@ double uniform(std::mt19937_64& rng, const Interval& range) {
   return range.min + u * (range.max - range.min);
 }
 
-bool inside_reach(const WorkspaceSpec& w, const Eigen::Vector2d& p) {
-  const double r = p.norm();
-  const double azimuth_deg = std::atan2(p.y(), p.x()) / kDeg;
-  return r >= w.reach_radius_m.min && r <= w.reach_radius_m.max &&
-         std::abs(azimuth_deg) <= w.reach_azimuth_deg;
-}
-
-/// How far the line from `p` along `d` stays inside the reach band (1 mm steps, then 30 bisections).
-double stroke_inside(const WorkspaceSpec& w, const Eigen::Vector2d& p, const Eigen::Vector2d& d) {
-  constexpr double kStep = 0.001, kMax = 2.0;
-  double in = 0;
-  while (in + kStep <= kMax && inside_reach(w, p + d * (in + kStep))) in += kStep;
-  double out = in + kStep;
-  for (int i = 0; i < 30; ++i) {
-    const double mid = 0.5 * (in + out);
-    (inside_reach(w, p + d * mid) ? in : out) = mid;
-  }
-  return in;
+ReachBand reach_band(const WorkspaceSpec& w) {
+  return ReachBand{w.reach_radius_m.min, w.reach_radius_m.max, w.reach_azimuth_deg};
 }
 
 }  // namespace
@@ -120,14 +105,14 @@ EpisodeSetup draw_episode_setup(const Scenario& scenario, std::uint64_t seed) {
     if (w.boundary == "shuttle") {
       const Eigen::Vector2d d(std::cos(s.heading_rad), std::sin(s.heading_rad));
       s.shuttle = true;
-      s.shuttle_forward_m = stroke_inside(w, s.cube_start_xy, d);
-      s.shuttle_back_m = stroke_inside(w, s.cube_start_xy, -d);
+      s.shuttle_forward_m = reach_band(w).stroke(s.cube_start_xy, d);
+      s.shuttle_back_m = reach_band(w).stroke(s.cube_start_xy, -d);
       if (s.shuttle_back_m + s.shuttle_forward_m >= 0.02) return s;
       continue;
     }
     bool fits = true;
     for (double t = 0; t <= w.path_check_s && fits; t += 0.1) {
-      fits = inside_reach(w, path_position(s, scenario.motion.type, t));
+      fits = reach_band(w).contains(path_position(s, scenario.motion.type, t));
     }
     if (fits) return s;
   }
