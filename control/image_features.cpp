@@ -8,6 +8,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "perception/face_geometry.h"
+
 namespace vsgrasp::control {
 
 Eigen::Vector2d project_px(const render::Intrinsics& k, const Eigen::Vector3d& p) {
@@ -49,17 +51,7 @@ double mean_corner_error_px(const Corners2d& s, const Corners2d& ref,
 }
 
 std::array<int, kNumCorners> clockwise_order(const Corners2d& px) {
-  Eigen::Vector2d c = Eigen::Vector2d::Zero();
-  for (const auto& p : px) c += p / kNumCorners;
-  std::array<double, kNumCorners> key{};
-  for (int i = 0; i < kNumCorners; ++i) {
-    // angle from the start of the top-left sector (pointing left, -180 deg), increasing clockwise on screen
-    const double a = std::atan2(px[i].y() - c.y(), px[i].x() - c.x());
-    key[i] = std::fmod(a + std::numbers::pi, 2.0 * std::numbers::pi);
-  }
-  std::array<int, kNumCorners> order{0, 1, 2, 3};
-  std::sort(order.begin(), order.end(), [&](int a, int b) { return key[a] < key[b]; });
-  return order;
+  return perception::geometry::clockwise_order(px);
 }
 
 double depth_from_apparent_size(const render::Intrinsics& k, const Corners2d& px, double edge_m) {

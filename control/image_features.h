@@ -42,8 +42,9 @@ PointInteraction point_interaction_px(const render::Intrinsics& k, const Eigen::
 double mean_corner_error_px(const Corners2d& s_px, const Corners2d& s_ref_px,
                             const std::array<bool, kNumCorners>& use = {true, true, true, true});
 
-/// Canonical order of four corners as seen in the image: order[k] = index of the k-th corner, starting at
-/// the corner in the top-left sector around the centroid (angle -135 deg +- 45 deg, v down) and going
+/// Canonical order of four corners as seen in the image (perception::geometry::clockwise_order, the one
+/// home of it: perception's detectors emit the same order): order[k] = index of the k-th corner, starting
+/// at the corner in the top-left sector around the centroid (angle -135 deg +- 45 deg, v down) and going
 /// clockwise on screen (top-left, top-right, bottom-right, bottom-left for an axis-aligned square).
 std::array<int, kNumCorners> clockwise_order(const Corners2d& px);
 

@@ -20,8 +20,9 @@ enum class FaceStatus {
 std::string_view to_string(FaceStatus status);
 
 struct CornerDetection {
-  /// Corner pixels (u, v). From CornerDetector: clockwise on screen (u right, v down), starting at the
-  /// topmost corner (smallest v, then smallest u). From CornerTracker: by identity (see there).
+  /// Corner pixels (u, v). From CornerDetector: the canonical order (geometry::clockwise_order): clockwise
+  /// on screen (u right, v down), starting at the corner in the top-left sector around the centroid. From
+  /// CornerTracker: by identity (see there).
   /// NaN where !visible[k].
   std::array<Eigen::Vector2d, 4> px;
   std::array<bool, 4> visible{false, false, false, false};

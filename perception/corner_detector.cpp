@@ -271,8 +271,9 @@ CornerDetection CornerDetector::detect(const RgbImageView& image) {
       return det;
     }
 
-  // 8. order: clockwise on screen from the topmost corner; confidence from the two edges at each corner
-  const int first = geometry::topmost_corner(quad.data());
+  // 8. order: clockwise on screen from the top-left sector's corner (the canonical order); confidence from
+  // the two edges at each corner
+  const int first = geometry::first_corner(quad.data());
   const auto edge_quality = [&](const EdgeFit& f) {
     const double excess = std::max(0.0, f.rms_px - 0.3) / 0.2;
     return std::min(1.0, f.points / 10.0) / (1.0 + excess * excess);

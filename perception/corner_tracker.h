@@ -1,5 +1,6 @@
 // Keeps each physical corner's index from frame to frame. The detector orders corners by where they are in
-// the image (clockwise on screen from the topmost), which jumps by one whenever the face turns past a
+// the image (the canonical order: clockwise on screen from the top-left sector's corner), which jumps by
+// one whenever the face turns past a
 // corner; the tracker undoes those jumps by matching to the previous frame (or to a prediction).
 #pragma once
 
@@ -19,8 +20,9 @@ struct CornerTrackerOptions {
 /// Identity rule: both the detection and the reference are clockwise on screen, so the only freedom is a
 /// cyclic shift s ∈ {0, 1, 2, 3}; the tracker picks the s minimising Σ_k ‖det[(k+s) mod 4] − ref[k]‖².
 /// This is unambiguous while the face turns less than 45° in the image between the reference and the
-/// frame. Canonical order (first frame, or after a reset): the detector's, i.e. corner 0 is the topmost,
-/// then clockwise on screen. Reflections cannot occur (a face seen from its front is never mirrored).
+/// frame. Canonical order (first frame, or after a reset): the detector's, i.e. corner 0 is the one in the
+/// top-left sector around the centroid, then clockwise on screen (geometry::clockwise_order). Reflections
+/// cannot occur (a face seen from its front is never mirrored).
 class CornerTracker {
  public:
   explicit CornerTracker(const CornerTrackerOptions& options = {}) : options_(options) {}

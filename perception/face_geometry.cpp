@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <numbers>
 
 namespace vsgrasp::perception::geometry {
 
@@ -71,12 +72,20 @@ bool intersect(const EdgeFit& a, const EdgeFit& b, Vec2& out) {
   return true;
 }
 
-int topmost_corner(const Vec2* quad) {
-  int first = 0;
-  for (int k = 1; k < 4; ++k)
-    if (quad[k].y() < quad[first].y() || (quad[k].y() == quad[first].y() && quad[k].x() < quad[first].x()))
-      first = k;
-  return first;
+std::array<int, 4> clockwise_order(const std::array<Vec2, 4>& px) {
+  Vec2 c = Vec2::Zero();
+  for (const Vec2& p : px) c += p / 4.0;
+  std::array<double, 4> key{};
+  for (int i = 0; i < 4; ++i) {
+    // angle from the start of the top-left sector (pointing left, -180 deg), increasing clockwise on screen
+    const double a = std::atan2(px[i].y() - c.y(), px[i].x() - c.x());
+    key[i] = std::fmod(a + std::numbers::pi, 2.0 * std::numbers::pi);
+  }
+  std::array<int, 4> order{0, 1, 2, 3};
+  std::sort(order.begin(), order.end(), [&](int a, int b) { return key[a] < key[b]; });
+  return order;
 }
+
+int first_corner(const Vec2* quad) { return clockwise_order({quad[0], quad[1], quad[2], quad[3]})[0]; }
 
 }  // namespace vsgrasp::perception::geometry

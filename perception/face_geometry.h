@@ -3,6 +3,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <array>
 #include <vector>
 
 namespace vsgrasp::perception::geometry {
@@ -29,9 +30,14 @@ struct EdgeFit {
 /// like fit.dir on entry; fills rms_px, max_dev_px and points.
 void fit_line(const std::vector<Vec2>& pts, EdgeFit& fit);
 
-/// Where the detectors' corner order starts: the index of the topmost corner of a clockwise-on-screen
-/// quad (the leftmost of equally high ones); corners k = first, first + 1, ... are then clockwise.
-int topmost_corner(const Vec2* quad);
+/// The project's one canonical order of four corners seen in the image (perception's output order and
+/// control's matching to s*): order[k] = index of the k-th corner, starting at the corner in the top-left
+/// sector around the centroid (angle −135° ± 45°, v down) and going clockwise on screen (top-left,
+/// top-right, bottom-right, bottom-left for an axis-aligned square).
+std::array<int, 4> clockwise_order(const std::array<Vec2, 4>& px);
+/// Where the detectors' corner order starts on a clockwise-on-screen quad: clockwise_order's first
+/// corner; corners k = first, first + 1, ... are then clockwise.
+int first_corner(const Vec2* quad);
 
 /// The intersection of two fitted lines; false when they are (nearly) parallel.
 bool intersect(const EdgeFit& a, const EdgeFit& b, Vec2& out);

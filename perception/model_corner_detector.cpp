@@ -171,7 +171,7 @@ CornerDetection ModelCornerDetector::detect(const RgbImageView& image, const Eig
   det.reason = "silhouette residual";
   if (chi > opt.max_chi) return det;
 
-  // 5. the fitted top face: in the image, clockwise from the topmost corner
+  // 5. the fitted top face: in the image, clockwise from the top-left sector's corner (the canonical order)
   std::array<Vec2, 8> px;
   if (!view.project(fit_.pose, px)) return det;
   std::vector<Vec2> top(px.begin(), px.begin() + 4);
@@ -182,7 +182,7 @@ CornerDetection ModelCornerDetector::detect(const RgbImageView& image, const Eig
       det.reason = "a corner lies outside the image";
       return det;
     }
-  const int first = geometry::topmost_corner(top.data());
+  const int first = geometry::first_corner(top.data());
   const double confidence = std::clamp(1.0 - static_cast<double>(unsupported) / profiles, 0.0, 1.0) /
                             (1.0 + std::max(0.0, chi - 1.0) * std::max(0.0, chi - 1.0));
   for (int k = 0; k < 4; ++k) {

@@ -163,9 +163,10 @@ CornerDetection ShadedCornerDetector::detect(const RgbImageView& image) {
     }
   }
 
-  // 6. order: clockwise on screen from the topmost corner; confidence from the two edges at each corner
+  // 6. order: clockwise on screen from the top-left sector's corner (the canonical order); confidence from
+  // the two edges at each corner
   //    (falls with the normalised residual above 1 and with < 10 support points)
-  const int first = geometry::topmost_corner(quad.data());
+  const int first = geometry::first_corner(quad.data());
   const auto edge_quality = [](const RefinedEdge& e) {
     const double excess = std::max(0.0, e.chi - 1.0);
     return std::min(1.0, e.fit.points / 10.0) / (1.0 + excess * excess);

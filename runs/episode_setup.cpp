@@ -49,25 +49,7 @@ sim::TrayMotion tray_motion(const EpisodeSetup& s, MotionType type) {
 }
 
 Eigen::Vector2d path_position(const EpisodeSetup& s, MotionType type, double t) {
-  const Eigen::Vector2d heading(std::cos(s.heading_rad), std::sin(s.heading_rad));
-  if (s.shuttle) return tray_motion(s, type).position_xy(t);
-  switch (type) {
-    case MotionType::kLine:
-      return s.cube_start_xy + heading * s.speed_mps * t;
-    case MotionType::kAccel:
-      return s.cube_start_xy + heading * (s.speed_mps * t + 0.5 * s.accel_mps2 * t * t);
-    case MotionType::kCircle: {
-      // centre to the left of the initial tangent; counter-clockwise
-      const Eigen::Vector2d left(-heading.y(), heading.x());
-      const Eigen::Vector2d centre = s.cube_start_xy + left * s.circle_radius_m;
-      const double phi = s.speed_mps * t / s.circle_radius_m;
-      const Eigen::Vector2d from_centre = -left * s.circle_radius_m;
-      const Eigen::Vector2d rotated(std::cos(phi) * from_centre.x() - std::sin(phi) * from_centre.y(),
-                                    std::sin(phi) * from_centre.x() + std::cos(phi) * from_centre.y());
-      return centre + rotated;
-    }
-  }
-  return s.cube_start_xy;
+  return tray_motion(s, type).position_xy(t);  // the simulator's own motion: one formula for both
 }
 
 EpisodeLight draw_episode_light(const SceneSpec& scene, std::uint64_t seed) {
