@@ -166,6 +166,231 @@ OracleObservation oracle_observation(const sim::World& world, const StepTruth& t
   return obs;
 }
 
+/// One episode from set-up to outcome, split by what happens when: the set-up (draw, world, camera,
+/// controller, writers), a camera frame (capture, control, exports), the checks that end it after each
+/// physics step (judge, collision, divergence, timeout), and the result.
+class EpisodeLoop {
+ public:
+  EpisodeLoop(const Scenario& scenario, const RunOptions& options, const EpisodeResources& resources,
+              int episode, std::uint64_t seed, const std::filesystem::path& episode_dir)
+      : scenario_(scenario),
+        options_(options),
+        episode_dir_(episode_dir),
+        wall_start_(Clock::now()),
+        setup_(draw_episode_setup(scenario, seed)),
+        world_(world_config(scenario, setup_, resources.urdf_path)),
+        arm_(resources.urdf_path.empty() ? control::ArmKinematics::rvm2()
+                                         : control::ArmKinematics::from_urdf_file(resources.urdf_path)),
+        camera_(*resources.renderer, scenario, setup_.light, seed, arm_),
+        steps_per_frame_(camera_steps_per_frame(scenario.camera)),
+        frame_dt_(steps_per_frame_ * world_.dt_s()) {
+    result_.episode = episode;
+    result_.seed = seed;
+    record_setup();
+    if (options.controller == "oracle") {
+      oracle_.emplace(arm_, scenario.grasp);
+    } else {
+      closed_loop_ = resources.controller_override
+                         ? resources.controller_override()
+                         : make_closed_loop_controller(options.controller, scenario, options, arm_,
+                                                       camera_.intrinsics(), resources.firl, seed);
+    }
+    if (options.frames_every > 0) std::filesystem::create_directories(episode_dir / "frames");
+    if (options.video) {  // --video: every camera frame
+      const FrameRate rate{static_cast<int>(kPhysicsRateHz), steps_per_frame_};
+      eye_video_.emplace(episode_dir / "eye.mp4", rate);
+      overview_video_.emplace(episode_dir / "overview.mp4", rate);
+    }
+    if (options.write_trajectory)
+      log_.emplace(episode_dir / "trajectory.csv", trajectory::trajectory_columns());
+  }
+
+  EpisodeResult run() {
+    for (std::int64_t step = 0;; ++step) {
+      const bool frame = step % steps_per_frame_ == 0;
+      const StepTruth truth{sim::summarize(world_.cube_finger_contacts(sim::Finger::kLeft)),
+                            sim::summarize(world_.cube_finger_contacts(sim::Finger::kRight)),
+                            world_.cube_pose(), world_.frame_pose("tcp")};
+      if (frame) {
+        if (auto end = camera_frame(truth)) return *end;
+      }
+      if (log_ && (frame || options_.log_steps)) {
+        const auto tl = Clock::now();
+        write_trajectory_row(*log_, world_, to_string(phase()), camera_.last(), cmd_, truth);
+        log_->end_row();
+        timing_.logging_s += seconds_since(tl);
+      }
+      if (auto end = after_step(truth)) return *end;
+      const auto tp = Clock::now();
+      world_.step();
+      timing_.physics_s += seconds_since(tp);
+      ++timing_.steps;
+    }
+  }
+
+ private:
+  GraspPhase phase() const { return oracle_ ? oracle_->phase() : closed_loop_->phase(); }
+
+  void record_setup() {
+    result_.extra["cube_start_xy_m"] = {setup_.cube_start_xy.x(), setup_.cube_start_xy.y()};
+    result_.extra["cube_yaw_rad"] = setup_.cube_yaw_rad;
+    result_.extra["heading_rad"] = setup_.heading_rad;
+    result_.extra["draws"] = setup_.draws;
+    if (setup_.shuttle) result_.extra["shuttle_stroke_m"] = {setup_.shuttle_back_m, setup_.shuttle_forward_m};
+    result_.extra["speed_mps"] = setup_.speed_mps;
+    if (scenario_.scene.lighting == "lit") {
+      constexpr double kToDeg = 180.0 / std::numbers::pi;
+      result_.extra["light_elevation_deg"] = setup_.light.elevation_rad * kToDeg;
+      result_.extra["light_azimuth_deg"] = setup_.light.azimuth_rad * kToDeg;
+      result_.extra["light_intensity"] = setup_.light.intensity;
+    }
+  }
+
+  // camera frame: render, perceive, control, then the frame's records and exports
+  std::optional<EpisodeResult> camera_frame(const StepTruth& truth) {
+    const CameraFrame* shot = nullptr;
+    auto t0 = Clock::now();
+    try {
+      shot = &camera_.capture(world_);
+    } catch (const std::exception& e) {
+      return finish(EpisodeOutcome::kRenderFailed, e.what());
+    }
+    timing_.capture_s += seconds_since(t0);
+    t0 = Clock::now();
+    const GraspPhase before = phase();
+    if (oracle_) {
+      const OracleObservation obs = oracle_observation(world_, truth, scenario_.cube.size_m[2]);
+      const OracleCommand o = oracle_->update(obs, frame_dt_);
+      if (o.ik_failed) return finish(EpisodeOutcome::kUnreachable, o.ik_message);
+      cmd_ = ControlCommand{};
+      cmd_.value = o.q_target_rad;
+      cmd_.close_gripper = o.close_gripper;
+    } else {
+      control::ControllerInput input;  // perception output and joint readings only
+      input.corners = shot->measurement;
+      input.joints.time_s = world_.time_s();
+      input.joints.q_rad = world_.joint_positions();
+      input.joints.qdot_radps = world_.joint_velocities();
+      cmd_ = closed_loop_->update(input);
+      if (cmd_.failure) return finish(*cmd_.failure, cmd_.failure_reason);
+    }
+    if (cmd_.mode == ControlCommand::Mode::kPosition) {
+      world_.set_position_targets(cmd_.value);
+    } else {
+      world_.set_velocity_targets(cmd_.value);
+    }
+    if (cmd_.close_gripper) world_.close_gripper();
+    timing_.control_s += seconds_since(t0);
+    if (before != GraspPhase::kLift && phase() == GraspPhase::kLift)
+      lift_start_cube_z_ = truth.cube_pose.translation().z();
+    if (phase() == GraspPhase::kHold && !judge_)
+      judge_.emplace(scenario_.judge, scenario_.grasp.lift_m, scenario_.grasp.hold_s);
+    record_frame(*shot);
+    ++frame_index_;
+    return std::nullopt;
+  }
+
+  void record_frame(const CameraFrame& shot) {
+    if (options_.fig7) fig7_.observe(shot, cmd_);
+    if (shot.detection.complete) ++detected_frames_;
+    if (const auto err = detection_error_px(shot)) {
+      det_err_sum_ += *err;
+      ++det_err_count_;
+    }
+    const bool png = options_.frames_every > 0 && frame_index_ % options_.frames_every == 0;
+    if (!png && !eye_video_) return;
+    // the same overlaid images for the PNGs and the videos
+    const auto te = Clock::now();
+    const cv::Mat eye = eye_frame_image(shot, to_string(phase()), closed_loop_ ? &cmd_ : nullptr);
+    const cv::Mat overview = overview_frame_image(camera_.overview(world_), to_string(phase()));
+    if (png) {
+      write_frame_png(episode_dir_ / "frames", "eye", frame_index_, eye);
+      write_frame_png(episode_dir_ / "frames", "overview", frame_index_, overview);
+    }
+    if (eye_video_) {
+      eye_video_->add(eye);
+      overview_video_->add(overview);
+    }
+    timing_.export_s += seconds_since(te);
+  }
+
+  // what ends the episode after a physics step. The judge watches every step from the start of the hold;
+  // only it declares success, after watching the whole hold (the controller may reach Done first)
+  std::optional<EpisodeResult> after_step(const StepTruth& truth) {
+    const bool holding = phase() == GraspPhase::kHold || phase() == GraspPhase::kDone;
+    if (judge_ && holding) {
+      const JudgeSample s = judge_sample(world_, truth, lift_start_cube_z_);
+      if (auto f = judge_->observe(s)) return finish(f->outcome, f->reason);
+      if (judge_->succeeded()) return finish(EpisodeOutcome::kSuccess, "");
+    }
+    if (phase() == GraspPhase::kDone && !judge_)
+      return finish(EpisodeOutcome::kMissed,
+                    "the controller ended the episode without a hold for the judge to watch");
+    if (phase() == GraspPhase::kApproach || phase() == GraspPhase::kDescend) {
+      if (auto hit = arm_collision(world_)) return finish(EpisodeOutcome::kCollision, *hit);
+    }
+    if (world_.diverged()) return finish(EpisodeOutcome::kPhysicsDiverged, "non-finite or exploding state");
+    if (world_.time_s() >= scenario_.episode_timeout_s)
+      return finish(EpisodeOutcome::kTimeout, "phase " + to_string(phase()) + " at the timeout");
+    return std::nullopt;
+  }
+
+  EpisodeResult finish(EpisodeOutcome outcome, const std::string& reason) {
+    result_.outcome = outcome;
+    result_.reason = reason;
+    result_.sim_time_s = world_.time_s();
+    result_.time_to_grasp_s = oracle_ ? oracle_->grasp_time_s() : closed_loop_->grasp_time_s();
+    result_.max_slip_m = judge_ ? judge_->max_slip_m() : 0.0;
+    result_.extra["camera_frames"] = frame_index_;
+    result_.extra["frames_with_face"] = detected_frames_;
+    result_.extra["mean_detection_error_px"] = det_err_count_ ? det_err_sum_ / det_err_count_ : kNaN;
+    if (eye_video_) {  // ffmpeg's failures throw (the run stops), they are no outcome
+      const auto te = Clock::now();
+      eye_video_->finish();
+      overview_video_->finish();
+      timing_.export_s += seconds_since(te);
+    }
+    if (options_.fig7 && fig7_.ready()) {
+      const auto te = Clock::now();
+      fig7_.write(episode_dir_ / "fig7.png", scenario_.name + ", " + options_.controller + ", episode " +
+                                                 std::to_string(result_.episode));
+      timing_.export_s += seconds_since(te);
+    }
+    if (closed_loop_) {
+      const nlohmann::ordered_json metrics = closed_loop_->metrics();  // keep alive through the loop
+      for (const auto& [key, value] : metrics.items()) result_.extra[key] = value;
+    }
+    result_.wall_s = std::chrono::duration<double>(Clock::now() - wall_start_).count();
+    result_.timing = timing_json(result_, timing_, camera_.timing());  // not reproducible: timing.json only
+    return result_;
+  }
+
+  const Scenario& scenario_;
+  const RunOptions& options_;
+  const std::filesystem::path episode_dir_;
+  const Clock::time_point wall_start_;
+  EpisodeTiming timing_;
+  EpisodeResult result_;
+  const EpisodeSetup setup_;
+  sim::World world_;
+  const control::ArmKinematics arm_;
+  CameraRig camera_;
+  std::optional<OracleController> oracle_;
+  std::unique_ptr<EpisodeController> closed_loop_;
+  const int steps_per_frame_;
+  const double frame_dt_;
+  std::optional<VideoWriter> eye_video_, overview_video_;
+  std::optional<CsvWriter> log_;
+  Fig7Recorder fig7_;
+  std::optional<HoldJudge> judge_;
+  double lift_start_cube_z_ = 0;
+  ControlCommand cmd_;
+  int frame_index_ = 0;
+  int detected_frames_ = 0;
+  double det_err_sum_ = 0;
+  int det_err_count_ = 0;
+};
+
 }  // namespace
 
 std::vector<std::string> available_controllers() {
@@ -186,197 +411,7 @@ void check_run_options(const RunOptions& options) {
 EpisodeResult run_episode(const Scenario& scenario, const RunOptions& options,
                           const EpisodeResources& resources, int episode, std::uint64_t seed,
                           const std::filesystem::path& episode_dir) {
-  const auto wall_start = std::chrono::steady_clock::now();
-  EpisodeTiming timing;
-  EpisodeResult result;
-  result.episode = episode;
-  result.seed = seed;
-  const EpisodeSetup setup = draw_episode_setup(scenario, seed);
-  result.extra["cube_start_xy_m"] = {setup.cube_start_xy.x(), setup.cube_start_xy.y()};
-  result.extra["cube_yaw_rad"] = setup.cube_yaw_rad;
-  result.extra["heading_rad"] = setup.heading_rad;
-  result.extra["draws"] = setup.draws;
-  if (setup.shuttle) result.extra["shuttle_stroke_m"] = {setup.shuttle_back_m, setup.shuttle_forward_m};
-  result.extra["speed_mps"] = setup.speed_mps;
-  if (scenario.scene.lighting == "lit") {
-    constexpr double kToDeg = 180.0 / std::numbers::pi;
-    result.extra["light_elevation_deg"] = setup.light.elevation_rad * kToDeg;
-    result.extra["light_azimuth_deg"] = setup.light.azimuth_rad * kToDeg;
-    result.extra["light_intensity"] = setup.light.intensity;
-  }
-
-  sim::World world(world_config(scenario, setup, resources.urdf_path));
-  const auto arm = resources.urdf_path.empty() ? control::ArmKinematics::rvm2()
-                                               : control::ArmKinematics::from_urdf_file(resources.urdf_path);
-  CameraRig camera(*resources.renderer, scenario, setup.light, seed, arm);
-  std::optional<OracleController> oracle;
-  std::unique_ptr<EpisodeController> closed_loop;
-  if (options.controller == "oracle") {
-    oracle.emplace(arm, scenario.grasp);
-  } else {
-    closed_loop = resources.controller_override
-                      ? resources.controller_override()
-                      : make_closed_loop_controller(options.controller, scenario, options, arm,
-                                                    camera.intrinsics(), resources.firl, seed);
-  }
-  const auto phase = [&] { return oracle ? oracle->phase() : closed_loop->phase(); };
-  const auto grasp_time = [&] { return oracle ? oracle->grasp_time_s() : closed_loop->grasp_time_s(); };
-
-  const int steps_per_frame = camera_steps_per_frame(scenario.camera);
-  const double frame_dt = steps_per_frame * world.dt_s();
-  const double cube_height = scenario.cube.size_m[2];
-  const std::filesystem::path frames_dir = episode_dir / "frames";
-  if (options.frames_every > 0) std::filesystem::create_directories(frames_dir);
-  std::optional<VideoWriter> eye_video, overview_video;  // --video: every camera frame
-  if (options.video) {
-    const FrameRate rate{static_cast<int>(kPhysicsRateHz), steps_per_frame};
-    eye_video.emplace(episode_dir / "eye.mp4", rate);
-    overview_video.emplace(episode_dir / "overview.mp4", rate);
-  }
-
-  std::optional<CsvWriter> log;
-  if (options.write_trajectory) log.emplace(episode_dir / "trajectory.csv", trajectory::trajectory_columns());
-  Fig7Recorder fig7;
-  std::optional<HoldJudge> judge;
-  double lift_start_cube_z = 0;
-  ControlCommand cmd;
-  int frame_index = 0;
-  int detected_frames = 0;
-  double det_err_sum = 0;
-  int det_err_count = 0;
-
-  const auto finish = [&](EpisodeOutcome outcome, const std::string& reason) {
-    result.outcome = outcome;
-    result.reason = reason;
-    result.sim_time_s = world.time_s();
-    result.time_to_grasp_s = grasp_time();
-    result.max_slip_m = judge ? judge->max_slip_m() : 0.0;
-    result.extra["camera_frames"] = frame_index;
-    result.extra["frames_with_face"] = detected_frames;
-    result.extra["mean_detection_error_px"] = det_err_count ? det_err_sum / det_err_count : kNaN;
-    if (eye_video) {  // ffmpeg's failures throw (the run stops), they are no outcome
-      const auto te = Clock::now();
-      eye_video->finish();
-      overview_video->finish();
-      timing.export_s += seconds_since(te);
-    }
-    if (options.fig7 && fig7.ready()) {
-      const auto te = Clock::now();
-      fig7.write(episode_dir / "fig7.png",
-                 scenario.name + ", " + options.controller + ", episode " + std::to_string(episode));
-      timing.export_s += seconds_since(te);
-    }
-    if (closed_loop) {
-      const nlohmann::ordered_json metrics = closed_loop->metrics();  // keep alive through the loop
-      for (const auto& [key, value] : metrics.items()) result.extra[key] = value;
-    }
-    result.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-    result.timing = timing_json(result, timing, camera.timing());  // not reproducible: timing.json only
-    return result;
-  };
-
-  for (std::int64_t step = 0;; ++step) {
-    const bool frame = step % steps_per_frame == 0;
-    const auto left = sim::summarize(world.cube_finger_contacts(sim::Finger::kLeft));
-    const auto right = sim::summarize(world.cube_finger_contacts(sim::Finger::kRight));
-    const Eigen::Isometry3d cube_pose = world.cube_pose();
-    const Eigen::Isometry3d tcp_pose = world.frame_pose("tcp");
-
-    if (frame) {
-      // camera frame: render, perceive, control
-      const CameraFrame* shot = nullptr;
-      auto t0 = Clock::now();
-      try {
-        shot = &camera.capture(world);
-      } catch (const std::exception& e) {
-        return finish(EpisodeOutcome::kRenderFailed, e.what());
-      }
-      timing.capture_s += seconds_since(t0);
-      t0 = Clock::now();
-      const GraspPhase before = phase();
-      if (oracle) {
-        const OracleObservation obs =
-            oracle_observation(world, {left, right, cube_pose, tcp_pose}, cube_height);
-        const OracleCommand o = oracle->update(obs, frame_dt);
-        if (o.ik_failed) return finish(EpisodeOutcome::kUnreachable, o.ik_message);
-        cmd = ControlCommand{};
-        cmd.value = o.q_target_rad;
-        cmd.close_gripper = o.close_gripper;
-      } else {
-        control::ControllerInput input;  // perception output and joint readings only
-        input.corners = shot->measurement;
-        input.joints.time_s = world.time_s();
-        input.joints.q_rad = world.joint_positions();
-        input.joints.qdot_radps = world.joint_velocities();
-        cmd = closed_loop->update(input);
-        if (cmd.failure) return finish(*cmd.failure, cmd.failure_reason);
-      }
-      if (cmd.mode == ControlCommand::Mode::kPosition) {
-        world.set_position_targets(cmd.value);
-      } else {
-        world.set_velocity_targets(cmd.value);
-      }
-      if (cmd.close_gripper) world.close_gripper();
-      timing.control_s += seconds_since(t0);
-      if (before != GraspPhase::kLift && phase() == GraspPhase::kLift)
-        lift_start_cube_z = cube_pose.translation().z();
-      if (phase() == GraspPhase::kHold && !judge)
-        judge.emplace(scenario.judge, scenario.grasp.lift_m, scenario.grasp.hold_s);
-
-      if (options.fig7) fig7.observe(*shot, cmd);
-      if (shot->detection.complete) ++detected_frames;
-      if (const auto err = detection_error_px(*shot)) {
-        det_err_sum += *err;
-        ++det_err_count;
-      }
-      const bool png = options.frames_every > 0 && frame_index % options.frames_every == 0;
-      if (png || eye_video) {  // the same overlaid images for the PNGs and the videos
-        const auto te = Clock::now();
-        const cv::Mat eye = eye_frame_image(*shot, to_string(phase()), closed_loop ? &cmd : nullptr);
-        const cv::Mat overview = overview_frame_image(camera.overview(world), to_string(phase()));
-        if (png) {
-          write_frame_png(frames_dir, "eye", frame_index, eye);
-          write_frame_png(frames_dir, "overview", frame_index, overview);
-        }
-        if (eye_video) {
-          eye_video->add(eye);
-          overview_video->add(overview);
-        }
-        timing.export_s += seconds_since(te);
-      }
-      ++frame_index;
-    }
-    if (log && (frame || options.log_steps)) {
-      const auto tl = Clock::now();
-      write_trajectory_row(*log, world, to_string(phase()), camera.last(), cmd,
-                           {left, right, cube_pose, tcp_pose});
-      log->end_row();
-      timing.logging_s += seconds_since(tl);
-    }
-
-    // judge every physics step from the start of the hold; only the judge declares success, after watching
-    // the whole hold (the controller may reach Done first: the judge keeps watching)
-    const bool holding = phase() == GraspPhase::kHold || phase() == GraspPhase::kDone;
-    if (judge && holding) {
-      const JudgeSample s = judge_sample(world, {left, right, cube_pose, tcp_pose}, lift_start_cube_z);
-      if (auto f = judge->observe(s)) return finish(f->outcome, f->reason);
-      if (judge->succeeded()) return finish(EpisodeOutcome::kSuccess, "");
-    }
-    if (phase() == GraspPhase::kDone && !judge)
-      return finish(EpisodeOutcome::kMissed,
-                    "the controller ended the episode without a hold for the judge to watch");
-    if (phase() == GraspPhase::kApproach || phase() == GraspPhase::kDescend) {
-      if (auto hit = arm_collision(world)) return finish(EpisodeOutcome::kCollision, *hit);
-    }
-    if (world.diverged()) return finish(EpisodeOutcome::kPhysicsDiverged, "non-finite or exploding state");
-    if (world.time_s() >= scenario.episode_timeout_s) {
-      return finish(EpisodeOutcome::kTimeout, "phase " + to_string(phase()) + " at the timeout");
-    }
-    const auto tp = Clock::now();
-    world.step();
-    timing.physics_s += seconds_since(tp);
-    ++timing.steps;
-  }
+  return EpisodeLoop(scenario, options, resources, episode, seed, episode_dir).run();
 }
 
 }  // namespace vsgrasp::runs
