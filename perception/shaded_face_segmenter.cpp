@@ -368,35 +368,28 @@ double ShadedFaceSegmenter::top_level(double brightness_noise) {
   return peaks.back() + 0.5;
 }
 
-const ShadedSegmentation& ShadedFaceSegmenter::segment(const RgbImageView& image) {
+// Both entries: reset, the coarse region, the roi as float, the silhouette; false when that failed.
+bool ShadedFaceSegmenter::silhouette(const RgbImageView& image) {
   seg_.status = FaceStatus::kNotFound;
   seg_.reason = {};
   seg_.top_contour.clear();
   seg_.top_area_px = 0;
   seg_.sides_seen = false;
   coarse_region(image);
-  if (seg_.status != FaceStatus::kFound) return seg_;
-  const cv::Rect& roi = seg_.roi;
+  if (seg_.status != FaceStatus::kFound) return false;
   const cv::Mat full(image.height, image.width, CV_8UC3, const_cast<std::uint8_t*>(image.data),
                      image.stride());
-  full(roi).convertTo(scratch_, CV_32FC3);
-  if (!silhouette_blob()) return seg_;
-  split_top(image);
+  full(seg_.roi).convertTo(scratch_, CV_32FC3);
+  return silhouette_blob();
+}
+
+const ShadedSegmentation& ShadedFaceSegmenter::segment(const RgbImageView& image) {
+  if (silhouette(image)) split_top(image);
   return seg_;
 }
 
 const ShadedSegmentation& ShadedFaceSegmenter::segment_silhouette(const RgbImageView& image) {
-  seg_.status = FaceStatus::kNotFound;
-  seg_.reason = {};
-  seg_.top_contour.clear();
-  seg_.top_area_px = 0;
-  seg_.sides_seen = false;
-  coarse_region(image);
-  if (seg_.status != FaceStatus::kFound) return seg_;
-  const cv::Mat full(image.height, image.width, CV_8UC3, const_cast<std::uint8_t*>(image.data),
-                     image.stride());
-  full(seg_.roi).convertTo(scratch_, CV_32FC3);
-  if (silhouette_blob()) measure_noise(image);
+  if (silhouette(image)) measure_noise(image);
   return seg_;
 }
 

@@ -53,6 +53,7 @@ class ShadedFaceSegmenter {
   bool is_occluder(float r, float g, float b) const;
 
  private:
+  bool silhouette(const RgbImageView& image);
   void coarse_region(const RgbImageView& image);
   bool silhouette_blob();
   void measure_noise(const RgbImageView& image);

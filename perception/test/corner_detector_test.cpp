@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "perception/corner_detector.h"
+#include "perception/test/corner_scoring.h"
 #include "perception/test/corner_test_scene.h"
 
 namespace vsgrasp::perception {
@@ -23,21 +24,7 @@ CornerDetectorOptions options_for_scene() {
   return o;
 }
 
-// Per-corner errors [px] of a complete detection against the analytic corners (matched by nearest);
-// empty when the matching is not one-to-one.
-std::vector<double> corner_errors(const CornerDetection& det, const std::array<Eigen::Vector2d, 4>& truth) {
-  std::vector<double> err;
-  std::array<bool, 4> used{};
-  for (int k = 0; k < 4; ++k) {
-    int best = 0;
-    for (int j = 1; j < 4; ++j)
-      if ((det.px[j] - truth[k]).norm() < (det.px[best] - truth[k]).norm()) best = j;
-    if (used[best]) return {};
-    used[best] = true;
-    err.push_back((det.px[best] - truth[k]).norm());
-  }
-  return err;
-}
+using test::corner_errors;
 
 struct Pose {
   CubeScene scene;

@@ -418,4 +418,26 @@ inline ImageEdge image_edge(const LitCubeImage& img, int k) {
   return e;
 }
 
+// A dark finger across a random edge of the top: overlapping it by 3–15 px, 20–36 px wide, 80 px long,
+// within ±15 % of the edge's middle, turned by up to ±0.2 rad from the edge's normal.
+inline std::vector<Poly> finger_across_an_edge(const LitCubeImage& img, std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> u01(0.0, 1.0);
+  const ImageEdge e = image_edge(img, static_cast<int>(4 * u01(rng)) % 4);
+  const double overlap = 3.0 + 12.0 * u01(rng), half_along = 40.0, half_across = 10.0 + 8.0 * u01(rng);
+  const Eigen::Vector2d c = e.mid + (0.3 * u01(rng) - 0.15) * e.len * e.dir + (half_along - overlap) * e.out;
+  return {finger(c, std::atan2(e.out.y(), e.out.x()) + 0.4 * (u01(rng) - 0.5), half_along, half_across)};
+}
+
+// A dark finger (24–36 px wide, 60 px long, any angle) covering a random corner of the top.
+inline std::vector<Poly> finger_over_a_corner(const LitCubeImage& img, std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> u01(0.0, 1.0);
+  const int k = static_cast<int>(4 * u01(rng)) % 4;
+  Eigen::Vector2d centre = Eigen::Vector2d::Zero();
+  for (const Eigen::Vector2d& c : img.top_px) centre += 0.25 * c;
+  const Eigen::Vector2d out = (img.top_px[k] - centre).normalized();
+  const double half = 12.0 + 6.0 * u01(rng);
+  const Eigen::Vector2d c = img.top_px[k] + (half * (0.2 + 0.8 * u01(rng))) * out;
+  return {finger(c, M_PI * u01(rng), 30.0, half)};
+}
+
 }  // namespace vsgrasp::perception::test

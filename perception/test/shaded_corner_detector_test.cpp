@@ -206,27 +206,11 @@ void expect_refused(const char* what, int views, std::uint64_t seed,
 }
 
 TEST(ShadedCornerDetector, DarkFingerOverAnEdgeIsRefused) {
-  expect_refused("finger across an edge", 20, 21, [](const LitCubeImage& img, std::mt19937_64& rng) {
-    std::uniform_real_distribution<double> u01(0.0, 1.0);
-    const ImageEdge e = image_edge(img, static_cast<int>(4 * u01(rng)) % 4);
-    const double overlap = 3.0 + 12.0 * u01(rng), half_along = 40.0, half_across = 10.0 + 8.0 * u01(rng);
-    const V2 c = e.mid + (0.3 * u01(rng) - 0.15) * e.len * e.dir + (half_along - overlap) * e.out;
-    return std::vector<Poly>{
-        finger(c, std::atan2(e.out.y(), e.out.x()) + 0.4 * (u01(rng) - 0.5), half_along, half_across)};
-  });
+  expect_refused("finger across an edge", 20, 21, test::finger_across_an_edge);
 }
 
 TEST(ShadedCornerDetector, DarkFingerOverACornerIsRefused) {
-  expect_refused("finger over a corner", 20, 22, [](const LitCubeImage& img, std::mt19937_64& rng) {
-    std::uniform_real_distribution<double> u01(0.0, 1.0);
-    const int k = static_cast<int>(4 * u01(rng)) % 4;
-    V2 centre = V2::Zero();
-    for (const V2& c : img.top_px) centre += 0.25 * c;
-    const V2 out = (img.top_px[k] - centre).normalized();
-    const double half = 12.0 + 6.0 * u01(rng);
-    const V2 c = img.top_px[k] + (half * (0.2 + 0.8 * u01(rng))) * out;  // covers the corner
-    return std::vector<Poly>{finger(c, M_PI * u01(rng), 30.0, half)};
-  });
+  expect_refused("finger over a corner", 20, 22, test::finger_over_a_corner);
 }
 
 // A finger lying along a whole edge leaves a clean but smaller quad; only what lies next to it gives it
