@@ -1,6 +1,7 @@
 // The closed loop end to end: `vsgrasp run --controller ibvs` on the paper scenario grasps from images
 // (2 episodes keep CI fast; the 50-episode figure is in docs/closed_loop.md), logs the controller's
-// features, exports frames with overlays and writes the per-episode plot.
+// features, exports frames with overlays and writes the per-episode plot; the search covers a wide
+// workspace; the default look (lit, shadows, model detector) grasps; a shuttle's reversal is followed.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -60,6 +61,36 @@ TEST(CliIbvs, SearchFindsACubeAtTheEdgeOfAWideWorkspace) {
   ASSERT_EQ(r.exit_code, 0) << r.describe();
   const auto summary = nlohmann::json::parse(read_file(dir / "out" / "summary.json"));
   EXPECT_EQ(summary["successes"], 2) << read_file(dir / "out" / "results.jsonl");
+}
+
+// A scenario that says nothing about the look (the built-in one here) gets a lit scene with shadows, a
+// one-colour cube and the model detector (issue 9), and the closed loop grasps in it.
+TEST(CliIbvs, DefaultLookLitWithShadowsAndTheModelDetectorGrasps) {
+  ScratchDir dir("ibvs_default_look");
+  const CliResult r = run_cli(dir.path(), {"run", "--controller", "ibvs", "--episodes", "2", "--seed", "3",
+                                           "--quiet", "--out", "out"});
+  ASSERT_EQ(r.exit_code, 0) << r.describe();
+  const auto summary = nlohmann::json::parse(read_file(dir / "out" / "summary.json"));
+  EXPECT_EQ(summary["successes"], 2) << read_file(dir / "out" / "results.jsonl");
+  EXPECT_LT(summary["median_tracking_err_px"].get<double>(), 2.0) << summary.dump(2);
+  const auto first = nlohmann::json::parse(read_lines(dir / "out" / "results.jsonl").at(0));
+  EXPECT_TRUE(first.contains("light_elevation_deg")) << first.dump(2);  // lit: the light drawn per episode
+  EXPECT_GT(first["frames_with_face"].get<int>(), 100) << first.dump(2);
+}
+
+// A shuttle table turning back while the hand descends blind: in seed 5's episode 2 the tray turns at the
+// reach band's inner edge just before the face is lost. Without the grasp stage's fold-back at the band's
+// edge the hand goes on along the old motion and closes 4 cm beside the cube (outcome `dropped`: checked
+// by switching the fold off); with it the cube is grasped.
+TEST(CliIbvs, TheBlindDescentFollowsAShuttleReversal) {
+  ScratchDir dir("ibvs_shuttle");
+  const CliResult r =
+      run_cli(dir.path(), {"run", "--controller", "ibvs", "--scenario",
+                           std::string(VSGRASP_ASSETS_DIR) + "/scenarios/shuttle.yaml", "--episodes", "1",
+                           "--first-episode", "2", "--seed", "5", "--quiet", "--out", "out"});
+  ASSERT_EQ(r.exit_code, 0) << r.describe();
+  const auto summary = nlohmann::json::parse(read_file(dir / "out" / "summary.json"));
+  EXPECT_EQ(summary["successes"], 1) << read_file(dir / "out" / "results.jsonl");
 }
 
 }  // namespace
