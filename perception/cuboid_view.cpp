@@ -68,11 +68,6 @@ CuboidPose CuboidView::pose_on_ray(const Vec2& px, double height_m, double yaw_r
   return CuboidPose{top.dot(e1_), top.dot(e2_), height_m, yaw_rad};
 }
 
-CuboidPose CuboidView::pose_of(const Eigen::Vector3d& top_centre, const Eigen::Vector3d& x_axis) const {
-  return CuboidPose{top_centre.dot(e1_), top_centre.dot(e2_), -top_centre.dot(up_),
-                    std::atan2(x_axis.dot(e2_), x_axis.dot(e1_))};
-}
-
 namespace geometry {
 
 std::vector<Vec2> convex_hull(std::vector<Vec2> p) {

@@ -36,9 +36,6 @@ class CuboidView {
   bool silhouette(const CuboidPose& pose, std::vector<geometry::Vec2>& hull) const;
   /// The pose whose top centre lies on the ray through pixel `px` at the camera height `height_m`.
   CuboidPose pose_on_ray(const geometry::Vec2& px, double height_m, double yaw_rad) const;
-  /// The pose of a box whose top centre is `top_centre` and whose x edge points along `x_axis` (optical
-  /// frame; x_axis is projected on the plane).
-  CuboidPose pose_of(const Eigen::Vector3d& top_centre, const Eigen::Vector3d& x_axis) const;
 
   const PinholeIntrinsics& intrinsics() const { return k_; }
   const Eigen::Vector3d& size_m() const { return size_; }

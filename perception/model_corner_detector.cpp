@@ -39,6 +39,13 @@ ModelCornerDetector::ModelCornerDetector(const CornerDetectorOptions& options)
         "fractions in [0, 1)");
 }
 
+// Every k-th contour point into coarse_, about `count` of them.
+void ModelCornerDetector::subsample_contour(std::size_t count) {
+  const std::size_t stride = std::max<std::size_t>(1, contour_.size() / count);
+  coarse_.clear();
+  for (std::size_t i = 0; i < contour_.size(); i += stride) coarse_.push_back(contour_[i]);
+}
+
 // The pose from the silhouette's area and centroid (camera height for a top face as large as the whole
 // silhouette), at several yaws (the top's symmetry: 90° for a square top, 180° else); the best after a
 // few iterations on a subsample of the contour.
@@ -48,9 +55,7 @@ CuboidFit ModelCornerDetector::initial_fit(const CuboidView& view, double area_p
   const double depth = std::sqrt(k.fx * k.fy * size.x() * size.y() / std::max(area_px, 1.0));
   const Eigen::Vector3d ray((centroid.x() - k.cx) / k.fx, (centroid.y() - k.cy) / k.fy, 1.0);
   const double height = std::max(-view.up().dot(ray) * depth, 0.2 * depth);
-  const std::size_t stride = std::max<std::size_t>(1, contour_.size() / kMaxCoarsePoints);
-  coarse_.clear();
-  for (std::size_t i = 0; i < contour_.size(); i += stride) coarse_.push_back(contour_[i]);
+  subsample_contour(kMaxCoarsePoints);
   const bool square = std::abs(size.x() - size.y()) < 1e-6 * size.x();
   const double span = square ? 0.5 * std::numbers::pi : std::numbers::pi;
   const int starts = square ? 6 : 12;
@@ -64,9 +69,7 @@ CuboidFit ModelCornerDetector::initial_fit(const CuboidView& view, double area_p
     if (f.ok && (!best.ok || f.cost < best.cost)) best = f;
   }
   if (!best.ok) return best;
-  const std::size_t fine_stride = std::max<std::size_t>(1, contour_.size() / kMaxContourPoints);
-  coarse_.clear();
-  for (std::size_t i = 0; i < contour_.size(); i += fine_stride) coarse_.push_back(contour_[i]);
+  subsample_contour(kMaxContourPoints);
   sigma_.assign(coarse_.size(), kContourSigmaPx);
   return fit_cuboid_pose(view, coarse_, sigma_, best.pose);
 }
@@ -149,7 +152,7 @@ CornerDetection ModelCornerDetector::detect(const RgbImageView& image, const Eig
   double chi_sq = 0;
   int inliers = 0;
   for (std::size_t i = 0; i < points_.px.size(); ++i) {
-    const double s = std::hypot(points_.sigma_px[i], opt.model_error_px);
+    const double s = sigma_[i];  // the last pass's: noise and model error
     if (std::abs(residual_[i]) > std::max(opt.min_outlier_px, opt.outlier_sigma * s)) continue;
     ++supported[static_cast<std::size_t>(points_.edge[i])];
     chi_sq += (residual_[i] / s) * (residual_[i] / s);

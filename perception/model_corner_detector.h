@@ -36,6 +36,7 @@ class ModelCornerDetector {
   const cv::Mat& silhouette_mask() const { return mask_; }
 
  private:
+  void subsample_contour(std::size_t count);
   CuboidFit initial_fit(const CuboidView& view, double area_px, const geometry::Vec2& centroid);
 
   CornerDetectorOptions options_;

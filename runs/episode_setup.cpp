@@ -4,7 +4,6 @@
 #include <numbers>
 #include <random>
 
-#include "common/reach_band.h"
 #include "runs/scenario_error.h"
 
 namespace vsgrasp::runs {
@@ -17,10 +16,6 @@ double uniform(std::mt19937_64& rng, const Interval& range) {
   // explicit formula: std::uniform_real_distribution is not specified bit-for-bit across libraries
   const double u = static_cast<double>(rng() >> 11) * 0x1.0p-53;
   return range.min + u * (range.max - range.min);
-}
-
-ReachBand reach_band(const WorkspaceSpec& w) {
-  return ReachBand{w.reach_radius_m.min, w.reach_radius_m.max, w.reach_azimuth_deg};
 }
 
 }  // namespace

@@ -83,7 +83,7 @@ control::GraspStageConfig grasp_stage_config(const Scenario& s) {
   g.search_min_radius_m = w.reach_radius_m.min - 0.05;
   g.search_max_radius_m = w.reach_radius_m.max + 0.03;
   // the band the cube stays in, and a shuttle table's reversal at its edge (known to the cell)
-  g.reach_band = ReachBand{w.reach_radius_m.min, w.reach_radius_m.max, w.reach_azimuth_deg};
+  g.reach_band = reach_band(w);
   g.reverses_at_reach_edge = w.boundary == "shuttle";
   return g;
 }

@@ -242,6 +242,10 @@ std::string to_string(MotionType type) {
 
 Scenario default_scenario() { return Scenario{}; }
 
+ReachBand reach_band(const WorkspaceSpec& w) {
+  return ReachBand{w.reach_radius_m.min, w.reach_radius_m.max, w.reach_azimuth_deg};
+}
+
 SceneSpec published_look() {
   SceneSpec s;
   s.lighting = "flat";

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "common/reach_band.h"
 #include "runs/yaml_reader.h"
 #include "sim/render/scene.h"
 #include "sim/sensor/sensor_spec.h"
@@ -88,6 +89,9 @@ struct SceneSpec {
   std::vector<double> tray_rgb{0.35, 0.4, 0.6};
   std::vector<double> table_rgb{0.6, 0.55, 0.5};
 };
+
+/// The band the cube's centre stays in (workspace.reach_*), for the draws and for the grasp stage.
+ReachBand reach_band(const WorkspaceSpec& workspace);
 
 /// The published figures' look: flat shading and the green top face (with perception.method top_colour),
 /// other keys as SceneSpec's defaults. The shipped scenarios but realistic.yaml state it.

@@ -195,39 +195,5 @@ TEST(ModelCornerDetector, MisuseThrows) {
   EXPECT_THROW(CornerDetector{bad}, std::invalid_argument);
 }
 
-// Diagnostics: the sampled boundary points against the true outline, per edge.
-TEST(ModelCornerDetector, DISABLED_SamplerAgainstTheTrueOutline) {
-  const std::vector<LitCubeSpec> specs = test::random_views(30, 20240612, 5.0, true);
-  for (const LitCubeSpec& s : specs) {
-    const LitCubeImage img = test::render_lit_cube(s);
-    CornerDetectorOptions o = model_options(s);
-    ShadedFaceSegmenter seg(o.shading, o.min_area_px, o.second_blob_fraction, o.min_hole_fraction,
-                            o.min_hole_px);
-    const ShadedSegmentation& g = seg.segment_silhouette(view(img));
-    const CuboidView cv(o.model.intrinsics, o.model.cube_size_m, up_in_camera(s));
-    const Eigen::Isometry3d cam_T_cube = s.world_T_cam.inverse() * s.world_T_cube;
-    const CuboidPose truth = cv.pose_of(cam_T_cube * Eigen::Vector3d(0, 0, s.height_m),
-                                        cam_T_cube.linear() * Eigen::Vector3d::UnitX());
-    std::vector<V2> hull;
-    ASSERT_TRUE(cv.silhouette(truth, hull));
-    SilhouetteEdgePoints pts;
-    sample_silhouette_edges(g, hull, SilhouetteSamplerSettings{}, pts);
-    std::vector<double> r;
-    outline_residuals(hull, pts.px, r);
-    std::cout << "view sides " << img.sides_visible << ":";
-    for (std::size_t e = 0; e < hull.size(); ++e) {
-      double sum = 0;
-      int c = 0;
-      for (std::size_t i = 0; i < r.size(); ++i)
-        if (pts.edge[i] == static_cast<int>(e)) {
-          sum += r[i];
-          ++c;
-        }
-      std::cout << " e" << e << " n " << c << " mean " << (c ? sum / c : 0.0) << ";";
-    }
-    std::cout << "\n";
-  }
-}
-
 }  // namespace
 }  // namespace vsgrasp::perception
