@@ -11,7 +11,22 @@ namespace vsgrasp::learning {
 namespace {
 
 constexpr const char* kMagic = "vsgrasp-firl-weights";
-constexpr int kVersion = 1;
+constexpr int kVersion = 2;
+constexpr int kOldestVersion = 1;  // no adapter block
+
+void read_adapter(text::Reader& rd, std::map<std::string, double>& adapter) {
+  const long long count = rd.integer("adapter");
+  if (count < 0 || count > 100) rd.fail("adapter " + std::to_string(count) + " out of range 0..100");
+  for (long long i = 0; i < count; ++i) {
+    const std::string line = rd.next_line();
+    const auto space = line.find(' ');
+    const std::string name = line.substr(0, space);
+    if (space == std::string::npos || name.empty()) rd.fail("adapter setting: expected '<name> <number>'");
+    const double value = rd.parse_double(line.substr(space + 1), name);
+    if (!std::isfinite(value)) rd.fail("adapter setting " + name + " is not finite");
+    if (!adapter.emplace(name, value).second) rd.fail("adapter setting " + name + " given twice");
+  }
+}
 
 }  // namespace
 
@@ -32,7 +47,12 @@ NetShape shape_of(const FirlLearner& learner) { return {learner.config().rule, l
 
 FirlWeights weights_of(const FirlLearner& learner) {
   const FirlLearnerState s = learner.state();
-  return {shape_of(learner), s.step_count, s.baseline, s.weights};
+  FirlWeights w;
+  w.shape = shape_of(learner);
+  w.step_count = s.step_count;
+  w.baseline = s.baseline;
+  w.weights = s.weights;
+  return w;
 }
 
 void save_weights(const FirlWeights& w, const std::string& path) {
@@ -45,7 +65,9 @@ void save_weights(const FirlWeights& w, const std::string& path) {
       << "n_inputs " << w.shape.net.n_inputs << '\n'
       << "n_outputs " << w.shape.net.n_outputs << '\n'
       << "step_count " << w.step_count << '\n'
-      << "baseline " << text::hex(w.baseline) << '\n';
+      << "baseline " << text::hex(w.baseline) << '\n'
+      << "adapter " << w.adapter.size() << '\n';
+  for (const auto& [name, value] : w.adapter) out << name << ' ' << text::hex(value) << '\n';
   text::write_matrix(out, "weights", w.weights);
   out << "end\n";
   try {
@@ -61,8 +83,13 @@ FirlWeights load_weights(const std::string& path) {
   text::Reader rd(in, path);
   try {
     const std::string version = rd.field(kMagic);
-    if (version != std::to_string(kVersion))
-      rd.fail("unsupported weights file version '" + version + "', expected 1");
+    int v = 0;
+    for (int known = kOldestVersion; known <= kVersion; ++known)
+      if (version == std::to_string(known)) v = known;
+    if (v == 0)
+      rd.fail("unsupported weights file version '" + version + "', expected " +
+              std::to_string(kOldestVersion) + ".." + std::to_string(kVersion) +
+              " (written by a newer vsgrasp?)");
     FirlWeights w;
     try {
       w.shape.rule = learning_rule_from_string(rd.field("rule"));
@@ -83,6 +110,7 @@ FirlWeights load_weights(const std::string& path) {
     w.shape.net.n_outputs = count("n_outputs", 1, w.shape.net.n_units);
     w.step_count = rd.integer("step_count");
     w.baseline = rd.number("baseline");
+    if (v >= 2) read_adapter(rd, w.adapter);
     const int n = w.shape.net.n_units;
     const int q = w.shape.net.input_coupling == InputCoupling::kWeighted ? n + w.shape.net.n_inputs : n;
     w.weights = rd.matrix("weights", n, q);

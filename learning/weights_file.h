@@ -6,7 +6,7 @@
 /// begin_episode(), so the weights W, the SRV baseline r̄ and the step count are all a learner carries
 /// from one episode to the next; this file holds exactly those (1 140 numbers for 30/8/5 instead of the
 /// ≈1 M of a full checkpoint.h file). Format (text, numbers as C99 hex floats, bit-exact round trip):
-///   vsgrasp-firl-weights 1
+///   vsgrasp-firl-weights 2
 ///   rule paper|srv
 ///   activation tanh|logistic
 ///   input_coupling weighted|direct
@@ -15,8 +15,12 @@
 ///   n_outputs K
 ///   step_count <integer>
 ///   baseline <hex>
+///   adapter A          then A lines "<name> <hex>": the settings of the code that maps the net to a plant
+///                      (runs/firl_settings.h), so that a run can refuse weights trained under others
 ///   weights N Q        then N lines of Q values
 ///   end
+/// Version 1 files (no adapter block) still load, with an empty `adapter`.
+#include <map>
 #include <string>
 #include "common/user_input_error.h"
 
@@ -40,6 +44,8 @@ struct FirlWeights {
   long long step_count = 0;
   double baseline = 0.0;
   Eigen::MatrixXd weights;  ///< N×Q
+  /// Named settings of the net's adapter recorded at training (empty: a version 1 file, not recorded).
+  std::map<std::string, double> adapter;
 };
 
 /// Thrown for a missing, malformed or mismatched weights file; what() names the file (and line).
@@ -48,7 +54,7 @@ class WeightsFileError : public std::runtime_error, public UserInputError {
   using std::runtime_error::runtime_error;
 };
 
-/// The learner's weights, baseline and step count (call between episodes).
+/// The learner's weights, baseline and step count (call between episodes); `adapter` is left empty.
 FirlWeights weights_of(const FirlLearner& learner);
 /// Writes atomically (temporary file + rename); throws WeightsFileError naming the path.
 void save_weights(const FirlWeights& weights, const std::string& path);

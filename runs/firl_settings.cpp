@@ -1,6 +1,8 @@
 #include "runs/firl_settings.h"
 
+#include <charconv>
 #include <filesystem>
+#include <iostream>
 
 #include "learning/fuzzy_critic.h"
 #include "runs/scenario_error.h"
@@ -9,6 +11,12 @@ namespace vsgrasp::runs {
 namespace {
 
 std::string where(const Scenario& s) { return s.file.empty() ? std::string("built-in scenario") : s.file; }
+
+std::string shortest(double v) {  // the shortest text that reads back as v
+  char buf[32];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, r.ptr);
+}
 
 }  // namespace
 
@@ -70,6 +78,48 @@ std::unique_ptr<learning::FirlLearner> make_firl_learner(const Scenario& scenari
   }
 }
 
+std::map<std::string, double> firl_adapter_settings(const Scenario& scenario) {
+  const FirlSpec& f = scenario.controller.firl;
+  return {{"input_scale_px", f.input_scale_px}, {"output_speed_fraction", f.output_speed_fraction}};
+}
+
+learning::FirlWeights firl_weights_to_save(const learning::FirlLearner& learner, const Scenario& scenario) {
+  learning::FirlWeights w = learning::weights_of(learner);
+  w.adapter = firl_adapter_settings(scenario);
+  return w;
+}
+
+void check_firl_adapter(const learning::FirlWeights& weights, const Scenario& scenario,
+                        const std::string& source) {
+  const auto mine = firl_adapter_settings(scenario);
+  if (weights.adapter.empty()) {
+    std::cerr << "vsgrasp: warning: weights file " << source
+              << " (format 1) does not record the adapter settings it was trained with; this run uses "
+                 "controller.firl.input_scale_px "
+              << shortest(mine.at("input_scale_px")) << " and output_speed_fraction "
+              << shortest(mine.at("output_speed_fraction"))
+              << " (if the training used others, this is not the trained controller)\n";
+    return;
+  }
+  for (const auto& [name, value] : weights.adapter)
+    if (!mine.count(name))
+      throw ScenarioError("weights file " + source + " records an adapter setting '" + name +
+                          "' this vsgrasp does not know (written by a newer version?)");
+  for (const auto& [name, value] : mine) {
+    const auto it = weights.adapter.find(name);
+    if (it == weights.adapter.end())
+      throw ScenarioError("weights file " + source + " does not record controller.firl." + name +
+                          " (retrain it with `vsgrasp train`)");
+    if (it->second != value)
+      throw ScenarioError("weights file " + source + " was trained with controller.firl." + name + ": " +
+                          shortest(it->second) + ", but " + where(scenario) + " has " + shortest(value) +
+                          " (set " + shortest(it->second) +
+                          " as in the training, see the provenance file beside the weights, or train "
+                          "weights for " +
+                          shortest(value) + " with `vsgrasp train`)");
+  }
+}
+
 learning::FirlWeights initial_firl_weights(const Scenario& scenario, const RunOptions& options,
                                            std::uint64_t seed) {
   auto learner = make_firl_learner(scenario, options, seed);
@@ -79,6 +129,7 @@ learning::FirlWeights initial_firl_weights(const Scenario& scenario, const RunOp
   try {
     const learning::FirlWeights w = learning::load_weights(path);
     learning::apply_weights(w, *learner, path);  // checks the shape
+    check_firl_adapter(w, scenario, path);
     return w;
   } catch (const learning::WeightsFileError& e) {
     throw ScenarioError(std::string("--weights: ") + e.what());

@@ -2,6 +2,7 @@
 // adapter's scaling, the critic and the weights it starts from (docs/firl.md).
 #pragma once
 
+#include <map>
 #include <memory>
 #include <string>
 
@@ -25,14 +26,26 @@ std::string default_weights_path(const std::string& rule);
 /// The per-joint speed that a net output of 1 commands [rad/s].
 control::Vector5d firl_output_speed_radps(const Scenario& scenario, const control::ArmKinematics& arm);
 
+/// The adapter settings a weights file records, so that weights meet the scaling they were trained with:
+/// controller.firl.input_scale_px and output_speed_fraction (runs/firl_servo.h), by those names.
+std::map<std::string, double> firl_adapter_settings(const Scenario& scenario);
+/// The learner's weights with the scenario's adapter settings: what `train` saves.
+learning::FirlWeights firl_weights_to_save(const learning::FirlLearner& learner, const Scenario& scenario);
+/// Refuses weights trained with other adapter settings than the scenario's: ScenarioError (exit 2) naming
+/// `source`, the key, both values and the fix. A file that records none (format 1) is accepted with a
+/// warning on stderr, since nothing can be checked.
+void check_firl_adapter(const learning::FirlWeights& weights, const Scenario& scenario,
+                        const std::string& source);
+
 /// A learner built from the scenario (initial weights drawn from `init_seed`), checked and ready.
 /// Throws ScenarioError naming the scenario file and the key for values the learner refuses.
 std::unique_ptr<learning::FirlLearner> make_firl_learner(const Scenario& scenario, const RunOptions& options,
                                                          std::uint64_t init_seed);
 
 /// The weights a run's episodes start from: the --weights file (default: the shipped file of the rule),
-/// or a fresh net for "untrained". Loads and checks the file against the scenario's net; throws
-/// ScenarioError (exit 2) naming the file and both shapes on a mismatch or a bad file.
+/// or a fresh net for "untrained". Loads and checks the file against the scenario's net and adapter
+/// settings; throws ScenarioError (exit 2) naming the file and both shapes or values on a mismatch or a bad
+/// file.
 learning::FirlWeights initial_firl_weights(const Scenario& scenario, const RunOptions& options,
                                            std::uint64_t seed);
 

@@ -84,7 +84,9 @@ void train(const TrainArgs& args) {
   std::unique_ptr<learning::FirlLearner> learner = make_firl_learner(scenario, options, args.seed);
   if (!args.init_weights.empty()) {
     try {
-      learning::apply_weights(learning::load_weights(args.init_weights), *learner, args.init_weights);
+      const learning::FirlWeights w = learning::load_weights(args.init_weights);
+      learning::apply_weights(w, *learner, args.init_weights);
+      check_firl_adapter(w, scenario, args.init_weights);
     } catch (const learning::WeightsFileError& e) {
       throw ScenarioError(std::string("--init: ") + e.what());
     }
@@ -161,7 +163,7 @@ void train(const TrainArgs& args) {
     // checkpoint: the weights under a new name, then the state that points to them (atomic rename)
     char name[64];
     std::snprintf(name, sizeof name, "checkpoints/after_episode_%04d.weights", ep);
-    learning::save_weights(learning::weights_of(*learner), (dir / name).string());
+    learning::save_weights(firl_weights_to_save(*learner, scenario), (dir / name).string());
     const double wall =
         wall_before + std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     nlohmann::ordered_json st;
@@ -187,7 +189,7 @@ void train(const TrainArgs& args) {
               << clock_text(per * (args.episodes - ep - 1)) << std::defaultfloat << "\n";
   }
   // final artefacts, then the folder takes its final name
-  learning::save_weights(learning::weights_of(*learner), (dir / "weights.ckpt").string());
+  learning::save_weights(firl_weights_to_save(*learner, scenario), (dir / "weights.ckpt").string());
   write_fig6(curve, dir / "fig6.png",
              "FIRL-DRNN training, rule " + rule + ", " + scenario.name + ", seed " +
                  std::to_string(args.seed) + " (paper Fig. 6)");

@@ -1,10 +1,12 @@
-// Weights files: save → load is bit-exact, a frozen learner takes no update and adds no noise, and a file
-// of another shape, a truncated file or a missing one is refused with a message naming the file.
+// Weights files: save → load is bit-exact (adapter settings included), a version 1 file still loads, a
+// frozen learner takes no update and adds no noise, and a file of another shape, a truncated file, a bad
+// adapter block or a missing file is refused with a message naming the file.
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
 #include <random>
+#include <sstream>
 
 #include "learning/weights_file.h"
 
@@ -44,6 +46,65 @@ TEST(WeightsFile, RoundTripIsBitExact) {
   EXPECT_EQ(a.drnn().weights(), b.drnn().weights());  // exact, not approximately
   EXPECT_EQ(a.state().baseline, b.state().baseline);
   EXPECT_EQ(a.step_count(), b.step_count());
+  std::filesystem::remove(path);
+}
+
+TEST(WeightsFile, AdapterSettingsRoundTripAndVersionOneFilesLoadWithoutThem) {
+  std::mt19937_64 rng(4);
+  FirlLearner a(config(), FuzzyCritic::from_file(kAsset), rng);
+  train_a_little(a, rng);
+  FirlWeights w = weights_of(a);
+  w.adapter = {{"input_scale_px", 2.0}, {"output_speed_fraction", 0.1 + 0.15}};
+  const std::string path = temp("vsgrasp_weights_adapter.weights");
+  save_weights(w, path);
+  EXPECT_EQ(load_weights(path).adapter, w.adapter);  // exact doubles
+  // the same file as version 1 wrote it: no adapter block
+  std::ifstream in(path);
+  std::ostringstream v1;
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind("vsgrasp-firl-weights", 0) == 0) line = "vsgrasp-firl-weights 1";
+    if (line.rfind("adapter", 0) == 0 || line.rfind("input_scale_px", 0) == 0 ||
+        line.rfind("output_speed_fraction", 0) == 0)
+      continue;
+    v1 << line << '\n';
+  }
+  in.close();
+  std::ofstream(path) << v1.str();
+  const FirlWeights old = load_weights(path);
+  EXPECT_TRUE(old.adapter.empty());
+  EXPECT_EQ(old.weights, w.weights);
+  std::filesystem::remove(path);
+}
+
+TEST(WeightsFile, BadAdapterBlockOrUnknownVersionIsRefusedNamingTheLine) {
+  std::mt19937_64 rng(2);
+  FirlLearner l(config(), FuzzyCritic::from_file(kAsset), rng);
+  FirlWeights w = weights_of(l);
+  w.adapter = {{"input_scale_px", 2.0}};
+  const std::string path = temp("vsgrasp_weights_bad_adapter.weights");
+  save_weights(w, path);
+  std::ifstream in(path);
+  const std::string good((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  in.close();
+  const auto refused = [&](const std::string& from, const std::string& to, const std::string& expect) {
+    std::string text = good;
+    const auto at = text.find(from);
+    ASSERT_NE(at, std::string::npos) << from;
+    text.replace(at, from.size(), to);
+    std::ofstream(path) << text;
+    try {
+      load_weights(path);
+      ADD_FAILURE() << "accepted with '" << to << "'";
+    } catch (const WeightsFileError& e) {
+      const std::string m = e.what();
+      EXPECT_NE(m.find(path + ":"), std::string::npos) << m;
+      EXPECT_NE(m.find(expect), std::string::npos) << m;
+    }
+  };
+  refused("input_scale_px 0x1p+1", "input_scale_px nan", "not finite");
+  refused("input_scale_px 0x1p+1", "input_scale_px", "expected '<name> <number>'");
+  refused("adapter 1", "adapter -1", "out of range");
+  refused("vsgrasp-firl-weights 2", "vsgrasp-firl-weights 3", "expected 1..2");
   std::filesystem::remove(path);
 }
 

@@ -121,6 +121,16 @@ TEST_P(CliFirlBadInput, ExitsTwoNamingTheProblemAndWritesNothing) {
     small += "\n";
   }
   write_file(dir / "small.weights", small + "end\n");
+  // the right shape, trained with input_scale_px 5 (the scenario default is 2)
+  std::string other_scale =
+      "vsgrasp-firl-weights 2\nrule srv\nactivation tanh\ninput_coupling weighted\n"
+      "n_units 30\nn_inputs 8\nn_outputs 5\nstep_count 0\nbaseline 0x0p+0\n"
+      "adapter 2\ninput_scale_px 0x1.4p+2\noutput_speed_fraction 0x1p-2\nweights 30 38\n";
+  for (int i = 0; i < 30; ++i) {
+    for (int j = 0; j < 38; ++j) other_scale += j ? " 0x0p+0" : "0x0p+0";
+    other_scale += "\n";
+  }
+  write_file(dir / "other_scale.weights", other_scale + "end\n");
   std::vector<std::string> args;
   if (c.train) {
     args = {"train", "--scenario", scenario.string(), "--episodes", "1", "--out", "out"};
@@ -144,6 +154,15 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(
         BadFirl{"MissingWeights", {"--weights", "nope.weights"}, "", {"nope.weights", "cannot open"}},
         BadFirl{"OtherShape", {"--weights", "small.weights"}, "", {"small.weights", "6 units", "30 units"}},
+        BadFirl{"OtherAdapterSettings",
+                {"--weights", "other_scale.weights"},
+                "",
+                {"other_scale.weights", "controller.firl.input_scale_px: 5", "has 2"}},
+        BadFirl{"TrainInitOtherAdapterSettings",
+                {"--init", "other_scale.weights"},
+                "",
+                {"other_scale.weights", "controller.firl.input_scale_px: 5", "has 2"},
+                true},
         BadFirl{"UnknownRule", {"--rule", "adam"}, "", {"--rule", "adam"}},
         BadFirl{"RuleInScenario", {}, "controller: {firl: {rule: adam}}\n", {"controller.firl.rule", "srv"}},
         BadFirl{"NegativeLearningRate",
