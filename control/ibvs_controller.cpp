@@ -107,6 +107,7 @@ IbvsOutput IbvsController::step(const ControllerInput& in) {
   for (bool u : use) n += u ? 1 : 0;
   out.used = use;
   out.features_px = s;
+  out.target_velocity_pxps = target_vel;
 
   // match corners to s* by image position when all four are there
   if (n == kNumCorners) {
@@ -166,6 +167,7 @@ IbvsOutput IbvsController::step(const ControllerInput& in) {
 
   Corners2d ref_vel_matched = zero_corners();
   for (int k = 0; k < kNumCorners; ++k) ref_vel_matched[order_[k]] = reference_velocity_[k];
+  out.reference_velocity_pxps = ref_vel_matched;
   // stack the used rows: J (2n x 5), lambda e + f (2n)
   Eigen::MatrixXd j(2 * n, kNumArmJoints);
   Eigen::VectorXd rhs(2 * n);

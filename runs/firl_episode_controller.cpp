@@ -26,6 +26,8 @@ FirlEpisodeController::FirlEpisodeController(const Scenario& scenario, const Run
   if (own_) learning::apply_weights(firl.initial, *own_, "(run's initial weights)");
   FirlServoSettings s;
   s.input_scale_px = scenario.controller.firl.input_scale_px;
+  s.velocity_inputs = firl_velocity_inputs(scenario);
+  s.velocity_scale_pxps = scenario.controller.firl.velocity_scale_pxps;
   s.output_speed_radps = firl_output_speed_radps(scenario, arm);
   s.fallback_err_px = scenario.controller.firl.fallback_err_px;
   servo_ = std::make_unique<FirlServo>(*learner_, s, splitmix64(episode_seed ^ kNoiseStream));

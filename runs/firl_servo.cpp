@@ -6,7 +6,10 @@ namespace vsgrasp::runs {
 
 FirlServo::FirlServo(learning::FirlLearner& learner, const FirlServoSettings& settings,
                      std::uint64_t noise_seed)
-    : learner_(learner), settings_(settings), rng_(noise_seed), x_(Eigen::VectorXd::Zero(8)) {}
+    : learner_(learner),
+      settings_(settings),
+      rng_(noise_seed),
+      x_(Eigen::VectorXd::Zero(settings.velocity_inputs ? 16 : 8)) {}
 
 void FirlServo::pause(double) { in_segment_ = false; }
 
@@ -19,12 +22,18 @@ control::ServoCommand FirlServo::command(const control::IbvsOutput& ibvs, double
     in_segment_ = false;
     return cmd;
   }
-  // x: s - s* in s*'s corner order (canonical, the same every episode), scaled
+  // x: s - s* (and ds/dt - ds*/dt) in s*'s corner order (canonical, the same every episode), scaled
   for (int k = 0; k < control::kNumCorners; ++k) {
     const int i = ibvs.reference_order[k];
     const Eigen::Vector2d d = (ibvs.features_px[i] - ibvs.reference_px[i]) / settings_.input_scale_px;
     x_(2 * k) = d.x();
     x_(2 * k + 1) = d.y();
+    if (settings_.velocity_inputs) {
+      const Eigen::Vector2d v =
+          (ibvs.target_velocity_pxps[i] - ibvs.reference_velocity_pxps[i]) / settings_.velocity_scale_pxps;
+      x_(8 + 2 * k) = v.x();
+      x_(8 + 2 * k + 1) = v.y();
+    }
   }
   const double e = ibvs.err_px;  // eq. (14), predicted corners vs s*
   if (!in_segment_) {

@@ -1,6 +1,8 @@
 // The FIRL-DRNN as the grasp stage's servo law (paper Fig. 2 and 3): each servoing camera frame,
 //   x  = (s_k - s*_k) / input_scale_px          8 inputs: the Kalman-predicted corners (eq. 6) against the
 //                                               reference, in s*'s canonical corner order
+//   [velocity_inputs, a variant: 8 more, (ds_k/dt - ds*_k/dt) / velocity_scale_pxps, the Kalman estimate
+//    of the corner's own image velocity against the reference's, same order]
 //   e  = eq. (14) of those corners, de = e - e(previous servoing frame) (0 when a segment starts)
 //   learner.step(x, e, de): critic r(e, de), update crediting the previous action (eq. 8-13), forward
 //   qdot_j = clamp(y_j, -1, 1) * output_speed_j  (joint j's Table 1 speed times output_speed_fraction)
@@ -20,6 +22,8 @@ namespace vsgrasp::runs {
 
 struct FirlServoSettings {
   double input_scale_px = 20.0;
+  bool velocity_inputs = false;  // the net has 16 inputs (errors, then velocities) instead of 8
+  double velocity_scale_pxps = 40.0;
   control::Vector5d output_speed_radps = control::Vector5d::Ones();
   double fallback_err_px = 60.0;
 };

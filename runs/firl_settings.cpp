@@ -28,8 +28,8 @@ learning::FirlConfig firl_config(const Scenario& scenario, const RunOptions& opt
   const FirlSpec& f = scenario.controller.firl;
   learning::FirlConfig c;
   c.net.n_units = f.n_units;
-  c.net.n_inputs = 8;                        // x, y error of the 4 corners
-  c.net.n_outputs = control::kNumArmJoints;  // the RV-M2's 5 joints
+  c.net.n_inputs = firl_velocity_inputs(scenario) ? 16 : 8;  // x, y error of the 4 corners (+ velocities)
+  c.net.n_outputs = control::kNumArmJoints;                  // the RV-M2's 5 joints
   c.rule = learning::learning_rule_from_string(firl_rule(scenario, options));
   c.learning_rate = f.learning_rate;
   c.initial_weight_stddev = f.init_weight_std;
@@ -58,8 +58,15 @@ learning::FirlConfig firl_config(const Scenario& scenario, const RunOptions& opt
 
 std::string firl_critic_path() { return std::string(VSGRASP_ASSETS_DIR) + "/critic/firl_critic.fll"; }
 
-std::string default_weights_path(const std::string& rule) {
-  return std::string(VSGRASP_ASSETS_DIR) + "/firl/" + rule + ".weights";
+std::string default_weights_path(const std::string& rule, bool velocity_inputs) {
+  return std::string(VSGRASP_ASSETS_DIR) + "/firl/" + rule + (velocity_inputs ? "_velocity" : "") +
+         ".weights";
+}
+
+std::string firl_weights_path(const Scenario& scenario, const RunOptions& options) {
+  return options.weights.empty()
+             ? default_weights_path(firl_rule(scenario, options), firl_velocity_inputs(scenario))
+             : options.weights;
 }
 
 control::Vector5d firl_output_speed_radps(const Scenario& scenario, const control::ArmKinematics& arm) {
@@ -78,9 +85,16 @@ std::unique_ptr<learning::FirlLearner> make_firl_learner(const Scenario& scenari
   }
 }
 
+bool firl_velocity_inputs(const Scenario& scenario) {
+  return scenario.controller.firl.inputs == "errors_and_velocity";
+}
+
 std::map<std::string, double> firl_adapter_settings(const Scenario& scenario) {
   const FirlSpec& f = scenario.controller.firl;
-  return {{"input_scale_px", f.input_scale_px}, {"output_speed_fraction", f.output_speed_fraction}};
+  std::map<std::string, double> a = {{"input_scale_px", f.input_scale_px},
+                                     {"output_speed_fraction", f.output_speed_fraction}};
+  if (firl_velocity_inputs(scenario)) a["velocity_scale_pxps"] = f.velocity_scale_pxps;
+  return a;
 }
 
 learning::FirlWeights firl_weights_to_save(const learning::FirlLearner& learner, const Scenario& scenario) {
@@ -124,8 +138,14 @@ learning::FirlWeights initial_firl_weights(const Scenario& scenario, const RunOp
                                            std::uint64_t seed) {
   auto learner = make_firl_learner(scenario, options, seed);
   if (options.weights == "untrained") return learning::weights_of(*learner);
-  const std::string path =
-      options.weights.empty() ? default_weights_path(firl_rule(scenario, options)) : options.weights;
+  const std::string path = firl_weights_path(scenario, options);
+  if (options.weights.empty() && !std::filesystem::exists(path))
+    throw ScenarioError(
+        "no shipped weights for rule " + firl_rule(scenario, options) +
+        (firl_velocity_inputs(scenario) ? " with controller.firl.inputs errors_and_velocity" : "") + " (" +
+        path +
+        "): train them with `vsgrasp train` and pass --weights FILE, or run "
+        "--weights untrained");
   try {
     const learning::FirlWeights w = learning::load_weights(path);
     learning::apply_weights(w, *learner, path);  // checks the shape

@@ -16,18 +16,24 @@ namespace vsgrasp::runs {
 
 /// The rule in force: --rule, else controller.firl.rule.
 std::string firl_rule(const Scenario& scenario, const RunOptions& options);
-/// The learner configuration (8 inputs, 5 outputs, the rule's recipe; docs/firl.md). frozen = --freeze.
+/// controller.firl.inputs: errors_and_velocity (16 net inputs) rather than the paper's errors (8).
+bool firl_velocity_inputs(const Scenario& scenario);
+/// The learner configuration (8 or 16 inputs, 5 outputs, the rule's recipe; docs/firl.md). frozen = --freeze.
 learning::FirlConfig firl_config(const Scenario& scenario, const RunOptions& options);
 /// assets/critic/firl_critic.fll.
 std::string firl_critic_path();
-/// assets/firl/<rule>.weights.
-std::string default_weights_path(const std::string& rule);
+/// assets/firl/<rule>.weights (the paper's inputs) or assets/firl/<rule>_velocity.weights.
+std::string default_weights_path(const std::string& rule, bool velocity_inputs);
+/// The weights a run starts from: --weights (a file or "untrained"), else the default file of the rule and
+/// inputs in force.
+std::string firl_weights_path(const Scenario& scenario, const RunOptions& options);
 
 /// The per-joint speed that a net output of 1 commands [rad/s].
 control::Vector5d firl_output_speed_radps(const Scenario& scenario, const control::ArmKinematics& arm);
 
 /// The adapter settings a weights file records, so that weights meet the scaling they were trained with:
-/// controller.firl.input_scale_px and output_speed_fraction (runs/firl_servo.h), by those names.
+/// controller.firl.input_scale_px and output_speed_fraction (runs/firl_servo.h), by those names, and
+/// velocity_scale_pxps with velocity inputs.
 std::map<std::string, double> firl_adapter_settings(const Scenario& scenario);
 /// The learner's weights with the scenario's adapter settings: what `train` saves.
 learning::FirlWeights firl_weights_to_save(const learning::FirlLearner& learner, const Scenario& scenario);

@@ -100,6 +100,10 @@ ControlCommand IbvsEpisodeController::update(const control::ControllerInput& inp
   ++frames_per_step_[control::to_string(out.step)];
   servo_frames_ += out.servo_step ? 1 : 0;
   law_frames_ += out.from_servo_law ? 1 : 0;
+  if (out.servo_step && out.ibvs.status == control::ControlStatus::kOk && std::isfinite(out.ibvs.err_px)) {
+    servo_err_sum_px_ += out.ibvs.err_px;
+    ++servo_err_frames_;
+  }
   if (out.tracking_sample && std::isfinite(out.measured_err_px))
     tracking_err_px_.push_back(out.measured_err_px);
   ControlCommand cmd;
@@ -147,6 +151,8 @@ nlohmann::ordered_json IbvsEpisodeController::metrics() const {
     j["median_tracking_err_px"] = n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
   }
   j["tracking_frames"] = tracking_err_px_.size();
+  j["mean_servo_err_px"] = servo_err_frames_ ? nlohmann::ordered_json(servo_err_sum_px_ / servo_err_frames_)
+                                             : nlohmann::ordered_json();
   j["frames_per_stage"] = frames_per_step_;
   if (has_law_) {
     j["servo_frames"] = servo_frames_;

@@ -40,8 +40,9 @@ class IbvsEpisodeController : public EpisodeController {
   double grasp_time_s() const override { return stage_.grasp_time_s(); }
 
   /// Per-episode figures for results.jsonl: final_image_err_px (eq. 14 when the descent began),
-  /// median_tracking_err_px (median eq. 14 over the servoing frames after the first convergence), the
-  /// variant, the frames per stage.
+  /// median_tracking_err_px (median eq. 14 over the servoing frames after the first convergence),
+  /// mean_servo_err_px (mean eq. 14 of the servo's predicted corners over every servoing frame, hand-over
+  /// transients included: for firl the mean e of its learning steps), the variant, the frames per stage.
   nlohmann::ordered_json metrics() const override;
 
  private:
@@ -50,8 +51,10 @@ class IbvsEpisodeController : public EpisodeController {
   std::vector<double> tracking_err_px_;
   std::map<std::string, int> frames_per_step_;
   bool has_law_ = false;
-  int servo_frames_ = 0;  // frames begun in track / visual descent
-  int law_frames_ = 0;    // of those, frames whose command came from the servo law (the net)
+  int servo_frames_ = 0;           // frames begun in track / visual descent
+  int law_frames_ = 0;             // of those, frames whose command came from the servo law (the net)
+  double servo_err_sum_px_ = 0.0;  // eq. (14) of the servo's features over the servoing frames
+  int servo_err_frames_ = 0;
 };
 
 }  // namespace vsgrasp::runs

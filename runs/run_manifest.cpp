@@ -35,7 +35,7 @@ Json run_identity(const Scenario& scenario, const RunOptions& options, std::uint
   j["predictor"] = options.predictor;
   if (options.controller == "firl") {
     const std::string rule = firl_rule(scenario, options);
-    const std::string weights = options.weights.empty() ? default_weights_path(rule) : options.weights;
+    const std::string weights = firl_weights_path(scenario, options);
     j["rule"] = rule;
     j["weights"] = weights;
     j["weights_hash"] = weights == "untrained" ? "" : file_hash(weights);

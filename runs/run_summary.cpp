@@ -63,7 +63,7 @@ Json summary_header(const Scenario& scenario, const RunOptions& options, std::ui
   if (options.controller == "firl") {
     const std::string rule = firl_rule(scenario, options);
     j["rule"] = rule;
-    j["weights"] = options.weights.empty() ? default_weights_path(rule) : options.weights;
+    j["weights"] = firl_weights_path(scenario, options);
     j["frozen"] = options.freeze;
   }
   j["base_seed"] = base_seed;
@@ -113,6 +113,10 @@ Json summarise(const Json& header, const std::vector<Json>& results) {
     j["median_final_image_err_px"] = median_of(numbers(results, "final_image_err_px"));
     j["median_tracking_err_px"] = median_of(tracking);
     j["tracking_err_px"] = spread_of(tracking);
+    const auto servo_err = numbers(results, "mean_servo_err_px");
+    double sum = 0;
+    for (const double e : servo_err) sum += e;
+    j["mean_servo_err_px"] = servo_err.empty() ? Json() : Json(sum / servo_err.size());
   }
   if (header.value("controller", std::string()) == "firl") {
     std::vector<double> shares;

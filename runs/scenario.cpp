@@ -122,7 +122,9 @@ void read_controller(YamlMap m, ControllerSpec& c) {
   FirlSpec& l = c.firl;
   l.rule = f.choice("rule", l.rule, {"paper", "srv"});
   l.n_units = f.integer("n_units", l.n_units, 5, 200);
+  l.inputs = f.choice("inputs", l.inputs, {"errors", "errors_and_velocity"});
   l.input_scale_px = f.number("input_scale_px", l.input_scale_px, 0.1, 1000.0);
+  l.velocity_scale_pxps = f.number("velocity_scale_pxps", l.velocity_scale_pxps, 0.1, 100000.0);
   l.output_speed_fraction = f.number("output_speed_fraction", l.output_speed_fraction, 0.01, 1.0);
   l.learning_rate = f.number("learning_rate", l.learning_rate, 1e-9, 1.0);
   l.sigma_schedule = f.choice("sigma_schedule", l.sigma_schedule, {"eq8", "constant"});

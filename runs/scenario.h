@@ -123,9 +123,11 @@ struct JudgeSpec {
 /// The FIRL-DRNN learner's settings (`controller.firl:`, docs/firl.md). Keys a weights file fixes (rule,
 /// n_units) must match the file's.
 struct FirlSpec {
-  std::string rule = "srv";     // paper (eq. 7-13 verbatim) | srv (Gullapalli's stochastic real-valued rule)
-  int n_units = 30;             // N (paper: 30); 8 inputs and 5 outputs are fixed by the task
-  double input_scale_px = 2.0;  // net input = (s - s*) / this, per corner coordinate
+  std::string rule = "srv";  // paper (eq. 7-13 verbatim) | srv (Gullapalli's stochastic real-valued rule)
+  int n_units = 30;          // N (paper: 30); 5 outputs are fixed by the task
+  std::string inputs = "errors";  // errors: the paper's 8 | errors_and_velocity: 16 (a variant, docs/firl.md)
+  double input_scale_px = 2.0;    // net input = (s - s*) / this, per corner coordinate
+  double velocity_scale_pxps = 40.0;    // errors_and_velocity: input = (ds/dt - ds*/dt) / this
   double output_speed_fraction = 0.25;  // output 1 = this fraction of each joint's Table 1 speed
   double learning_rate = 1e-3;          // eta of eq. (13) / the SRV update
   std::string sigma_schedule = "eq8";   // eq8: sigma of eq. (8), clipped to [sigma_min, sigma_max] | constant

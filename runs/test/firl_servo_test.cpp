@@ -1,6 +1,7 @@
 // The FIRL servo adapter: it sees only perception-derived figures (the input types are checked at compile
 // time like ibvs's), its net input is in s*'s canonical corner order whatever order the detector uses,
-// a large error hands back to the grasp stage, and a pause starts a new learning segment.
+// a large error hands back to the grasp stage, and a pause starts a new learning segment. The velocity
+// inputs (a variant) follow the same order and reach the net only when asked for.
 #include <gtest/gtest.h>
 
 #include <random>
@@ -21,9 +22,9 @@ static_assert(std::is_same_v<decltype(&IbvsEpisodeController::update),
 static_assert(std::is_same_v<decltype(&FirlServo::command),
                              control::ServoCommand (FirlServo::*)(const control::IbvsOutput&, double)>);
 
-learning::FirlLearner make_learner(bool frozen) {
+learning::FirlLearner make_learner(bool frozen, int n_inputs = 8) {
   learning::FirlConfig c;
-  c.net = {12, 8, 5, learning::Activation::kTanh, learning::InputCoupling::kWeighted};
+  c.net = {12, n_inputs, 5, learning::Activation::kTanh, learning::InputCoupling::kWeighted};
   c.rule = learning::LearningRule::kSrv;
   c.sigma_from_eq8 = false;
   c.frozen = frozen;
@@ -48,6 +49,8 @@ control::IbvsOutput frame(const std::array<int, 4>& perm, double offset_px) {
     o.features_px[i] = ref[k] + offset_px * err[k];
     o.used[i] = true;
     o.reference_order[k] = i;
+    o.target_velocity_pxps[i] = Eigen::Vector2d(10.0 * k, -5.0);  // the cube's image motion, per s* corner
+    o.reference_velocity_pxps[i] = Eigen::Vector2d(2.0, 1.0 * k);
     sum += (offset_px * err[k]).norm();
   }
   o.err_px = sum / 4;
@@ -65,6 +68,31 @@ TEST(FirlServo, NetInputFollowsTheReferenceOrderNotTheDetectorOrder) {
     EXPECT_EQ(ca.qdot_radps, cb.qdot_radps) << "frame " << t;
   }
   EXPECT_EQ(sa.segments(), 1);
+}
+
+TEST(FirlServo, VelocityInputsFollowTheReferenceOrderAndReachTheNetOnlyWhenAskedFor) {
+  FirlServoSettings with_velocity;
+  with_velocity.velocity_inputs = true;
+  const auto faster = [](control::IbvsOutput o) {
+    for (auto& v : o.target_velocity_pxps) v *= 3.0;
+    return o;
+  };
+  {  // 16 inputs: the detector order does not matter, the velocities do
+    learning::FirlLearner a = make_learner(true, 16), b = make_learner(true, 16), c = make_learner(true, 16);
+    FirlServo sa(a, with_velocity, 1), sb(b, with_velocity, 1), sc(c, with_velocity, 1);
+    const auto ca = sa.command(frame({0, 1, 2, 3}, 1.0), 0.0);
+    const auto cb = sb.command(frame({3, 0, 1, 2}, 1.0), 0.0);
+    const auto cc = sc.command(faster(frame({0, 1, 2, 3}, 1.0)), 0.0);
+    ASSERT_EQ(ca.kind, control::ServoCommand::Kind::kCommand);
+    EXPECT_EQ(ca.qdot_radps, cb.qdot_radps);
+    EXPECT_GT((ca.qdot_radps - cc.qdot_radps).norm(), 1e-6) << "the velocity inputs did not reach the net";
+  }
+  {  // the paper's 8 inputs: velocities are not seen
+    learning::FirlLearner a = make_learner(true), b = make_learner(true);
+    FirlServo sa(a, FirlServoSettings{}, 1), sb(b, FirlServoSettings{}, 1);
+    EXPECT_EQ(sa.command(frame({0, 1, 2, 3}, 1.0), 0.0).qdot_radps,
+              sb.command(faster(frame({0, 1, 2, 3}, 1.0)), 0.0).qdot_radps);
+  }
 }
 
 TEST(FirlServo, LargeErrorFallsBackAndPauseStartsANewSegment) {

@@ -6,7 +6,9 @@
 
 #include <cstdlib>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "tests/support/cli_runner.h"
 
@@ -41,6 +43,28 @@ TEST(CliFirl, TrainIsReproducibleAndResumesAfterKillToTheSameWeights) {
   const auto curve = read_lines(dir / "a" / "learning_curve.csv");
   EXPECT_EQ(curve.at(0), "step,episode,time_s,e_px,de_px,r,sigma,max_abs_w");
   EXPECT_GT(curve.size(), 50u);
+  // the weights record the adapter settings; results' mean_servo_err_px is the mean e of the learning steps
+  EXPECT_NE(read_file(dir / "a" / "weights.ckpt").find("\ninput_scale_px 0x1p+1\n"), std::string::npos);
+  std::map<int, std::pair<double, int>> curve_err;  // episode -> (sum of e, steps)
+  for (std::size_t i = 1; i < curve.size(); ++i) {
+    std::istringstream row(curve[i]);
+    std::string step, episode, time, e;
+    std::getline(row, step, ',');
+    std::getline(row, episode, ',');
+    std::getline(row, time, ',');
+    std::getline(row, e, ',');
+    auto& [sum, n] = curve_err[std::stoi(episode)];
+    sum += std::stod(e);
+    ++n;
+  }
+  for (const auto& text : read_lines(dir / "a" / "results.jsonl")) {
+    const auto r = nlohmann::json::parse(text);
+    const auto it = curve_err.find(r["episode"].get<int>());
+    if (it == curve_err.end()) continue;
+    ASSERT_TRUE(r["mean_servo_err_px"].is_number()) << text;
+    const double from_curve = it->second.first / it->second.second;
+    EXPECT_NEAR(r["mean_servo_err_px"].get<double>(), from_curve, 0.05 * from_curve) << text;
+  }
 
   // kill -9 once the first checkpoint exists, then resume
   std::string cmd = "cd ";
@@ -106,31 +130,30 @@ struct BadFirl {
 };
 void PrintTo(const BadFirl& c, std::ostream* os) { *os << c.name; }
 
+/// A weights file of an srv net with `units` units, 8 inputs, 5 outputs and zero weights.
+std::string zero_srv_weights(int units, const std::string& version, const std::string& adapter_block) {
+  std::string text =
+      "vsgrasp-firl-weights " + version + "\nrule srv\nactivation tanh\ninput_coupling weighted\nn_units " +
+      std::to_string(units) + "\nn_inputs 8\nn_outputs 5\nstep_count 0\nbaseline 0x0p+0\n" + adapter_block +
+      "weights " + std::to_string(units) + " " + std::to_string(units + 8) + "\n";
+  for (int i = 0; i < units; ++i) {
+    for (int j = 0; j < units + 8; ++j) text += j ? " 0x0p+0" : "0x0p+0";
+    text += "\n";
+  }
+  return text + "end\n";
+}
+
 class CliFirlBadInput : public ::testing::TestWithParam<BadFirl> {};
 
 TEST_P(CliFirlBadInput, ExitsTwoNamingTheProblemAndWritesNothing) {
   const BadFirl& c = GetParam();
   ScratchDir dir("firl_bad");
   const fs::path scenario = short_scenario(dir, c.yaml_extra);
-  // a weights file of another shape: 6 units
-  std::string small =
-      "vsgrasp-firl-weights 1\nrule srv\nactivation tanh\ninput_coupling weighted\n"
-      "n_units 6\nn_inputs 8\nn_outputs 5\nstep_count 0\nbaseline 0x0p+0\nweights 6 14\n";
-  for (int i = 0; i < 6; ++i) {
-    for (int j = 0; j < 14; ++j) small += j ? " 0x0p+0" : "0x0p+0";
-    small += "\n";
-  }
-  write_file(dir / "small.weights", small + "end\n");
-  // the right shape, trained with input_scale_px 5 (the scenario default is 2)
-  std::string other_scale =
-      "vsgrasp-firl-weights 2\nrule srv\nactivation tanh\ninput_coupling weighted\n"
-      "n_units 30\nn_inputs 8\nn_outputs 5\nstep_count 0\nbaseline 0x0p+0\n"
-      "adapter 2\ninput_scale_px 0x1.4p+2\noutput_speed_fraction 0x1p-2\nweights 30 38\n";
-  for (int i = 0; i < 30; ++i) {
-    for (int j = 0; j < 38; ++j) other_scale += j ? " 0x0p+0" : "0x0p+0";
-    other_scale += "\n";
-  }
-  write_file(dir / "other_scale.weights", other_scale + "end\n");
+  // a weights file of another shape (6 units), and one of the right shape trained with input_scale_px 5
+  // (the scenario default is 2)
+  write_file(dir / "small.weights", zero_srv_weights(6, "1", ""));
+  write_file(dir / "other_scale.weights",
+             zero_srv_weights(30, "2", "adapter 2\ninput_scale_px 0x1.4p+2\noutput_speed_fraction 0x1p-2\n"));
   std::vector<std::string> args;
   if (c.train) {
     args = {"train", "--scenario", scenario.string(), "--episodes", "1", "--out", "out"};
@@ -163,6 +186,18 @@ INSTANTIATE_TEST_SUITE_P(
                 "",
                 {"other_scale.weights", "controller.firl.input_scale_px: 5", "has 2"},
                 true},
+        BadFirl{"UnknownInputs",
+                {"--weights", "untrained"},
+                "controller: {firl: {inputs: pixels}}\n",
+                {"controller.firl.inputs", "errors_and_velocity"}},
+        BadFirl{"VelocityInputsWithAnEightInputNet",
+                {"--weights", "other_scale.weights"},
+                "controller: {firl: {inputs: errors_and_velocity}}\n",
+                {"other_scale.weights", "8 inputs", "16 inputs"}},
+        BadFirl{"VelocityInputsHaveNoShippedWeights",
+                {},
+                "controller: {firl: {inputs: errors_and_velocity}}\n",
+                {"no shipped weights", "srv_velocity.weights", "vsgrasp train"}},
         BadFirl{"UnknownRule", {"--rule", "adam"}, "", {"--rule", "adam"}},
         BadFirl{"RuleInScenario", {}, "controller: {firl: {rule: adam}}\n", {"controller.firl.rule", "srv"}},
         BadFirl{"NegativeLearningRate",
