@@ -105,6 +105,12 @@ learning::FirlWeights firl_weights_to_save(const learning::FirlLearner& learner,
 
 void check_firl_adapter(const learning::FirlWeights& weights, const Scenario& scenario,
                         const std::string& source) {
+  const double biggest = weights.weights.size() ? weights.weights.cwiseAbs().maxCoeff() : 0.0;
+  if (biggest > scenario.controller.firl.max_abs_weight)
+    throw ScenarioError("weights file " + source + " holds a weight of magnitude " + shortest(biggest) +
+                        ", above " + where(scenario) + "'s controller.firl.max_abs_weight " +
+                        shortest(scenario.controller.firl.max_abs_weight) +
+                        " (every episode would end learner_diverged at its first step; raise the limit)");
   const auto mine = firl_adapter_settings(scenario);
   if (weights.adapter.empty()) {
     std::cerr << "vsgrasp: warning: weights file " << source

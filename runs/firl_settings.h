@@ -37,9 +37,9 @@ control::Vector5d firl_output_speed_radps(const Scenario& scenario, const contro
 std::map<std::string, double> firl_adapter_settings(const Scenario& scenario);
 /// The learner's weights with the scenario's adapter settings: what `train` saves.
 learning::FirlWeights firl_weights_to_save(const learning::FirlLearner& learner, const Scenario& scenario);
-/// Refuses weights trained with other adapter settings than the scenario's: ScenarioError (exit 2) naming
-/// `source`, the key, both values and the fix. A file that records none (format 1) is accepted with a
-/// warning on stderr, since nothing can be checked.
+/// Refuses weights trained with other adapter settings than the scenario's, or holding a weight above
+/// controller.firl.max_abs_weight: ScenarioError (exit 2) naming `source`, the key, both values and the fix.
+/// A file that records none (format 1) is accepted with a warning on stderr, since nothing can be checked.
 void check_firl_adapter(const learning::FirlWeights& weights, const Scenario& scenario,
                         const std::string& source);
 
