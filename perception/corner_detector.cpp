@@ -48,18 +48,26 @@ CornerDetector::CornerDetector(const CornerDetectorOptions& options)
     throw std::invalid_argument(msg.str());
   }
   if (!(options_.chroma_tolerance > 0) || !(options_.max_edge_rms_px > 0) ||
-      !(options_.max_edge_dev_px > 0) || options_.search_half_width_px < 1)
+      !(options_.max_edge_dev_px > 0) || options_.search_half_width_px < 1 ||
+      !(options_.max_whitening >= 0 && options_.max_whitening < 1))
     throw std::invalid_argument(
-        "CornerDetector: chroma_tolerance, max_edge_rms_px, max_edge_dev_px must be > 0 and "
-        "search_half_width_px >= 1");
+        "CornerDetector: chroma_tolerance, max_edge_rms_px, max_edge_dev_px must be > 0, "
+        "search_half_width_px >= 1 and max_whitening in [0, 1)");
   const Eigen::Vector3d chroma = (f / fs).cast<double>();
+  const Eigen::Vector3d to_grey = Eigen::Vector3d::Constant(1.0 / 3.0) - chroma;
+  // distance of a chromaticity from face_rgb's, or from its segment towards grey (max_whitening > 0)
+  const auto distance = [&](const Eigen::Vector3d& q) {
+    if (!(options_.max_whitening > 0) || to_grey.squaredNorm() == 0) return (q - chroma).norm();
+    const double t =
+        std::clamp((q - chroma).dot(to_grey) / to_grey.squaredNorm(), 0.0, options_.max_whitening);
+    return (q - chroma - t * to_grey).norm();
+  };
   for (int r = 0; r < 32; ++r)
     for (int g = 0; g < 32; ++g)
       for (int b = 0; b < 32; ++b) {
         const Eigen::Vector3d c(r * 8 + 3.5, g * 8 + 3.5, b * 8 + 3.5);  // bin centre
         const double s = c.sum();
-        const bool face =
-            s >= options_.min_channel_sum && (c / s - chroma).norm() <= options_.chroma_tolerance;
+        const bool face = s >= options_.min_channel_sum && distance(c / s) <= options_.chroma_tolerance;
         lut_[(r << 10) | (g << 5) | b] = face ? 255 : 0;
       }
   if (options_.method == CornerMethod::kShading) shaded_.emplace(options_);
@@ -239,6 +247,13 @@ CornerDetection CornerDetector::detect(const RgbImageView& image) {
   for (int k = 0; k < 4; ++k) det.edge_rms_px[k] = fits[k].rms_px;
 
   // 7. is the outline a clean quad? Edge residuals, gaps, and dark occluder pixels just outside the edges.
+  const auto looks_grey = [&](const std::uint8_t* px) {
+    if (!(options_.occluder_grey_tolerance > 0)) return true;
+    const double s = px[0] + px[1] + px[2];
+    if (s < 3) return true;  // black: no chromaticity to judge
+    return (Eigen::Vector3d(px[0], px[1], px[2]) / s - Eigen::Vector3d::Constant(1.0 / 3.0)).norm() <=
+           options_.occluder_grey_tolerance;
+  };
   det.status = FaceStatus::kOccluded;
   for (int k = 0; k < 4; ++k) {
     const EdgeFit& f = fits[k];
@@ -257,7 +272,7 @@ CornerDetection CornerDetector::detect(const RgbImageView& image) {
       const int u = static_cast<int>(std::lround(p.x())), v = static_cast<int>(std::lround(p.y()));
       if (u < 0 || v < 0 || u >= w || v >= h) continue;
       const std::uint8_t* px = image.pixel(u, v);
-      if (std::max({px[0], px[1], px[2]}) <= options_.occluder_max_value) ++dark;
+      if (std::max({px[0], px[1], px[2]}) <= options_.occluder_max_value && looks_grey(px)) ++dark;
     }
     if (dark > options_.max_dark_samples) {
       det.reason = "dark occluder next to an edge";

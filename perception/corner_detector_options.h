@@ -130,8 +130,12 @@ struct CornerDetectorOptions {
   /// shading that scales all channels alike does not matter. Must differ clearly from the cube's sides,
   /// the tray, the table and the background.
   Eigen::Vector3f face_rgb = Eigen::Vector3f(0.1f, 0.8f, 0.2f);
-  /// A pixel belongs to the face when its chromaticity lies within this Euclidean distance of face_rgb's.
+  /// A pixel belongs to the face when its chromaticity lies within this Euclidean distance of face_rgb's,
+  /// or, with max_whitening > 0, of the segment from face_rgb's chromaticity towards grey, at most
+  /// max_whitening of the way (a lit face: white ambient light and highlights add grey). 0: the point only
+  /// (flat shading; the runner sets 0.6 for `scene.lighting: lit`). In [0, 1).
   double chroma_tolerance = 0.07;
+  double max_whitening = 0.0;
   /// Pixels with r + g + b below this (0..765) are too dark to judge and count as not-face.
   int min_channel_sum = 40;
   /// Blobs smaller than this [px] are not a face (kNotFound).
@@ -150,7 +154,11 @@ struct CornerDetectorOptions {
   double max_missing_fraction = 0.1;
   /// Occluder test: pixels probed occluder_probe_px outside each edge whose largest channel is at most
   /// occluder_max_value (0..255) are dark, i.e. a finger; more than max_dark_samples on an edge → kOccluded.
+  /// With occluder_grey_tolerance > 0 a dark pixel counts only when its chromaticity is within that of
+  /// grey (the gripper is dark grey): a shadow on the tray or a dim side face keeps its colour (the runner
+  /// sets 0.07 for `scene.lighting: lit`). 0: every dark pixel counts (flat shading has no shadows).
   int occluder_max_value = 60;
+  double occluder_grey_tolerance = 0.0;
   double occluder_probe_px = 2.5;
   int max_dark_samples = 2;
   /// Another face-coloured blob larger than this fraction of the largest means the face is split by

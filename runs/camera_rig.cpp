@@ -123,6 +123,10 @@ perception::CornerDetectorOptions detector_options(const Scenario& scenario) {
     options.model.cube_size_m = Eigen::Vector3d(sx, sy, scenario.cube.size_m[2]);
   } else {
     options.face_rgb = rgb_of(scene.cube_top_rgb);
+    if (scene.lighting == "lit") {
+      options.max_whitening = kLitTopColourWhitening;  // white ambient light and highlights
+      options.occluder_grey_tolerance = 0.07;          // shadows and dim sides are dark but coloured
+    }
   }
   return options;
 }

@@ -1,6 +1,7 @@
 #include "runs/scenario.h"
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <sstream>
@@ -154,10 +155,18 @@ std::string rgb_text(const std::vector<double>& rgb) {
 
 /// The segmented colour must differ in chromaticity from its neighbours by twice the detector's
 /// tolerance (perception::CornerDetectorOptions::chroma_tolerance = 0.07).
+/// With whitening > 0 (a lit top colour) the distance is to the segment from rgb's chromaticity towards grey,
+/// up to that fraction of the way (what the top-colour detector accepts in a lit scene).
 void check_colour_apart(const std::string& where, const std::string& key, const std::vector<double>& rgb,
-                        const std::string& other_key, const std::vector<double>& other) {
+                        const std::string& other_key, const std::vector<double>& other,
+                        double whitening = 0) {
   constexpr double kMinChromaDistance = 0.14;
-  const double d = (chromaticity(rgb) - chromaticity(other)).norm();
+  const Eigen::Vector3d c = chromaticity(rgb), o = chromaticity(other);
+  const Eigen::Vector3d to_grey = Eigen::Vector3d::Constant(1.0 / 3.0) - c;
+  const double t = to_grey.squaredNorm() > 0
+                       ? std::clamp((o - c).dot(to_grey) / to_grey.squaredNorm(), 0.0, whitening)
+                       : 0.0;
+  const double d = (o - c - t * to_grey).norm();
   if (d < kMinChromaDistance) {
     std::ostringstream msg;
     msg << where << ": key '" << key << "' " << rgb_text(rgb) << " is too close in colour to '" << other_key
@@ -188,9 +197,10 @@ void validate_camera_and_scene(const Scenario& s, const std::string& where) {
                           ": key 'perception.method' is 'top_colour', but 'scene.cube_top_rgb' is 'same' "
                           "(a one-colour cube has no top colour to segment): use perception.method: "
                           "shading, or give the top face its own colour");
-    check_colour_apart(where, "scene.cube_top_rgb", sc.cube_top_rgb, "scene.cube_rgb", sc.cube_rgb);
-    check_colour_apart(where, "scene.cube_top_rgb", sc.cube_top_rgb, "scene.tray_rgb", sc.tray_rgb);
-    check_colour_apart(where, "scene.cube_top_rgb", sc.cube_top_rgb, "scene.table_rgb", sc.table_rgb);
+    const double w = sc.lighting == "lit" ? kLitTopColourWhitening : 0.0;
+    check_colour_apart(where, "scene.cube_top_rgb", sc.cube_top_rgb, "scene.cube_rgb", sc.cube_rgb, w);
+    check_colour_apart(where, "scene.cube_top_rgb", sc.cube_top_rgb, "scene.tray_rgb", sc.tray_rgb, w);
+    check_colour_apart(where, "scene.cube_top_rgb", sc.cube_top_rgb, "scene.table_rgb", sc.table_rgb, w);
   } else {
     if (s.perception.method == "model" && !sc.cube_top_rgb.empty())
       throw ScenarioError(where +

@@ -66,6 +66,10 @@ struct CameraSpec {
 /// shadows from one directional light whose elevation, azimuth and intensity are drawn per episode from
 /// these intervals; flat: one colour per face, lit per vertex by a fixed light (the published figures:
 /// published_look()).
+/// How far towards grey a lit top face's chromaticity may be whitened (white ambient light, highlights) and
+/// still be the top colour: the top-colour detector's max_whitening in a lit scene, and the colour checks'.
+constexpr double kLitTopColourWhitening = 0.6;
+
 struct SceneSpec {
   std::string lighting = "lit";
   /// lit: "world": a directional light fixed in the cell (elevation, azimuth below); "camera": a point

@@ -1,5 +1,6 @@
 // Corner detection on rendered images against the analytic projection of the cube's top corners, and the
-// refusals: face cut by the border, hidden in part by a finger, absent.
+// refusals: face cut by the border, hidden in part by a finger, absent. A lit face (whitened towards
+// grey) next to a coloured shadow is found with the lit-scene options; a dark grey strip is still a finger.
 #include <gtest/gtest.h>
 
 #include <iostream>
@@ -241,6 +242,54 @@ TEST(CornerDetector, SyntheticQuadsWithoutRenderer) {
   }
   EXPECT_LE(std::sqrt(ss / 200), 0.3);
   EXPECT_LE(mx, 1.0);
+}
+
+// A face of the lit renderer's colour (the flat (0.1, 0.8, 0.2) whitened 20 % towards grey, as measured on
+// a lit frame) on a blue tray, with a dark strip 1–6 px beyond its right edge: a bluish shadow or a grey
+// finger.
+TEST(CornerDetector, LitFaceBesideAShadowIsFoundAndAGreyStripIsStillAFinger) {
+  const int w = 320, h = 240;
+  const std::array<Eigen::Vector2d, 4> q = {Eigen::Vector2d(121.3, 80.6), Eigen::Vector2d(201.7, 83.2),
+                                            Eigen::Vector2d(199.1, 161.4), Eigen::Vector2d(118.8, 158.9)};
+  const auto image = [&](std::array<std::uint8_t, 3> strip) {
+    std::vector<std::uint8_t> rgb(w * h * 3);
+    for (int v = 0; v < h; ++v)
+      for (int u = 0; u < w; ++u) {
+        double right = 1e9;  // signed distance beyond the right edge (q1 -> q2)
+        bool in = true;
+        for (int k = 0; k < 4; ++k) {
+          const Eigen::Vector2d e = q[(k + 1) % 4] - q[k], p = Eigen::Vector2d(u, v) - q[k];
+          const double cross = e.x() * p.y() - e.y() * p.x();
+          in &= cross > 0;
+          if (k == 1) right = -cross / e.norm();
+        }
+        const bool beside = !in && right > 1 && right < 6 && v > 86 && v < 158;
+        const std::array<std::uint8_t, 3> c = in       ? std::array<std::uint8_t, 3>{48, 215, 72}
+                                              : beside ? strip
+                                                       : std::array<std::uint8_t, 3>{90, 100, 160};
+        std::copy(c.begin(), c.end(), &rgb[3 * (v * w + u)]);
+      }
+    return rgb;
+  };
+  const std::array<std::uint8_t, 3> shadow = {20, 26, 52}, finger = {28, 28, 28};
+  CornerDetectorOptions lit;
+  lit.max_whitening = 0.6;
+  lit.occluder_grey_tolerance = 0.07;
+  auto img = image(shadow);
+  EXPECT_FALSE(CornerDetector{}.detect(RgbImageView{img.data(), w, h, 0}).complete)
+      << "the flat colour's tolerance alone should miss the whitened face";
+  const CornerDetection found = CornerDetector{lit}.detect(RgbImageView{img.data(), w, h, 0});
+  ASSERT_TRUE(found.complete) << to_string(found.status) << ": " << found.reason;
+  for (double e : corner_errors(found, q)) EXPECT_LE(e, 1.0);
+  CornerDetectorOptions no_grey_test = lit;
+  no_grey_test.occluder_grey_tolerance = 0.0;
+  EXPECT_EQ(CornerDetector{no_grey_test}.detect(RgbImageView{img.data(), w, h, 0}).status,
+            FaceStatus::kOccluded)
+      << "without the grey test the shadow counts as a finger";
+  img = image(finger);
+  EXPECT_EQ(CornerDetector{lit}.detect(RgbImageView{img.data(), w, h, 0}).status, FaceStatus::kOccluded);
+  lit.max_whitening = 1.0;
+  EXPECT_THROW(CornerDetector{lit}, std::invalid_argument);
 }
 
 TEST(CornerDetector, RejectsBadInput) {

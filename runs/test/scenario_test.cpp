@@ -215,6 +215,13 @@ TEST_F(ScenarioFile, SceneAndSensorValuesAreChecked) {
       "perception: {method: top_colour}\n");  // the tray as green as the top face
   EXPECT_NE(msg.find("too close in colour"), std::string::npos) << msg;
   EXPECT_NE(msg.find("scene.tray_rgb"), std::string::npos) << msg;
+  // a pale green top: apart from the beige table in flat shading, but a lit top whitens towards grey, the
+  // way the top-colour detector then accepts, and reaches the table's chromaticity
+  const std::string pale = "cube_top_rgb: [0.3, 0.6, 0.3]}\nperception: {method: top_colour}\n";
+  msg = error_of("scene: {lighting: lit, " + pale);
+  EXPECT_NE(msg.find("too close in colour"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("scene.table_rgb"), std::string::npos) << msg;
+  EXPECT_NO_THROW(load_scenario(write("scene: {lighting: flat, " + pale)));
   msg = error_of("scene: {light_intensity: -1}\n");
   EXPECT_NE(msg.find("'scene.light_intensity'"), std::string::npos) << msg;
 }
