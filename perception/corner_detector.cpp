@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "perception/face_geometry.h"
+#include "perception/whitened_chromaticity.h"
 
 namespace vsgrasp::perception {
 namespace {
@@ -54,20 +55,14 @@ CornerDetector::CornerDetector(const CornerDetectorOptions& options)
         "CornerDetector: chroma_tolerance, max_edge_rms_px, max_edge_dev_px must be > 0, "
         "search_half_width_px >= 1 and max_whitening in [0, 1)");
   const Eigen::Vector3d chroma = (f / fs).cast<double>();
-  const Eigen::Vector3d to_grey = Eigen::Vector3d::Constant(1.0 / 3.0) - chroma;
-  // distance of a chromaticity from face_rgb's, or from its segment towards grey (max_whitening > 0)
-  const auto distance = [&](const Eigen::Vector3d& q) {
-    if (!(options_.max_whitening > 0) || to_grey.squaredNorm() == 0) return (q - chroma).norm();
-    const double t =
-        std::clamp((q - chroma).dot(to_grey) / to_grey.squaredNorm(), 0.0, options_.max_whitening);
-    return (q - chroma - t * to_grey).norm();
-  };
   for (int r = 0; r < 32; ++r)
     for (int g = 0; g < 32; ++g)
       for (int b = 0; b < 32; ++b) {
         const Eigen::Vector3d c(r * 8 + 3.5, g * 8 + 3.5, b * 8 + 3.5);  // bin centre
         const double s = c.sum();
-        const bool face = s >= options_.min_channel_sum && distance(c / s) <= options_.chroma_tolerance;
+        const bool face =
+            s >= options_.min_channel_sum &&
+            distance_to_whitened(c / s, chroma, options_.max_whitening) <= options_.chroma_tolerance;
         lut_[(r << 10) | (g << 5) | b] = face ? 255 : 0;
       }
   if (options_.method == CornerMethod::kShading) shaded_.emplace(options_);

@@ -6,6 +6,7 @@
 #include <numbers>
 #include <sstream>
 
+#include "perception/whitened_chromaticity.h"
 #include "runs/scenario_overrides.h"
 #include "sim/sensor/lens_distortion.h"
 
@@ -161,12 +162,7 @@ void check_colour_apart(const std::string& where, const std::string& key, const 
                         const std::string& other_key, const std::vector<double>& other,
                         double whitening = 0) {
   constexpr double kMinChromaDistance = 0.14;
-  const Eigen::Vector3d c = chromaticity(rgb), o = chromaticity(other);
-  const Eigen::Vector3d to_grey = Eigen::Vector3d::Constant(1.0 / 3.0) - c;
-  const double t = to_grey.squaredNorm() > 0
-                       ? std::clamp((o - c).dot(to_grey) / to_grey.squaredNorm(), 0.0, whitening)
-                       : 0.0;
-  const double d = (o - c - t * to_grey).norm();
+  const double d = perception::distance_to_whitened(chromaticity(other), chromaticity(rgb), whitening);
   if (d < kMinChromaDistance) {
     std::ostringstream msg;
     msg << where << ": key '" << key << "' " << rgb_text(rgb) << " is too close in colour to '" << other_key

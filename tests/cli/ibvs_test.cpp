@@ -78,6 +78,21 @@ TEST(CliIbvs, DefaultLookLitWithShadowsAndTheModelDetectorGrasps) {
   EXPECT_GT(first["frames_with_face"].get<int>(), 100) << first.dump(2);
 }
 
+// The default lit scene with shadows and a green top found by the top-colour detector: before the lit-scene
+// options (whitened top colour, grey-only occluder test) no face was ever found (target_lost).
+TEST(CliIbvs, LitSceneWithATopColourGrasps) {
+  ScratchDir dir("ibvs_lit_top_colour");
+  const CliResult r = run_cli(dir.path(), {"run", "--controller", "ibvs", "--episodes", "2", "--seed", "4",
+                                           "--set", "scene.cube_top_rgb=[0.1, 0.8, 0.2]", "--set",
+                                           "perception.method=top_colour", "--quiet", "--out", "out"});
+  ASSERT_EQ(r.exit_code, 0) << r.describe();
+  const auto summary = nlohmann::json::parse(read_file(dir / "out" / "summary.json"));
+  EXPECT_EQ(summary["successes"], 2) << read_file(dir / "out" / "results.jsonl");
+  const auto first = nlohmann::json::parse(read_lines(dir / "out" / "results.jsonl").at(0));
+  EXPECT_TRUE(first.contains("light_elevation_deg")) << first.dump(2);
+  EXPECT_GT(first["frames_with_face"].get<int>(), 100) << first.dump(2);
+}
+
 // A shuttle table turning back while the hand descends blind: in seed 5's episode 2 the tray turns at the
 // reach band's inner edge just before the face is lost. Without the grasp stage's fold-back at the band's
 // edge the hand goes on along the old motion and closes 4 cm beside the cube (outcome `dropped`: checked
