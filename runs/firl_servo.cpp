@@ -9,7 +9,7 @@ FirlServo::FirlServo(learning::FirlLearner& learner, const FirlServoSettings& se
     : learner_(learner),
       settings_(settings),
       rng_(noise_seed),
-      x_(Eigen::VectorXd::Zero(settings.velocity_inputs ? 16 : 8)) {}
+      x_(Eigen::VectorXd::Zero(firl_input_count(settings.velocity_inputs))) {}
 
 void FirlServo::pause(double) { in_segment_ = false; }
 
@@ -31,8 +31,8 @@ control::ServoCommand FirlServo::command(const control::IbvsOutput& ibvs, double
     if (settings_.velocity_inputs) {
       const Eigen::Vector2d v =
           (ibvs.target_velocity_pxps[i] - ibvs.reference_velocity_pxps[i]) / settings_.velocity_scale_pxps;
-      x_(8 + 2 * k) = v.x();
-      x_(8 + 2 * k + 1) = v.y();
+      x_(2 * control::kNumCorners + 2 * k) = v.x();
+      x_(2 * control::kNumCorners + 2 * k + 1) = v.y();
     }
   }
   const double e = ibvs.err_px;  // eq. (14), predicted corners vs s*

@@ -20,6 +20,11 @@
 
 namespace vsgrasp::runs {
 
+/// The net's input count: x, y of the 4 corners' errors (8), and of their velocities with velocity_inputs.
+constexpr int firl_input_count(bool velocity_inputs) {
+  return (velocity_inputs ? 4 : 2) * control::kNumCorners;
+}
+
 struct FirlServoSettings {
   double input_scale_px = 20.0;
   bool velocity_inputs = false;  // the net has 16 inputs (errors, then velocities) instead of 8

@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "learning/fuzzy_critic.h"
+#include "runs/firl_servo.h"
 #include "runs/scenario_error.h"
 
 namespace vsgrasp::runs {
@@ -28,8 +29,8 @@ learning::FirlConfig firl_config(const Scenario& scenario, const RunOptions& opt
   const FirlSpec& f = scenario.controller.firl;
   learning::FirlConfig c;
   c.net.n_units = f.n_units;
-  c.net.n_inputs = firl_velocity_inputs(scenario) ? 16 : 8;  // x, y error of the 4 corners (+ velocities)
-  c.net.n_outputs = control::kNumArmJoints;                  // the RV-M2's 5 joints
+  c.net.n_inputs = firl_input_count(firl_velocity_inputs(scenario));
+  c.net.n_outputs = control::kNumArmJoints;  // the RV-M2's 5 joints
   c.rule = learning::learning_rule_from_string(firl_rule(scenario, options));
   c.learning_rate = f.learning_rate;
   c.initial_weight_stddev = f.init_weight_std;
@@ -103,8 +104,8 @@ learning::FirlWeights firl_weights_to_save(const learning::FirlLearner& learner,
   return w;
 }
 
-void check_firl_adapter(const learning::FirlWeights& weights, const Scenario& scenario,
-                        const std::string& source) {
+void check_firl_weights_fit(const learning::FirlWeights& weights, const Scenario& scenario,
+                            const std::string& source) {
   const double biggest = weights.weights.size() ? weights.weights.cwiseAbs().maxCoeff() : 0.0;
   if (biggest > scenario.controller.firl.max_abs_weight)
     throw ScenarioError("weights file " + source + " holds a weight of magnitude " + shortest(biggest) +
@@ -155,7 +156,7 @@ learning::FirlWeights initial_firl_weights(const Scenario& scenario, const RunOp
   try {
     const learning::FirlWeights w = learning::load_weights(path);
     learning::apply_weights(w, *learner, path);  // checks the shape
-    check_firl_adapter(w, scenario, path);
+    check_firl_weights_fit(w, scenario, path);
     return w;
   } catch (const learning::WeightsFileError& e) {
     throw ScenarioError(std::string("--weights: ") + e.what());

@@ -40,8 +40,8 @@ learning::FirlWeights firl_weights_to_save(const learning::FirlLearner& learner,
 /// Refuses weights trained with other adapter settings than the scenario's, or holding a weight above
 /// controller.firl.max_abs_weight: ScenarioError (exit 2) naming `source`, the key, both values and the fix.
 /// A file that records none (format 1) is accepted with a warning on stderr, since nothing can be checked.
-void check_firl_adapter(const learning::FirlWeights& weights, const Scenario& scenario,
-                        const std::string& source);
+void check_firl_weights_fit(const learning::FirlWeights& weights, const Scenario& scenario,
+                            const std::string& source);
 
 /// A learner built from the scenario (initial weights drawn from `init_seed`), checked and ready.
 /// Throws ScenarioError naming the scenario file and the key for values the learner refuses.

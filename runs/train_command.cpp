@@ -86,7 +86,7 @@ void train(const TrainArgs& args) {
     try {
       const learning::FirlWeights w = learning::load_weights(args.init_weights);
       learning::apply_weights(w, *learner, args.init_weights);
-      check_firl_adapter(w, scenario, args.init_weights);
+      check_firl_weights_fit(w, scenario, args.init_weights);
     } catch (const learning::WeightsFileError& e) {
       throw ScenarioError(std::string("--init: ") + e.what());
     }
