@@ -17,6 +17,7 @@
 #include "runs/run_output.h"
 #include "runs/scenario.h"
 #include "runs/scenario_error.h"
+#include "runs/scenario_overrides.h"
 #include "runs/seeding.h"
 #include "sim/render/renderer.h"
 #include "sim/urdf_model.h"
@@ -28,7 +29,8 @@ namespace fs = std::filesystem;
 
 struct TrainArgs {
   std::string scenario_file;
-  std::string rule;  // empty: the scenario's controller.firl.rule
+  std::vector<std::string> sets;  // --set KEY=VALUE, in order
+  std::string rule;               // empty: the scenario's controller.firl.rule
   int episodes = 100;
   std::uint64_t seed = 1;
   std::string out_dir;
@@ -44,13 +46,14 @@ constexpr const char* kResults = "results.jsonl";
 
 /// What identifies a training: resuming with other settings would silently mix two configurations.
 nlohmann::ordered_json identity(const TrainArgs& a, const Scenario& s, const std::string& rule) {
-  return {{"scenario_file", s.file},
-          {"scenario_hash", file_hash(s.file)},
-          {"rule", rule},
-          {"episodes", a.episodes},
-          {"seed", a.seed},
-          {"init", a.init_weights},
-          {"init_hash", file_hash(a.init_weights)}};
+  nlohmann::ordered_json id = {{"scenario_file", s.file}, {"scenario_hash", file_hash(s.file)}};
+  if (!a.sets.empty()) id["set"] = a.sets;  // absent without --set: older checkpoints still resume
+  id["rule"] = rule;
+  id["episodes"] = a.episodes;
+  id["seed"] = a.seed;
+  id["init"] = a.init_weights;
+  id["init_hash"] = file_hash(a.init_weights);
+  return id;
 }
 
 void append_and_sync(const fs::path& path, const std::string& text) {
@@ -70,7 +73,9 @@ std::string clock_text(double s) {
 
 void train(const TrainArgs& args) {
   // everything is checked before any output exists
-  Scenario scenario = args.scenario_file.empty() ? default_scenario() : load_scenario(args.scenario_file);
+  std::vector<ScenarioOverride> overrides;
+  for (const auto& s : args.sets) overrides.push_back(parse_override(s));
+  Scenario scenario = load_scenario(args.scenario_file, overrides);
   validate(scenario);
   RunOptions options;
   options.controller = "firl";
@@ -201,6 +206,7 @@ void train(const TrainArgs& args) {
   summary["commit"] = commit;
   summary["identity"] = id;
   summary["scenario"] = scenario.name;
+  summary["scenario_resolved"] = scenario.resolved;  // every key as trained, --set and defaults included
   summary["wall_s"] = wall;
   summary["learning_steps"] = f.steps;
   summary["mean_err_first_10pct_px"] = f.first_mean_err_px;
@@ -227,6 +233,9 @@ void add_train_command(CLI::App& app) {
   cmd->add_option("--scenario", args->scenario_file,
                   "scenario YAML (default: the built-in set-up: paper motion, lit scene with shadows, "
                   "one-colour cube, model detector)");
+  cmd->add_option(
+      "--set", args->sets,
+      "override a scenario key, KEY=VALUE (repeatable), e.g. --set controller.firl.learning_rate=5e-4");
   cmd->add_option("--rule", args->rule, "learning rule (default: the scenario's controller.firl.rule)")
       ->check(CLI::IsMember({"paper", "srv"}));
   cmd->add_option("--episodes", args->episodes, "episodes")

@@ -121,6 +121,32 @@ TEST(CliFirl, DivergedLearnerEndsTheEpisodeAndTheRunGoesOn) {
   }
 }
 
+// `train --set` trains under the overridden key: the weights and summary.json record it, and a resume
+// with other overrides is refused (it would mix two configurations in one training).
+TEST(CliFirl, TrainSetOverridesAKeyAndResumeRefusesOtherOverrides) {
+  ScratchDir dir("firl_train_set");
+  const fs::path scenario = short_scenario(dir);
+  std::vector<std::string> args = train_args(scenario, "a", 1);
+  args.insert(args.end(), {"--set", "controller.firl.input_scale_px=5"});
+  const CliResult r = run_cli(dir.path(), args);
+  ASSERT_EQ(r.exit_code, 0) << r.describe();
+  EXPECT_NE(read_file(dir / "a" / "weights.ckpt").find("\ninput_scale_px 0x1.4p+2\n"), std::string::npos);
+  const auto summary = nlohmann::json::parse(read_file(dir / "a" / "summary.json"));
+  EXPECT_EQ(summary["scenario_resolved"]["controller"]["firl"]["input_scale_px"].get<double>(), 5.0);
+  EXPECT_EQ(summary["identity"]["set"], nlohmann::json::array({"controller.firl.input_scale_px=5"}));
+
+  // a checkpoint of that training, resumed with another --set
+  fs::create_directories(dir / "b.partial");
+  nlohmann::json state = {{"identity", summary["identity"]}, {"next_episode", 0}};
+  write_file(dir / "b.partial" / "train_state.json", state.dump());
+  std::vector<std::string> other = train_args(scenario, "b", 1);
+  other.insert(other.end(), {"--set", "controller.firl.input_scale_px=4", "--resume"});
+  const CliResult refused = run_cli(dir.path(), other);
+  EXPECT_EQ(refused.exit_code, 2) << refused.describe();
+  EXPECT_NE(refused.err.find("other settings"), std::string::npos) << refused.describe();
+  EXPECT_NE(refused.err.find("input_scale_px=4"), std::string::npos) << refused.describe();
+}
+
 struct BadFirl {
   std::string name;
   std::vector<std::string> args;  // after "run --controller firl --episodes 1" unless train
@@ -213,6 +239,11 @@ INSTANTIATE_TEST_SUITE_P(
                 "controller: {firl: {sigma_min: 0.5, sigma_max: 0.1}}\n",
                 {"controller.firl.sigma_min"}},
         BadFirl{"WeightsWithIbvs", {"--controller", "ibvs", "--weights", "untrained"}, "", {"--weights"}},
+        BadFirl{"TrainSetUnknownKey",
+                {"--set", "controller.firl.bogus=1"},
+                "",
+                {"controller.firl.bogus", "unknown key", "learning_rate"},
+                true},
         BadFirl{"TrainInitMissing", {"--init", "nope.weights"}, "", {"nope.weights"}, true},
         BadFirl{"TrainResumeWithoutCheckpoint", {"--resume"}, "", {"--resume", "out.partial"}, true}));
 
