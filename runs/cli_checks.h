@@ -20,4 +20,15 @@ inline const CLI::Validator kFiniteNumber(
     },
     "FINITE");
 
+/// A seed: a whole number 0 … 2^64 − 1, written in decimal digits (CLI11's NonNegativeNumber would print
+/// the largest double as its range).
+inline const CLI::Validator kSeed(
+    [](std::string& text) -> std::string {
+      const bool digits =
+          !text.empty() && text.size() <= 20 && text.find_first_not_of("0123456789") == std::string::npos;
+      if (digits && (text.size() < 20 || text <= "18446744073709551615")) return "";
+      return "'" + text + "' is not a seed: give a whole number from 0 to 18446744073709551615";
+    },
+    "SEED");
+
 }  // namespace vsgrasp::runs

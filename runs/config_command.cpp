@@ -18,7 +18,9 @@ void add_config_command(CLI::App& app) {
   };
   auto args = std::make_shared<Args>();
   CLI::App* cmd = app.add_subcommand("config", "print the resolved scenario (every key, defaults filled in)");
-  cmd->add_option("file", args->file, "scenario YAML (default: the built-in paper set-up)");
+  cmd->add_option("file", args->file,
+                  "scenario YAML (default: the built-in set-up: paper motion, lit scene with shadows, "
+                  "one-colour cube, model detector)");
   cmd->add_option("--set", args->sets, "override a scenario key, KEY=VALUE (repeatable)");
   cmd->callback([args] {
     std::vector<ScenarioOverride> overrides;

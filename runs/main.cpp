@@ -27,6 +27,18 @@ int main(int argc, char** argv) {
   vsgrasp::runs::add_config_command(app);
   vsgrasp::runs::add_merge_command(app);
   vsgrasp::runs::add_sweep_command(app);
+  // CLI11 answers an unknown first word with "A subcommand is required"; name it and the choices instead
+  bool known = false;
+  std::string names;
+  for (CLI::App* c : app.get_subcommands({})) {
+    known = known || (argc > 1 && c->check_name(argv[1]));
+    names += (names.empty() ? "" : ", ") + c->get_name();
+  }
+  if (argc > 1 && argv[1][0] != '-' && !known) {
+    std::cerr << "vsgrasp: unknown subcommand '" << argv[1] << "' (one of: " << names
+              << "; vsgrasp --help lists them)\n";
+    return 2;
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -189,7 +189,7 @@ void add_run_flags(CLI::App* cmd, RunRequest* args) {
       ->check(CLI::Range(0, 100000000))
       ->capture_default_str();
   cmd->add_option("--seed", args->seed, "base seed; episode seeds derive from (seed, index)")
-      ->check(CLI::NonNegativeNumber)
+      ->check(kSeed)
       ->capture_default_str();
   cmd->add_option("--jobs", args->jobs, "worker processes, each with its own EGL context (0: one per core)")
       ->check(CLI::Range(0, 256))

@@ -38,16 +38,23 @@ Shard shard_from_environment(const std::function<const char*(const char*)>& gete
   const char* count = getenv("SLURM_ARRAY_TASK_COUNT");
   if (!id || !count) return {};
   const char* min = getenv("SLURM_ARRAY_TASK_MIN");
-  long long i = 0, n = 0, lo = 0;
-  const std::string what = std::string("SLURM_ARRAY_TASK_ID=") + id + ", SLURM_ARRAY_TASK_COUNT=" + count +
-                           (min ? std::string(", SLURM_ARRAY_TASK_MIN=") + min : "");
-  if (!parse_int(id, i) || !parse_int(count, n) || (min && !parse_int(min, lo))) {
+  const char* max = getenv("SLURM_ARRAY_TASK_MAX");
+  const char* step = getenv("SLURM_ARRAY_TASK_STEP");
+  long long i = 0, n = 0, lo = 0, hi = 0, st = 1;
+  std::string what = std::string("SLURM_ARRAY_TASK_ID=") + id + ", SLURM_ARRAY_TASK_COUNT=" + count;
+  if (min) what += std::string(", SLURM_ARRAY_TASK_MIN=") + min;
+  if (max) what += std::string(", SLURM_ARRAY_TASK_MAX=") + max;
+  if (step) what += std::string(", SLURM_ARRAY_TASK_STEP=") + step;
+  if (!parse_int(id, i) || !parse_int(count, n) || (min && !parse_int(min, lo)) ||
+      (max && !parse_int(max, hi)) || (step && !parse_int(step, st))) {
     throw ScenarioError(what + ": not whole numbers; unset them or pass --shard i/N");
   }
-  return checked(i - lo, n,
-                 what +
-                     " (an array with gaps or a step, e.g. --array=1,5, is not supported: use "
-                     "--array=0-<N-1>, or pass --shard i/N)");
+  const std::string unsupported =
+      " (an array with gaps or a step, e.g. --array=1,5 or --array=0-6:2, is not supported: use "
+      "--array=0-<N-1>, or pass --shard i/N)";
+  // every task of an array with gaps or a step would otherwise run a wrong shard, found only at the merge
+  if (st != 1 || (min && max && hi - lo + 1 != n)) throw ScenarioError(what + unsupported);
+  return checked(i - lo, n, what + unsupported);
 }
 
 std::vector<int> shard_episodes(int first_episode, int episodes, const Shard& shard) {

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 
+#include "runs/cli_checks.h"
 #include "runs/episode_runner.h"
 #include "runs/episode_setup.h"
 #include "runs/firl_settings.h"
@@ -18,6 +19,7 @@
 #include "runs/scenario.h"
 #include "runs/scenario_error.h"
 #include "runs/scenario_overrides.h"
+#include "runs/scenario_yaml.h"
 #include "runs/seeding.h"
 #include "sim/render/renderer.h"
 #include "sim/urdf_model.h"
@@ -206,7 +208,10 @@ void train(const TrainArgs& args) {
   summary["commit"] = commit;
   summary["identity"] = id;
   summary["scenario"] = scenario.name;
-  summary["scenario_resolved"] = scenario.resolved;  // every key as trained, --set and defaults included
+  // identity.scenario_hash is the file's bytes; this one is of every key as trained (--set and defaults
+  // included), the hash `run` writes in manifest.json and `vsgrasp config` prints
+  summary["scenario_resolved_hash"] = scenario_hash(scenario);
+  summary["scenario_resolved"] = scenario.resolved;
   summary["wall_s"] = wall;
   summary["learning_steps"] = f.steps;
   summary["mean_err_first_10pct_px"] = f.first_mean_err_px;
@@ -242,7 +247,7 @@ void add_train_command(CLI::App& app) {
       ->check(CLI::Range(1, 100000))
       ->capture_default_str();
   cmd->add_option("--seed", args->seed, "base seed (episode draws, initial weights, exploration noise)")
-      ->check(CLI::NonNegativeNumber)
+      ->check(kSeed)
       ->capture_default_str();
   cmd->add_option("--out", args->out_dir, "output folder (default out/train_<rule>)");
   cmd->add_option("--init", args->init_weights, "start from this weights file instead of a fresh net");

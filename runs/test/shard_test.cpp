@@ -47,6 +47,27 @@ TEST(Shard, SlurmArrayEnvironmentGivesTheShard) {
   }
   set_id("x");
   EXPECT_THROW(shard_from_environment(get), ScenarioError);
+
+  // --array=0,2,3 (a gap): every task is refused, not only those past MIN + COUNT
+  env = {{"SLURM_ARRAY_TASK_ID", "0"},
+         {"SLURM_ARRAY_TASK_COUNT", "3"},
+         {"SLURM_ARRAY_TASK_MIN", "0"},
+         {"SLURM_ARRAY_TASK_MAX", "3"}};
+  EXPECT_THROW(shard_from_environment(get), ScenarioError);
+  // --array=0-6:2 (a step)
+  env = {{"SLURM_ARRAY_TASK_ID", "2"},
+         {"SLURM_ARRAY_TASK_COUNT", "4"},
+         {"SLURM_ARRAY_TASK_MIN", "0"},
+         {"SLURM_ARRAY_TASK_MAX", "6"},
+         {"SLURM_ARRAY_TASK_STEP", "2"}};
+  EXPECT_THROW(shard_from_environment(get), ScenarioError);
+  // --array=4-7 as Slurm sets it
+  env = {{"SLURM_ARRAY_TASK_ID", "5"},
+         {"SLURM_ARRAY_TASK_COUNT", "4"},
+         {"SLURM_ARRAY_TASK_MIN", "4"},
+         {"SLURM_ARRAY_TASK_MAX", "7"},
+         {"SLURM_ARRAY_TASK_STEP", "1"}};
+  EXPECT_EQ(shard_from_environment(get), (Shard{1, 4}));
 }
 
 }  // namespace

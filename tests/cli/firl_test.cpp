@@ -134,6 +134,13 @@ TEST(CliFirl, TrainSetOverridesAKeyAndResumeRefusesOtherOverrides) {
   const auto summary = nlohmann::json::parse(read_file(dir / "a" / "summary.json"));
   EXPECT_EQ(summary["scenario_resolved"]["controller"]["firl"]["input_scale_px"].get<double>(), 5.0);
   EXPECT_EQ(summary["identity"]["set"], nlohmann::json::array({"controller.firl.input_scale_px=5"}));
+  // the resolved-scenario hash is the one `vsgrasp config` prints for the same overrides
+  const CliResult config =
+      run_cli(dir.path(), {"config", scenario.string(), "--set", "controller.firl.input_scale_px=5"});
+  ASSERT_EQ(config.exit_code, 0) << config.describe();
+  EXPECT_NE(config.out.find("hash " + summary["scenario_resolved_hash"].get<std::string>()),
+            std::string::npos)
+      << config.out.substr(0, 200);
 
   // a checkpoint of that training, resumed with another --set
   fs::create_directories(dir / "b.partial");
