@@ -101,6 +101,7 @@ void load_checkpoint(FirlLearner& learner, const std::string& path) {
   s.h = rd.vector("h", n);
   s.sensitivities = rd.matrix("sensitivities", n, n * q);
   rd.field("end");
+  rd.expect_end();
   learner.restore(s);
 }
 

@@ -7,6 +7,17 @@
 #include <stdexcept>
 
 namespace vsgrasp::learning::text {
+namespace {
+
+/// `text` fit for a message: non-printable bytes as '?', at most 40 characters (a binary file's bytes
+/// would otherwise reach the terminal).
+std::string shown(const std::string& text) {
+  std::string out;
+  for (const char c : text.substr(0, 40)) out += (c >= 32 && c < 127) ? c : '?';
+  return text.size() > 40 ? out + "..." : out;
+}
+
+}  // namespace
 
 std::string hex(double v) {
   char buf[64];
@@ -42,11 +53,19 @@ std::string Reader::next_line() {
   return line;
 }
 
+void Reader::expect_end() {
+  for (std::string line; std::getline(in_, line);) {
+    ++line_no_;
+    if (line.find_first_not_of(" \t\r") != std::string::npos)
+      fail("unexpected text after the end: '" + shown(line) + "' (a damaged or concatenated file?)");
+  }
+}
+
 std::string Reader::field(const std::string& key) {
   const std::string line = next_line();
   const auto space = line.find(' ');
   const std::string got = line.substr(0, space);
-  if (got != key) fail("expected '" + key + "', got '" + got + "'");
+  if (got != key) fail("expected '" + key + "', got '" + shown(got) + "'");
   return space == std::string::npos ? "" : line.substr(space + 1);
 }
 
@@ -54,7 +73,7 @@ long long Reader::integer(const std::string& key) {
   const std::string text = field(key);
   char* end = nullptr;
   const long long v = std::strtoll(text.c_str(), &end, 10);
-  if (text.empty() || *end != '\0') fail("'" + key + "' needs an integer, got '" + text + "'");
+  if (text.empty() || *end != '\0') fail("'" + key + "' needs an integer, got '" + shown(text) + "'");
   return v;
 }
 
@@ -66,7 +85,7 @@ double Reader::number(const std::string& key) {
 double Reader::parse_double(const std::string& text, const std::string& what) {
   char* end = nullptr;
   const double v = std::strtod(text.c_str(), &end);
-  if (text.empty() || *end != '\0') fail("'" + what + "' needs a number, got '" + text + "'");
+  if (text.empty() || *end != '\0') fail("'" + what + "' needs a number, got '" + shown(text) + "'");
   return v;
 }
 

@@ -20,6 +20,8 @@ class Reader {
   Reader(std::istream& in, std::string path) : in_(in), path_(std::move(path)) {}
   [[noreturn]] void fail(const std::string& reason) const;
   std::string next_line();
+  /// Fails unless only blank lines are left.
+  void expect_end();
   /// "key value..." -> the value text (rest of the line); fails unless the line starts with `key`.
   std::string field(const std::string& key);
   long long integer(const std::string& key);

@@ -116,6 +116,7 @@ FirlWeights load_weights(const std::string& path) {
     w.weights = rd.matrix("weights", n, q);
     if (!w.weights.allFinite() || !std::isfinite(w.baseline)) rd.fail("non-finite weight or baseline");
     rd.field("end");
+    rd.expect_end();
     return w;
   } catch (const WeightsFileError&) {
     throw;

@@ -1,4 +1,5 @@
 #include "runs/config_command.h"
+#include "runs/cli_checks.h"
 
 #include <CLI/CLI.hpp>
 #include <iostream>
@@ -20,7 +21,8 @@ void add_config_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("config", "print the resolved scenario (every key, defaults filled in)");
   cmd->add_option("file", args->file,
                   "scenario YAML (default: the built-in set-up: paper motion, lit scene with shadows, "
-                  "one-colour cube, model detector)");
+                  "one-colour cube, model detector)")
+      ->check(kInputFile);
   cmd->add_option("--set", args->sets, "override a scenario key, KEY=VALUE (repeatable)");
   cmd->callback([args] {
     std::vector<ScenarioOverride> overrides;

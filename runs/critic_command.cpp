@@ -1,4 +1,6 @@
 #include "runs/critic_command.h"
+#include "runs/cli_checks.h"
+#include "runs/output_folder.h"
 
 #include "common/atomic_file.h"
 
@@ -149,9 +151,9 @@ void write_critic_surface(const CriticSurfaceOptions& options) {
   if (!cv::imencode(".png", img, png)) throw std::runtime_error("vsgrasp critic: PNG encoding failed");
 
   const std::string png_path = critic_png_path(options.out_csv);
-  const std::filesystem::path parent = std::filesystem::path(options.out_csv).parent_path();
+  prepare_output_file(options.out_csv, "--out");
+  prepare_output_file(png_path, "--out (its .png)");
   std::error_code ec;
-  if (!parent.empty()) std::filesystem::create_directories(parent, ec);  // a failure shows in the write
   // the picture first: if either write fails, neither output is left behind
   write_file_atomically(png_path, std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
   try {
@@ -168,7 +170,7 @@ void add_critic_command(CLI::App& app) {
   CLI::App* cmd =
       app.add_subcommand("critic", "Evaluate the fuzzy critic on a grid; write CSV + PNG heat map");
   cmd->add_option("--rules", options->rules_path, "FLL rule base (2 inputs, 1 output)")
-      ->check(CLI::ExistingFile)
+      ->check(kInputFile)
       ->capture_default_str();
   cmd->add_option("--grid", options->grid, "points per input (N x N grid, endpoints included)")
       ->check(CLI::Range(2, 2000))

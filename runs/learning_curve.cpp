@@ -56,12 +56,28 @@ std::vector<CurveRow> read_learning_curve(const std::filesystem::path& path) {
     throw std::runtime_error(path.string() + ":1: not a learning_curve.csv header");
   std::vector<CurveRow> rows;
   for (int no = 2; std::getline(in, line); ++no) {
+    const std::string at = path.string() + ":" + std::to_string(no) + ": ";
     std::stringstream ss(line);
     std::string cell;
     std::vector<double> v;
-    while (std::getline(ss, cell, ',')) v.push_back(std::strtod(cell.c_str(), nullptr));
-    if (v.size() != 8)
-      throw std::runtime_error(path.string() + ":" + std::to_string(no) + ": expected 8 values");
+    while (std::getline(ss, cell, ',')) {
+      char* end = nullptr;
+      const double x = std::strtod(cell.c_str(), &end);
+      if (cell.empty() || *end != '\0' || !std::isfinite(x))
+        throw std::runtime_error(at + "'" + cell + "' is not a finite number (column " +
+                                 std::to_string(v.size() + 1) + ")");
+      v.push_back(x);
+    }
+    if (v.size() != 8) throw std::runtime_error(at + "expected 8 values, got " + std::to_string(v.size()));
+    for (const int k : {0, 1})
+      if (v[k] < 0 || v[k] != std::floor(v[k]))
+        throw std::runtime_error(at + (k ? "episode" : "step") + " must be a whole number >= 0");
+    for (const int k : {3, 6, 7})
+      if (v[k] < 0) throw std::runtime_error(at + "e, sigma and max |w| must be >= 0");
+    if (!rows.empty() && v[1] < rows.back().episode)
+      throw std::runtime_error(at + "episode " + std::to_string(static_cast<long long>(v[1])) +
+                               " after episode " + std::to_string(rows.back().episode) +
+                               ": the rows are not in training order");
     CurveRow r;
     r.sample.step = static_cast<long long>(v[0]);
     r.episode = static_cast<int>(v[1]);

@@ -1,12 +1,14 @@
 #include "runs/merge_command.h"
 
 #include <CLI/CLI.hpp>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <map>
 #include <nlohmann/json.hpp>
 
+#include "runs/output_folder.h"
 #include "runs/run_manifest.h"
 #include "runs/run_output.h"
 #include "runs/run_summary.h"
@@ -38,7 +40,20 @@ ShardFolder read_shard(const std::string& dir) {
   std::ifstream in(fs::path(dir) / "results.jsonl");
   if (!in || !fs::exists(fs::path(dir) / "summary.json"))
     throw ScenarioError("merge: " + dir + " has no results.jsonl or summary.json: not a finished run folder");
-  for (std::string l; std::getline(in, l);) s.lines.push_back(l);
+  for (std::string l; std::getline(in, l);) {
+    // every episode of results.jsonl has its folder (trajectory, plot): a merge without it would be a run
+    // with an episode's files silently missing
+    const Json r = Json::parse(l, nullptr, false);
+    if (r.is_discarded() || !r.contains("episode") || !r["episode"].is_number_integer())
+      throw ScenarioError("merge: " + dir + "/results.jsonl line " + std::to_string(s.lines.size() + 1) +
+                          " is not an episode result");
+    char name[32];
+    std::snprintf(name, sizeof name, "episode_%04d", r["episode"].get<int>());
+    if (!fs::is_directory(fs::path(dir) / name))
+      throw ScenarioError("merge: " + dir + " has episode " + std::to_string(r["episode"].get<int>()) +
+                          " in results.jsonl but no folder " + name + ": the shard is incomplete; re-run it");
+    s.lines.push_back(l);
+  }
   return s;
 }
 
@@ -118,7 +133,8 @@ void copy_episode(const fs::path& from, const fs::path& to) {
 
 }  // namespace
 
-void merge_shards(const std::string& out, const std::vector<std::string>& dirs, bool overwrite) {
+void merge_shards(const std::string& out_text, const std::vector<std::string>& dirs, bool overwrite) {
+  const std::string out = output_folder_path(out_text, "merge OUT").string();
   std::vector<ShardFolder> shards;
   for (const auto& d : dirs) {
     if (fs::weakly_canonical(d) == fs::weakly_canonical(out))

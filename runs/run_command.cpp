@@ -16,6 +16,7 @@
 #include "runs/episode_pool.h"
 #include "runs/episode_setup.h"
 #include "runs/firl_settings.h"
+#include "runs/output_folder.h"
 #include "runs/results_log.h"
 #include "runs/run_folder.h"
 #include "runs/run_manifest.h"
@@ -62,13 +63,14 @@ PreparedRun prepare(const RunRequest& args) {
     throw ScenarioError("--weights, --freeze and --rule apply to --controller firl only (got --controller " +
                         args.options.controller + ")");
   }
-  if (!args.resume_dir.empty() && !args.out_dir.empty() && args.resume_dir != args.out_dir) {
+  const std::string resume =
+      args.resume_dir.empty() ? "" : output_folder_path(args.resume_dir, "--resume").string();
+  const std::string out = args.out_dir.empty() ? "" : output_folder_path(args.out_dir, "--out").string();
+  if (!resume.empty() && !out.empty() && resume != out) {
     throw ScenarioError("--resume " + args.resume_dir + " and --out " + args.out_dir +
                         " name different folders: --resume DIR is the output folder; drop --out");
   }
-  p.out = !args.resume_dir.empty() ? args.resume_dir
-          : !args.out_dir.empty()  ? args.out_dir
-                                   : "out/" + p.scenario.name;
+  p.out = !resume.empty() ? resume : !out.empty() ? out : "out/" + p.scenario.name;
   p.shard = args.shard.empty() ? Shard{} : parse_shard(args.shard);
   p.episodes = shard_episodes(args.first_episode, args.episodes, p.shard);
   // every episode's draws must succeed before anything is written
@@ -179,7 +181,8 @@ void add_run_flags(CLI::App* cmd, RunRequest* args) {
       ->capture_default_str();
   cmd->add_option("--scenario", args->scenario_file,
                   "scenario YAML (default: the built-in set-up: paper motion, lit scene with shadows, "
-                  "one-colour cube, model detector)");
+                  "one-colour cube, model detector)")
+      ->check(kInputFile);
   cmd->add_option("--episodes", args->episodes, "number of episodes of the whole run (all shards)")
       ->check(CLI::Range(1, 100000))
       ->capture_default_str();
@@ -195,7 +198,8 @@ void add_run_flags(CLI::App* cmd, RunRequest* args) {
       ->check(CLI::Range(0, 256))
       ->capture_default_str();
   cmd->add_flag("--quiet", args->quiet, "no progress lines (errors and the final line only)");
-  cmd->add_option("--urdf", args->urdf_path, "robot description (default assets/rvm2/rvm2.urdf)");
+  cmd->add_option("--urdf", args->urdf_path, "robot description (default assets/rvm2/rvm2.urdf)")
+      ->check(kInputFile);
   cmd->add_option("--speed-mps", args->speed_mps, "override the cube speed (--set motion.speed_mps=X), m/s")
       ->check(kFiniteNumber & CLI::Range(0.0, 0.2));
   cmd->add_option("--frames", args->options.frames_every, "export every K-th camera frame as PNG (0: none)")
@@ -210,7 +214,8 @@ void add_run_flags(CLI::App* cmd, RunRequest* args) {
       ->check(CLI::IsMember({"paper", "srv"}));
   cmd->add_option("--weights", args->options.weights,
                   "firl: weights file every episode starts from (default assets/firl/<rule>.weights; "
-                  "'untrained': a fresh random net)");
+                  "'untrained': a fresh random net)")
+      ->check(kWeightsFile);
   cmd->add_flag("--freeze", args->options.freeze, "firl: no weight updates and no exploration noise");
 }
 
@@ -222,10 +227,11 @@ void add_run_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--set", args->sets,
                   "override a scenario key, KEY=VALUE (repeatable), e.g. --set motion.speed_mps=0.02");
-  cmd->add_option("--out", args->out_dir, "output folder (default out/<scenario name>)");
+  cmd->add_option("--out", args->out_dir, "output folder (default out/<scenario name>)")->check(kNonEmpty);
   cmd->add_option("--resume", args->resume_dir,
                   "output folder of an interrupted run of the same command: redo only its unfinished "
-                  "episodes (starts the run if the folder does not exist)");
+                  "episodes (starts the run if the folder does not exist)")
+      ->check(kNonEmpty);
   cmd->add_option("--shard", args->shard,
                   "i/N: run every N-th episode starting at the i-th (default: from SLURM_ARRAY_TASK_ID "
                   "and SLURM_ARRAY_TASK_COUNT, else 0/1); combine the shards with `vsgrasp merge`");

@@ -59,6 +59,10 @@ void RunFolder::write_manifest(const ManifestInputs& inputs) {
 RunFolder open_run_folder(const std::string& dir, bool overwrite, bool resume, const Json& identity,
                           const Shard& shard, const std::vector<int>& episode_order) {
   const fs::path staging = staging_of(dir);
+  // nothing in DIR.partial is looked at, kept or removed while another process writes it
+  FolderLock lock;
+  if (fs::is_directory(staging)) lock = FolderLock::lock_existing(staging);
+  const bool staged_run = fs::exists(staging / "manifest.json");
   if (resume && !overwrite && fs::is_directory(dir)) {
     check_same_run(dir, read_manifest(dir), identity, shard);
     RunFolder done{RunOutput(dir, true), {}, true, Json()};
@@ -70,12 +74,25 @@ RunFolder open_run_folder(const std::string& dir, bool overwrite, bool resume, c
       std::ifstream in(staging / "results.jsonl");
       for (std::string l; std::getline(in, l);) ++finished;
     }
+    if (!staged_run)
+      throw ScenarioError("--out " + dir + ": " + staging.string() +
+                          " exists and is not an interrupted vsgrasp run (no manifest.json): move it away or "
+                          "choose another --out");
     throw ScenarioError("--out " + dir + ": " + staging.string() + " holds an interrupted run (" +
                         std::to_string(finished) + " episodes finished): continue it with --resume " + dir +
                         ", or pass --overwrite to discard it");
   }
+  if (resume && !overwrite && fs::is_directory(staging) && !staged_run && !fs::is_empty(staging)) {
+    const bool training = fs::exists(staging / "train_state.json");
+    throw ScenarioError(
+        "--resume " + dir + ": " + staging.string() + " is not an interrupted `vsgrasp run` (" +
+        (training ? "it holds a training checkpoint: continue it with `vsgrasp train ... --resume`"
+                  : "no manifest.json: move it away or choose another folder") +
+        "); nothing was changed");
+  }
   RunFolder f{RunOutput(dir, overwrite), {}, false, Json()};
-  if (resume && !overwrite && fs::is_directory(staging) && fs::exists(staging / "manifest.json")) {
+  f.output.adopt_lock(std::move(lock));
+  if (resume && !overwrite && fs::is_directory(staging) && staged_run) {
     f.previous_manifest = read_manifest(staging);
     check_same_run(staging, f.previous_manifest, identity, shard);
     f.lines = recover_results(staging / "results.jsonl", episode_order);

@@ -18,14 +18,14 @@ namespace {
 
 using Json = nlohmann::ordered_json;
 
+std::string default_urdf() { return std::string(VSGRASP_ASSETS_DIR) + "/rvm2/rvm2.urdf"; }
+
+}  // namespace
+
 std::string binary_hash() {
   static const std::string hash = file_hash("/proc/self/exe");
   return hash;
 }
-
-std::string default_urdf() { return std::string(VSGRASP_ASSETS_DIR) + "/rvm2/rvm2.urdf"; }
-
-}  // namespace
 
 Json run_identity(const Scenario& scenario, const RunOptions& options, std::uint64_t seed, int first_episode,
                   int episodes, const std::string& urdf_path) {
@@ -40,6 +40,7 @@ Json run_identity(const Scenario& scenario, const RunOptions& options, std::uint
     j["weights"] = weights;
     j["weights_hash"] = weights == "untrained" ? "" : file_hash(weights);
     j["freeze"] = options.freeze;
+    j["critic_hash"] = file_hash(firl_critic_path());
   }
   j["frames_every"] = options.frames_every;
   j["log_steps"] = options.log_steps;
@@ -51,7 +52,7 @@ Json run_identity(const Scenario& scenario, const RunOptions& options, std::uint
   j["seed"] = seed;
   j["first_episode"] = first_episode;
   j["episodes"] = episodes;
-  j["build"] = {{"commit", source_commit()}, {"binary_hash", binary_hash()}};
+  j["build"] = {{"binary_hash", binary_hash()}};
   return j;
 }
 

@@ -16,9 +16,14 @@
 namespace vsgrasp::runs {
 
 /// Everything that can change an episode's bytes or the summary: scenario hash, controller and its
-/// options, weights and URDF (path and hash), seed, episode range, the build (commit and binary hash).
+/// options, weights, critic rules and URDF (path and hash), seed, episode range, the build (the binary's
+/// hash: the program that runs, not the state of the source tree, which may have moved on since the
+/// build; manifest.json records the commit beside it).
 nlohmann::ordered_json run_identity(const Scenario& scenario, const RunOptions& options, std::uint64_t seed,
                                     int first_episode, int episodes, const std::string& urdf_path);
+
+/// The hash of the running binary (/proc/self/exe), FNV-1a 64.
+std::string binary_hash();
 
 /// "seed: 1 in A, 2 in B" for every key where two identities differ (empty: the same run).
 std::vector<std::string> identity_differences(const nlohmann::ordered_json& a, const std::string& a_name,

@@ -7,20 +7,25 @@
 #include <string>
 
 #include "common/atomic_file.h"
+#include "runs/output_folder.h"
 
 namespace vsgrasp::runs {
 
 class RunOutput {
  public:
-  /// Checks that `final_dir` can be written: if it exists and `overwrite` is false, throws
-  /// ScenarioError naming it and the --overwrite flag. Creates nothing yet.
+  /// Checks that `final_dir` (as output_folder_path() made it) can be written: if it exists and
+  /// `overwrite` is false, throws ScenarioError naming it and the --overwrite flag; with `overwrite`, it
+  /// must be a vsgrasp output folder (check_ours_to_replace). Creates nothing yet.
   RunOutput(std::filesystem::path final_dir, bool overwrite);
 
-  /// Creates the staging folder DIR.partial (a stale one from an interrupted run is removed). Throws
-  /// ScenarioError naming the folder when it cannot be created (not writable, a file on the path, ...).
+  /// Creates and locks the staging folder DIR.partial (a stale one from an interrupted run is removed,
+  /// once locked). Throws ScenarioError naming the folder when it cannot be created (not writable, a file
+  /// on the path, ...) or when another process is writing it.
   void begin();
-  /// Keeps the staging folder of an interrupted run (`vsgrasp run --resume`).
-  void continue_staging() {}
+  /// Keeps (and locks) the staging folder of an interrupted run (`vsgrasp run --resume`).
+  void continue_staging();
+  /// Takes over the lock on DIR.partial that the caller took before looking into it.
+  void adopt_lock(FolderLock lock) { lock_ = std::move(lock); }
   /// The folder to write into while the run is in progress.
   const std::filesystem::path& staging_dir() const { return staging_; }
   /// A per-episode sub-folder, e.g. episode_0003/, created on demand.
@@ -34,6 +39,7 @@ class RunOutput {
   std::filesystem::path final_;
   std::filesystem::path staging_;
   bool overwrite_;
+  FolderLock lock_;  // on the staging folder while this process writes it
 };
 
 /// Writes through a temporary file and a rename (common/atomic_file.h).

@@ -271,7 +271,7 @@ Scenario load_scenario(const std::string& path, const std::vector<ScenarioOverri
   YamlMap root = YamlMap::from_root(tree, label);
   Scenario s = default_scenario();
   s.file = path;
-  s.name = root.text("name", s.name);
+  s.name = root.folder_name("name", s.name);
   s.episode_timeout_s = root.number("episode_timeout_s", s.episode_timeout_s, 1.0, 600.0);
   read_cube(root.map("cube"), s.cube);
   read_motion(root.map("motion"), s.motion);

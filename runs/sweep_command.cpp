@@ -9,10 +9,12 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
+#include <set>
 #include <sstream>
 
 #include "runs/episode_runner.h"
 #include "runs/line_chart.h"
+#include "runs/output_folder.h"
 #include "runs/run_command.h"
 #include "runs/run_output.h"
 #include "runs/scenario_error.h"
@@ -45,7 +47,20 @@ std::vector<std::string> split_list(const std::string& text) {
     const auto b = item.find_first_not_of(' '), e = item.find_last_not_of(' ');
     out.push_back(b == std::string::npos ? "" : item.substr(b, e - b + 1));
   }
+  if (text.empty() || text.back() == ',') out.push_back("");  // getline drops a last, empty item
   return out;
+}
+
+/// Refuses an empty, repeated or folder-unsafe item of a comma list (each names a folder of the sweep).
+void check_list(const std::vector<std::string>& items, const std::string& what) {
+  std::set<std::string> seen;
+  for (const auto& v : items) {
+    if (v.empty()) throw ScenarioError("sweep: " + what + ": an empty value in the list");
+    if (!seen.insert(v).second) throw ScenarioError("sweep: " + what + ": '" + v + "' is listed twice");
+    if (v.find('/') != std::string::npos || v == "." || v == "..")
+      throw ScenarioError("sweep: " + what + ": '" + v +
+                          "' cannot be part of a folder name (it contains '/' or is '.' or '..')");
+  }
 }
 
 /// The one --set with a list is the swept key; the others are fixed overrides of every point.
@@ -68,9 +83,7 @@ void split_sets(const SweepArgs& a, std::vector<std::string>& fixed, ScenarioOve
     throw ScenarioError("sweep: give exactly one --set KEY=V1,V2,... with the values to sweep (got " +
                         std::to_string(lists) + "), e.g. --set motion.speed_mps=0.01,0.025,0.05");
   }
-  for (const auto& v : values)
-    if (v.empty())
-      throw ScenarioError("sweep: --set " + swept.key + "=" + swept.value + ": an empty value in the list");
+  check_list(values, "--set " + swept.key + "=" + swept.value);
 }
 
 void write_outputs(const SweepArgs& a, const std::string& key, const std::vector<Point>& points,
@@ -129,11 +142,23 @@ void sweep(const SweepArgs& a) {
   ScenarioOverride swept;
   split_sets(a, fixed, swept, values);
   const auto controllers = split_list(a.controllers);
+  check_list(controllers, "--controllers " + a.controllers);
   const auto allowed = available_controllers();
   for (const auto& c : controllers)
     if (std::find(allowed.begin(), allowed.end(), c) == allowed.end())
       throw ScenarioError("sweep: --controllers: unknown controller '" + c + "'");
-  if (fs::exists(a.out) && !a.resume && !a.run.overwrite)
+  // the firl flags act on the firl points of a mixed sweep; with no firl point they are a mistake
+  const bool firl_flags =
+      !a.run.options.weights.empty() || a.run.options.freeze || !a.run.options.rule.empty();
+  if (firl_flags && std::find(controllers.begin(), controllers.end(), "firl") == controllers.end())
+    throw ScenarioError(
+        "sweep: --weights, --freeze and --rule apply to the firl points only, and "
+        "--controllers " +
+        a.controllers + " has none");
+  const fs::path out = output_folder_path(a.out, "--out");
+  if (fs::exists(out) && !fs::is_directory(out))
+    throw ScenarioError("sweep: --out " + a.out + " exists and is not a folder");
+  if (fs::exists(out) && !a.resume && !a.run.overwrite)
     throw ScenarioError("sweep: --out " + a.out + " exists: continue it with --resume, or pass --overwrite");
   const Shard shard = a.shard.empty() ? shard_from_environment() : parse_shard(a.shard);
   // every point's scenario is checked before the first run starts
@@ -144,16 +169,21 @@ void sweep(const SweepArgs& a) {
       for (const auto& f : fixed) overrides.push_back(parse_override(f));
       overrides.push_back({swept.key, v});
       load_scenario(a.run.scenario_file, overrides);
-      points.push_back({c, v, (fs::path(a.out) / c / (swept.key + "=" + v)).string()});
+      points.push_back({c, v, (out / c / (swept.key + "=" + v)).string()});
     }
   }
-  fs::create_directories(a.out);
+  std::error_code ec;
+  fs::create_directories(out, ec);
+  if (ec)
+    throw ScenarioError("sweep: cannot create --out " + a.out + ": " + ec.message() +
+                        " (choose a writable folder)");
   for (std::size_t k = static_cast<std::size_t>(shard.index); k < points.size(); k += shard.count) {
     const Point& p = points[k];
     std::cerr << "vsgrasp sweep: point " << k + 1 << "/" << points.size() << ": --controller " << p.controller
               << " --set " << swept.key << "=" << p.value << "\n";
     RunRequest r = a.run;
     r.options.controller = p.controller;
+    if (p.controller != "firl") r.options.weights.clear(), r.options.freeze = false, r.options.rule.clear();
     r.sets = fixed;
     r.sets.push_back(swept.key + "=" + p.value);
     r.out_dir = p.dir;

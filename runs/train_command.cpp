@@ -14,7 +14,9 @@
 #include "runs/episode_setup.h"
 #include "runs/firl_settings.h"
 #include "runs/learning_curve.h"
+#include "runs/output_folder.h"
 #include "runs/provenance.h"
+#include "runs/run_manifest.h"
 #include "runs/run_output.h"
 #include "runs/scenario.h"
 #include "runs/scenario_error.h"
@@ -55,6 +57,8 @@ nlohmann::ordered_json identity(const TrainArgs& a, const Scenario& s, const std
   id["seed"] = a.seed;
   id["init"] = a.init_weights;
   id["init_hash"] = file_hash(a.init_weights);
+  id["critic_hash"] = file_hash(firl_critic_path());
+  id["binary_hash"] = binary_hash();  // a resume with another build would mix two programs' episodes
   return id;
 }
 
@@ -84,7 +88,8 @@ void train(const TrainArgs& args) {
   options.rule = args.rule;
   options.write_trajectory = false;
   const std::string rule = firl_rule(scenario, options);
-  const fs::path final_dir = args.out_dir.empty() ? fs::path("out/train_" + rule) : fs::path(args.out_dir);
+  const fs::path final_dir =
+      output_folder_path(args.out_dir.empty() ? "out/train_" + rule : args.out_dir, "--out");
   const fs::path dir = final_dir.string() + ".partial";
   const nlohmann::ordered_json id = identity(args, scenario, rule);
 
@@ -100,6 +105,9 @@ void train(const TrainArgs& args) {
   }
   for (int i = 0; i < args.episodes; ++i) draw_episode_setup(scenario, episode_seed(args.seed, i));
 
+  // nothing in DIR.partial is looked at, kept or removed while another process writes it
+  FolderLock lock;
+  if (fs::is_directory(dir)) lock = FolderLock::lock_existing(dir);
   int first = 0;
   double wall_before = 0;
   std::vector<CurveRow> curve;
@@ -116,9 +124,14 @@ void train(const TrainArgs& args) {
     } catch (const std::exception& e) {
       throw ScenarioError("--resume: " + (dir / kState).string() + " is not valid JSON: " + e.what());
     }
-    if (st["identity"] != id)
-      throw ScenarioError("--resume: " + dir.string() + " was started with other settings (" +
-                          st["identity"].dump() + "); this command has " + id.dump());
+    if (st["identity"] != id) {
+      std::string text;
+      for (const auto& d : identity_differences(st["identity"], dir.string(), id, "this command"))
+        text += "\n  " + d;
+      throw ScenarioError("--resume: " + dir.string() + " was started with other settings:" + text +
+                          "\nresume it with its own command (" + dir.string() +
+                          "/train_state.json: identity), or start afresh with --overwrite");
+    }
     first = st["next_episode"].get<int>();
     wall_before = st["wall_s"].get<double>();
     fs::resize_file(dir / kCurve, st["curve_bytes"].get<std::uintmax_t>());
@@ -135,10 +148,19 @@ void train(const TrainArgs& args) {
       throw ScenarioError(dir.string() +
                           " holds an unfinished training (continue it with --resume, or "
                           "start afresh with --overwrite)");
-  }
-  auto renderer = render::Renderer::create();
-  if (!args.resume) {
+    check_ours_to_replace(final_dir, "--overwrite would replace it");
+    check_ours_to_replace(dir, "--overwrite would replace it");
     fs::remove_all(dir);
+    lock = FolderLock::create(dir);  // exit 2 naming the folder when it cannot be created
+  }
+  std::unique_ptr<render::Renderer> renderer;
+  try {
+    renderer = render::Renderer::create();
+  } catch (...) {  // no EGL: a fresh training leaves nothing behind
+    if (!args.resume) fs::remove_all(dir);
+    throw;
+  }
+  if (!args.resume) {
     fs::create_directories(dir / "checkpoints");
     append_and_sync(dir / kCurve, learning_curve_header());
     append_and_sync(dir / kResults, "");
@@ -237,7 +259,8 @@ void add_train_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("train", "train the FIRL-DRNN learner over a batch of episodes");
   cmd->add_option("--scenario", args->scenario_file,
                   "scenario YAML (default: the built-in set-up: paper motion, lit scene with shadows, "
-                  "one-colour cube, model detector)");
+                  "one-colour cube, model detector)")
+      ->check(kInputFile);
   cmd->add_option(
       "--set", args->sets,
       "override a scenario key, KEY=VALUE (repeatable), e.g. --set controller.firl.learning_rate=5e-4");
@@ -249,8 +272,9 @@ void add_train_command(CLI::App& app) {
   cmd->add_option("--seed", args->seed, "base seed (episode draws, initial weights, exploration noise)")
       ->check(kSeed)
       ->capture_default_str();
-  cmd->add_option("--out", args->out_dir, "output folder (default out/train_<rule>)");
-  cmd->add_option("--init", args->init_weights, "start from this weights file instead of a fresh net");
+  cmd->add_option("--out", args->out_dir, "output folder (default out/train_<rule>)")->check(kNonEmpty);
+  cmd->add_option("--init", args->init_weights, "start from this weights file instead of a fresh net")
+      ->check(kInputFile);
   cmd->add_flag("--resume", args->resume, "continue the unfinished training in OUT.partial");
   cmd->add_flag("--overwrite", args->overwrite, "replace an existing output folder");
   cmd->callback([args] { train(*args); });
@@ -261,7 +285,7 @@ void add_train_command(CLI::App& app) {
   CLI::App* fig6 = app.add_subcommand("fig6", "draw the paper's Fig. 6 from a training's learning_curve.csv");
   fig6->add_option("--curve", plot->first, "learning_curve.csv of `vsgrasp train`")
       ->required()
-      ->check(CLI::ExistingFile);
+      ->check(kInputFile);
   fig6->add_option("--out", plot->second, "PNG to write")->required();
   fig6->add_option("--title", *title, "chart title")->capture_default_str();
   fig6->callback([plot, title] {
@@ -272,6 +296,7 @@ void add_train_command(CLI::App& app) {
       throw ScenarioError(e.what());
     }
     if (rows.empty()) throw ScenarioError(plot->first + ": no learning steps in it");
+    prepare_output_file(plot->second, "--out");
     write_fig6(rows, plot->second, *title);
     const CurveFigures f = curve_figures(rows);
     std::cerr << "vsgrasp fig6: " << f.steps << " steps, mean e first 10 % " << f.first_mean_err_px

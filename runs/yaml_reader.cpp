@@ -63,7 +63,11 @@ YAML::Node YamlMap::parse_file(const std::string& path) {
   }
   YAML::Node root;
   try {
-    root = YAML::LoadFile(path);
+    const std::vector<YAML::Node> docs = YAML::LoadAllFromFile(path);
+    if (docs.size() > 1)
+      throw ScenarioError(path + ": holds " + std::to_string(docs.size()) +
+                          " YAML documents (separated by '---'); a scenario file is one mapping");
+    if (!docs.empty()) root = docs.front();
   } catch (const YAML::Exception& e) {
     throw ScenarioError(path + ":" + std::to_string(e.mark.line + 1) + ": not valid YAML: " + e.msg);
   }
@@ -168,6 +172,20 @@ std::string YamlMap::text(const std::string& key, const std::string& fallback) {
   return t;
 }
 
+std::string YamlMap::folder_name(const std::string& key, const std::string& fallback) {
+  const YAML::Node value = get(key);
+  const std::string t = text(key, fallback);
+  const bool ok = !t.empty() && t.size() <= 100 && t != "." && t != ".." &&
+                  t.find_first_not_of("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789._+-") ==
+                      std::string::npos;
+  if (!ok)
+    fail(key, value,
+         "expected a name of 1 to 100 letters, digits and . _ + - (it names the default output folder "
+         "out/<name>), got '" +
+             t + "'");
+  return t;
+}
+
 std::string YamlMap::choice(const std::string& key, const std::string& fallback,
                             const std::vector<std::string>& allowed) {
   const YAML::Node value = get(key);
@@ -196,6 +214,11 @@ Interval YamlMap::interval(const std::string& key, Interval fallback, double lo,
     } else {
       if (!value.IsMap())
         fail(key, value, "expected a number or {min: a, max: b} within " + range_text(lo, hi));
+      if (!value["min"].IsDefined() || !value["max"].IsDefined() || value["min"].IsNull() ||
+          value["max"].IsNull())
+        fail(key, value,
+             "an interval needs both ends, {min: a, max: b} within " + range_text(lo, hi) +
+                 " (or one number for a fixed value)");
       YamlMap sub(value, full_key(key), file_);
       out = {sub.number("min", fallback.min, lo, hi), sub.number("max", fallback.max, lo, hi)};
       sub.finish();

@@ -42,6 +42,8 @@ class YamlMap {
   int integer(const std::string& key, int fallback, int lo, int hi);
   bool boolean(const std::string& key, bool fallback);
   std::string text(const std::string& key, const std::string& fallback);
+  /// A text that can be one folder name: 1-100 of letters, digits and . _ + - (not "." or "..").
+  std::string folder_name(const std::string& key, const std::string& fallback);
   std::string choice(const std::string& key, const std::string& fallback,
                      const std::vector<std::string>& allowed);
   /// `{min: a, max: b}` or a scalar; both ends within [lo, hi] and min <= max.

@@ -11,6 +11,7 @@
 
 #include "learning/fuzzy_critic.h"
 #include "runs/critic_command.h"
+#include "runs/scenario_error.h"
 
 namespace vsgrasp::runs {
 namespace {
@@ -92,9 +93,9 @@ TEST(CriticCommand, ArgumentAndFileErrors) {
     EXPECT_NE(std::string(ex.what()).find(bad), std::string::npos);
   }
   EXPECT_THROW(write_critic_surface({kAsset, 1, csv}), std::invalid_argument);
-  // the output's folder is created when missing, but not below a regular file
+  // the output's folder is created when missing, but not below a regular file: bad input (exit 2)
   std::ofstream(dir / "a_file") << "x";
-  EXPECT_THROW(write_critic_surface({kAsset, 5, (dir / "a_file" / "s.csv").string()}), std::runtime_error);
+  EXPECT_THROW(write_critic_surface({kAsset, 5, (dir / "a_file" / "s.csv").string()}), ScenarioError);
   EXPECT_FALSE(fs::exists(csv));  // nothing half-written
   EXPECT_EQ(critic_png_path("a/b.csv"), "a/b.png");
   EXPECT_EQ(critic_png_path("a/b"), "a/b.png");

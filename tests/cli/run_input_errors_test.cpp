@@ -2,6 +2,11 @@
 // the fix, and leaves every file in the folder as it was (nothing half-written, nothing removed).
 #include <gtest/gtest.h>
 
+#include <fcntl.h>
+#include <sys/file.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <map>
 
@@ -105,7 +110,73 @@ const std::vector<BadRun>& bad_runs() {
       BadRun{"SweepUnknownController",
              {"sweep", "--controllers", "ibvs,pid", "--set", "motion.speed_mps=0.01,0.02", "--out", "sw"},
              {"pid"}},
-      BadRun{"BadUrdf", oracle("x", {"--urdf", "nope.urdf"}), {"nope.urdf"}}};
+      BadRun{"BadUrdf", oracle("x", {"--urdf", "nope.urdf"}), {"nope.urdf"}},
+      // output folders named through "..", "." or a trailing slash, and folders vsgrasp did not write
+      BadRun{"OutThroughDotDotIntoAnExistingFolder", oracle("y/../mine", {}), {"mine", "--overwrite"}},
+      BadRun{"OverwriteAFolderOfYours",
+             oracle("mine", {"--overwrite"}),
+             {"mine", "not a vsgrasp output folder"}},
+      BadRun{"OutIsTheCurrentFolder", oracle("x/..", {"--overwrite"}), {"x/..", "current folder"}},
+      BadRun{"OutIsAParentFolder", oracle("..", {"--overwrite"}), {"current folder, one of its parents"}},
+      BadRun{"OutIsEmpty", oracle("", {}), {"--out", "empty"}},
+      BadRun{"ResumeAFolderOfYours",
+             oracle("mine2", {"--resume", "mine2"}),
+             {"mine2.partial", "not an interrupted `vsgrasp run`"}},
+      BadRun{"ResumeATrainingCheckpoint",
+             oracle("tr", {"--resume", "tr"}),
+             {"tr.partial", "training checkpoint", "vsgrasp train"}},
+      BadRun{
+          "OutHoldsAFolderOfYours", oracle("mine2", {}), {"mine2.partial", "not an interrupted vsgrasp run"}},
+      BadRun{"MergeIntoAShardThroughDotDot", {"merge", "y/../s0", "s0", "s1"}, {"also a shard"}},
+      BadRun{"MergeShardMissingAnEpisodeFolder",
+             {"merge", "m", "s0", "s1_broken"},
+             {"s1_broken", "episode_0001", "incomplete"}},
+      BadRun{"SweepValueTwice",
+             {"sweep", "--set", "motion.speed_mps=0.01,0.01", "--out", "sw"},
+             {"'0.01' is listed twice"}},
+      BadRun{
+          "SweepTrailingComma", {"sweep", "--set", "motion.speed_mps=0.01,", "--out", "sw"}, {"empty value"}},
+      BadRun{"SweepControllerTwice",
+             {"sweep", "--controllers", "ibvs,ibvs", "--set", "motion.speed_mps=0.01,0.02", "--out", "sw"},
+             {"'ibvs' is listed twice"}},
+      BadRun{"SweepFirlFlagsWithoutFirl",
+             {"sweep", "--freeze", "--set", "motion.speed_mps=0.01,0.02", "--out", "sw"},
+             {"firl points only"}},
+      // input files that are not regular files, and files whose content is wrong
+      BadRun{
+          "ScenarioIsAFifo", oracle("x", {"--scenario", "fifo.yaml"}), {"fifo.yaml", "not a regular file"}},
+      BadRun{"ScenarioIsAFolder", oracle("x", {"--scenario", "mine"}), {"mine", "is a folder"}},
+      BadRun{"WeightsIsAFifo",
+             {"run", "--controller", "firl", "--weights", "fifo.yaml", "--out", "x"},
+             {"--weights", "not a regular file"}},
+      BadRun{"TrainInitIsAFolder",
+             {"train", "--init", "mine", "--episodes", "1", "--out", "x"},
+             {"--init", "is a folder"}},
+      BadRun{"UrdfIsAFifo", oracle("x", {"--urdf", "fifo.yaml"}), {"--urdf", "not a regular file"}},
+      BadRun{"CurveIsAFifo", {"fig6", "--curve", "fifo.yaml", "--out", "f.png"}, {"not a regular file"}},
+      BadRun{"CurveWithNaN",
+             {"fig6", "--curve", "nan_curve.csv", "--out", "f.png"},
+             {"nan_curve.csv:3", "not a finite number"}},
+      BadRun{"CurveWithText",
+             {"fig6", "--curve", "text_curve.csv", "--out", "f.png"},
+             {"text_curve.csv:2", "'a' is not a finite number"}},
+      BadRun{"Fig6OutIsAFolder",
+             {"fig6", "--curve", "good_curve.csv", "--out", "mine"},
+             {"mine", "is a folder"}},
+      BadRun{"CriticRulesIsAFifo",
+             {"critic", "--rules", "fifo.yaml", "--out", "c.csv"},
+             {"--rules", "not a regular file"}},
+      BadRun{"ScenarioOfTwoDocuments", oracle("x", {"--scenario", "two_docs.yaml"}), {"2 YAML documents"}},
+      BadRun{"IntervalWithOneEnd",
+             oracle("x", {"--set", "motion.speed_mps={max: 0.05}"}),
+             {"motion.speed_mps", "both ends"}},
+      BadRun{"NameWithASlash", oracle("x", {"--set", "name=a/b"}), {"name", "letters, digits"}},
+      BadRun{
+          "WeightsWithTextAfterTheEnd",
+          {"run", "--controller", "firl", "--weights", "trailing.weights", "--episodes", "1", "--out", "x"},
+          {"trailing.weights", "after the end"}},
+      BadRun{
+          "SweepValueWithASlash", {"sweep", "--set", "name=a/b,c", "--out", "sw"}, {"'a/b'", "folder name"}}};
   return cases;
 }
 
@@ -122,6 +193,20 @@ void prepare_folders(const fs::path& dir) {
   const auto lines = read_lines(dir / "done" / "results.jsonl");
   write_file(dir / "half.partial" / "results.jsonl", lines.at(0) + "\n");
   write_file(dir / "a_file", "not a folder\n");
+  for (const char* d : {"mine", "mine2.partial", "tr.partial"}) fs::create_directories(dir / d);
+  write_file(dir / "mine" / "notes.txt", "a folder of the user's\n");
+  write_file(dir / "mine2.partial" / "thesis.tex", "a folder of the user's\n");
+  write_file(dir / "tr.partial" / "train_state.json", "{}\n");
+  ASSERT_EQ(::mkfifo((dir / "fifo.yaml").c_str(), 0600), 0);  // nobody writes it: a read would block
+  const std::string header = "step,episode,time_s,e_px,de_px,r,sigma,max_abs_w\n";
+  write_file(dir / "good_curve.csv", header + "1,0,0.02,10,0,0.5,0.1,0.3\n");
+  write_file(dir / "nan_curve.csv", header + "1,0,0.02,10,0,0.5,0.1,0.3\n2,0,0.04,nan,0,0.5,0.1,0.3\n");
+  write_file(dir / "text_curve.csv", header + "a,b,c,d,e,f,g,h\n");
+  write_file(dir / "two_docs.yaml", "name: one\n---\nname: two\n");
+  write_file(dir / "trailing.weights",
+             read_file(std::string(VSGRASP_ASSETS_DIR) + "/firl/srv.weights") + "garbage\n");
+  fs::copy(dir / "s1", dir / "s1_broken", fs::copy_options::recursive);
+  fs::remove_all(dir / "s1_broken" / "episode_0001");
 }
 
 // One test over the whole table (the folders are prepared once; each case is named in its failures).
@@ -129,7 +214,7 @@ TEST(CliRunBadInput, EachCaseExitsTwoNamingTheProblemAndChangesNothing) {
   ScratchDir dir("run_bad_input");
   prepare_folders(dir.path());
   ASSERT_FALSE(HasFailure());
-  EXPECT_GE(bad_runs().size(), 25u);
+  EXPECT_GE(bad_runs().size(), 55u);
   for (const BadRun& c : bad_runs()) {
     SCOPED_TRACE(c.name);
     const auto before = snapshot(dir.path());
@@ -140,6 +225,41 @@ TEST(CliRunBadInput, EachCaseExitsTwoNamingTheProblemAndChangesNothing) {
                                                        << r.describe();
     EXPECT_TRUE(snapshot(dir.path()) == before) << "the failed command changed the folder\n" << r.describe();
   }
+}
+
+// One writer per output folder: while another process holds DIR.partial's lock, a resume or an overwrite
+// of it exits 2 and changes nothing; once the lock is gone the same resume finishes the run.
+TEST(CliRunOutputLock, AFolderAnotherProcessWritesIsLeftAlone) {
+  ScratchDir dir("run_output_lock");
+  const CliResult done = run_cli(dir.path(), oracle("done", {}));
+  ASSERT_EQ(done.exit_code, 0) << done.describe();
+  fs::copy(dir / "done", dir / "busy.partial", fs::copy_options::recursive);
+  fs::remove(dir / "busy.partial" / "summary.json");
+  write_file(dir / "busy.partial" / "results.jsonl", read_lines(dir / "done" / "results.jsonl").at(0) + "\n");
+  {
+    const int fd = ::open((dir / "busy.partial").c_str(), O_RDONLY | O_DIRECTORY);
+    ASSERT_GE(fd, 0);
+    ASSERT_EQ(::flock(fd, LOCK_EX | LOCK_NB), 0);  // this test process plays the other writer
+    const auto before = snapshot(dir.path());
+    for (const auto& extra : std::vector<std::vector<std::string>>{{"--resume", "busy"}, {"--overwrite"}}) {
+      const CliResult r = run_cli(dir.path(), oracle("busy", extra));
+      EXPECT_EQ(r.exit_code, 2) << r.describe();
+      EXPECT_NE(r.err.find("being written by another vsgrasp process"), std::string::npos) << r.describe();
+      EXPECT_TRUE(snapshot(dir.path()) == before) << r.describe();
+    }
+    ::close(fd);
+  }
+  const CliResult resumed = run_cli(dir.path(), oracle("busy", {"--resume", "busy"}));
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.describe();
+  EXPECT_EQ(read_file(dir / "busy" / "results.jsonl"), read_file(dir / "done" / "results.jsonl"));
+}
+
+// A trailing slash names the same folder: the finished run lands in it (it used to fail at the rename).
+TEST(CliRunOutputLock, TrailingSlashOnOutIsTheSameFolder) {
+  ScratchDir dir("run_output_slash");
+  const CliResult r = run_cli(dir.path(), oracle("x/", {"--episodes", "1"}));
+  ASSERT_EQ(r.exit_code, 0) << r.describe();
+  EXPECT_TRUE(fs::exists(dir / "x" / "summary.json")) << r.describe();
 }
 
 }  // namespace

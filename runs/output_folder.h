@@ -1,0 +1,52 @@
+// Output folders the CLI is told to create or replace: the --out text made a safe path, a check that a
+// folder about to be replaced is one of ours, and a lock so that two processes never write one folder.
+#pragma once
+
+#include <filesystem>
+#include <string>
+
+namespace vsgrasp::runs {
+
+/// `text` (the value of `flag`, e.g. "--out") as the folder to write: lexically normalised ("y/../keep"
+/// is "keep", "x/" is "x"). Throws ScenarioError for an empty path and for one that names the current
+/// folder, one of its parents or the root ("--out .", "x/..", "/"): replacing it would delete the
+/// folder the command runs in.
+std::filesystem::path output_folder_path(const std::string& text, const std::string& flag);
+
+/// Throws ScenarioError naming `dir` unless it is absent, an empty folder, or a vsgrasp output folder (a
+/// run, shard, merge, sweep or training: it holds manifest.json, summary.json, sweep.csv or
+/// train_state.json). `why` says what was about to happen ("--overwrite would replace it").
+void check_ours_to_replace(const std::filesystem::path& dir, const std::string& why);
+
+/// Prepares the output file `path` of `flag` (a PNG, a CSV): refuses an existing folder of that name,
+/// creates the missing parent folders and checks the parent is writable; throws ScenarioError naming the
+/// flag, the path and the reason. Writes nothing else.
+void prepare_output_file(const std::filesystem::path& path, const std::string& flag);
+
+/// An exclusive advisory lock (flock) on a folder, held while the object lives and by the worker
+/// processes forked meanwhile; the kernel drops it when the process dies, so a killed run's folder is
+/// free again. Movable, not copyable.
+class FolderLock {
+ public:
+  FolderLock() = default;
+  FolderLock(FolderLock&& other) noexcept;
+  FolderLock& operator=(FolderLock&& other) noexcept;
+  FolderLock(const FolderLock&) = delete;
+  FolderLock& operator=(const FolderLock&) = delete;
+  ~FolderLock();
+
+  /// Locks the existing folder `dir`; throws ScenarioError ("being written by another vsgrasp process")
+  /// when another process holds it.
+  static FolderLock lock_existing(const std::filesystem::path& dir);
+  /// Creates `dir` (its parents as needed) and locks it; throws ScenarioError when it cannot be created
+  /// or when it appeared meanwhile (another process is starting the same folder).
+  static FolderLock create(const std::filesystem::path& dir);
+
+  bool held() const { return fd_ >= 0; }
+
+ private:
+  explicit FolderLock(int fd) : fd_(fd) {}
+  int fd_ = -1;
+};
+
+}  // namespace vsgrasp::runs
