@@ -151,6 +151,8 @@ void write_critic_surface(const CriticSurfaceOptions& options) {
   if (!cv::imencode(".png", img, png)) throw std::runtime_error("vsgrasp critic: PNG encoding failed");
 
   const std::string png_path = critic_png_path(options.out_csv);
+  check_not_the_input(options.out_csv, "--out", options.rules_path, "--rules");
+  check_not_the_input(png_path, "--out (its .png)", options.rules_path, "--rules");
   prepare_output_file(options.out_csv, "--out");
   prepare_output_file(png_path, "--out (its .png)");
   std::error_code ec;

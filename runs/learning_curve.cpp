@@ -52,10 +52,12 @@ std::vector<CurveRow> read_learning_curve(const std::filesystem::path& path) {
   if (!in) throw std::runtime_error(path.string() + ": cannot open the learning curve");
   std::string line;
   std::getline(in, line);
+  if (!line.empty() && line.back() == '\r') line.pop_back();  // a CRLF file (edited on Windows)
   if (line + "\n" != learning_curve_header())
     throw std::runtime_error(path.string() + ":1: not a learning_curve.csv header");
   std::vector<CurveRow> rows;
   for (int no = 2; std::getline(in, line); ++no) {
+    if (!line.empty() && line.back() == '\r') line.pop_back();
     const std::string at = path.string() + ":" + std::to_string(no) + ": ";
     std::stringstream ss(line);
     std::string cell;
@@ -70,8 +72,9 @@ std::vector<CurveRow> read_learning_curve(const std::filesystem::path& path) {
     }
     if (v.size() != 8) throw std::runtime_error(at + "expected 8 values, got " + std::to_string(v.size()));
     for (const int k : {0, 1})
-      if (v[k] < 0 || v[k] != std::floor(v[k]))
-        throw std::runtime_error(at + (k ? "episode" : "step") + " must be a whole number >= 0");
+      if (v[k] < 0 || v[k] != std::floor(v[k]) || v[k] > (k ? 1e8 : 9007199254740992.0))  // 2^53 steps
+        throw std::runtime_error(at + (k ? "episode must be a whole number from 0 to 1e8"
+                                         : "step must be a whole number from 0 to 2^53"));
     for (const int k : {3, 6, 7})
       if (v[k] < 0) throw std::runtime_error(at + "e, sigma and max |w| must be >= 0");
     if (!rows.empty() && v[1] < rows.back().episode)

@@ -137,8 +137,10 @@ void merge_shards(const std::string& out_text, const std::vector<std::string>& d
   const std::string out = output_folder_path(out_text, "merge OUT").string();
   std::vector<ShardFolder> shards;
   for (const auto& d : dirs) {
-    if (fs::weakly_canonical(d) == fs::weakly_canonical(out))
-      throw ScenarioError("merge: the output folder " + out + " is also a shard; give another OUT");
+    if (path_within(d, out) || path_within(out, d))
+      throw ScenarioError("merge: the output folder " + out +
+                          (path_within(d, out) ? " is or holds" : " lies inside") + " the shard " + d +
+                          ", which the merge would replace or write into; give another OUT");
     shards.push_back(read_shard(d));
   }
   check_shards(shards);

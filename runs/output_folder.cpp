@@ -14,6 +14,44 @@
 namespace vsgrasp::runs {
 namespace fs = std::filesystem;
 
+namespace {
+
+fs::path resolved(const fs::path& p) {
+  std::error_code ec;
+  const fs::path r = fs::weakly_canonical(fs::absolute(p, ec), ec);
+  return ec ? fs::absolute(p).lexically_normal() : r;
+}
+
+}  // namespace
+
+bool path_within(const fs::path& inner, const fs::path& outer) {
+  const fs::path a = resolved(inner), b = resolved(outer);
+  auto i = a.begin(), o = b.begin();
+  while (i != a.end() && o != b.end() && *i == *o) ++i, ++o;
+  return o == b.end();
+}
+
+void check_inputs_outside(const fs::path& dir,
+                          const std::vector<std::pair<std::string, std::string>>& inputs) {
+  fs::path staging = dir;
+  staging += ".partial";
+  for (const auto& [flag, path] : inputs) {
+    if (path.empty()) continue;
+    for (const fs::path& d : {dir, staging})
+      if (path_within(path, d))
+        throw ScenarioError(flag + " " + path + " lies inside the output folder " + d.string() +
+                            ", which this command writes and would replace: move it out or choose another "
+                            "output folder");
+  }
+}
+
+void check_not_the_input(const fs::path& out, const std::string& out_flag, const fs::path& in,
+                         const std::string& in_flag) {
+  if (!in.empty() && resolved(out) == resolved(in))
+    throw ScenarioError(out_flag + " " + out.string() + " is the input " + in_flag + " " + in.string() +
+                        ": writing it would destroy the input; choose another output file");
+}
+
 fs::path output_folder_path(const std::string& text, const std::string& flag) {
   if (text.empty()) throw ScenarioError(flag + ": an output folder is required (got an empty path)");
   fs::path p = fs::path(text).lexically_normal();
@@ -27,6 +65,12 @@ fs::path output_folder_path(const std::string& text, const std::string& flag) {
     while (f != full.end() && h != here.end() && *f == *h) ++f, ++h;
     encloses_here = encloses_here || f == full.end();
   }
+  for (const auto& part : p)  // NAME_MAX; the last part gets ".partial" while it is written
+    if (part.string().size() > (part == p.filename() ? 247u : 255u))
+      throw ScenarioError(flag + ": the name '" + part.string().substr(0, 40) + "...' has " +
+                          std::to_string(part.string().size()) +
+                          " characters; a folder name may have at most 255, and the output folder's at most "
+                          "247 (vsgrasp adds .partial while it writes)");
   if (encloses_here)
     throw ScenarioError(flag + " " + text +
                         ": names the current folder, one of its parents or the root; writing the output "

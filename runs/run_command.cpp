@@ -71,6 +71,11 @@ PreparedRun prepare(const RunRequest& args) {
                         " name different folders: --resume DIR is the output folder; drop --out");
   }
   p.out = !resume.empty() ? resume : !out.empty() ? out : "out/" + p.scenario.name;
+  check_inputs_outside(p.out, {{"--scenario", args.scenario_file},
+                               {"--urdf", args.urdf_path},
+                               {"--weights", p.firl && args.options.weights != "untrained"
+                                                 ? firl_weights_path(p.scenario, args.options)
+                                                 : ""}});
   p.shard = args.shard.empty() ? Shard{} : parse_shard(args.shard);
   p.episodes = shard_episodes(args.first_episode, args.episodes, p.shard);
   // every episode's draws must succeed before anything is written
@@ -98,6 +103,29 @@ void print_timing(const Json& timing, const Json& parts) {
 }
 
 }  // namespace
+
+std::string check_run_request(const RunRequest& args) {
+  const PreparedRun p = prepare(args);
+  const fs::path staging = p.out + ".partial";
+  const bool resume = !args.resume_dir.empty();
+  if (resume && fs::is_directory(p.out)) {  // a finished run: it must be this one
+    const auto diffs =
+        identity_differences(read_manifest(p.out)["identity"], p.out, p.identity, "this command");
+    if (!diffs.empty())
+      throw ScenarioError("--resume " + p.out + ": the folder holds another run configuration (" +
+                          diffs.front() + ")");
+  } else if (!resume || !fs::exists(staging)) {
+    RunOutput check(p.out, args.overwrite);  // exists without --overwrite, or not ours to replace
+    if (!args.overwrite && fs::exists(staging))
+      throw ScenarioError("--out " + p.out + ": " + staging.string() +
+                          " exists (an interrupted run? continue it with --resume, or pass --overwrite)");
+    if (args.overwrite) check_ours_to_replace(staging, "--overwrite would replace it");
+  } else if (!fs::exists(staging / "manifest.json") && !fs::is_empty(staging)) {
+    throw ScenarioError("--resume " + p.out + ": " + staging.string() +
+                        " is not an interrupted `vsgrasp run`");
+  }
+  return p.identity["scenario_hash"].get<std::string>();
+}
 
 Json run_batch(const RunRequest& args) {
   PreparedRun p = prepare(args);

@@ -35,6 +35,11 @@ struct RunRequest {
 /// before anything is written, std::runtime_error for runtime failures.
 nlohmann::ordered_json run_batch(const RunRequest& request);
 
+/// Every check run_batch makes before it writes anything (scenario, flags, weights, URDF, the episode
+/// draws, the output folder's state), without writing; returns the resolved scenario's hash. `vsgrasp
+/// sweep` checks all its points with it before the first one runs.
+std::string check_run_request(const RunRequest& request);
+
 /// The flags `run` and `sweep` share (scenario, episodes, seed, jobs, controller options, ...).
 void add_run_flags(CLI::App* cmd, RunRequest* request);
 

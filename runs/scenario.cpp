@@ -3,6 +3,7 @@
 #include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <numbers>
 #include <sstream>
 
@@ -97,7 +98,8 @@ void read_grasp(YamlMap m, GraspSpec& g) {
 
 void read_judge(YamlMap m, JudgeSpec& j) {
   j.min_finger_force_n = m.number("min_finger_force_n", j.min_finger_force_n, 0.0, 50.0);
-  j.opposing_dot = m.number("opposing_dot", j.opposing_dot, -1.0, 0.0);
+  // the judge asks n_L.n_R < opposing_dot, which no contact meets at -1
+  j.opposing_dot = m.number("opposing_dot", j.opposing_dot, -0.999, 0.0);
   j.lift_tolerance_m = m.number("lift_tolerance_m", j.lift_tolerance_m, 0.0005, 0.05);
   j.max_slip_m = m.number("max_slip_m", j.max_slip_m, 0.0005, 0.05);
   m.finish();
@@ -264,7 +266,12 @@ SceneSpec published_look() {
 Scenario load_scenario(const std::string& path, const std::vector<ScenarioOverride>& overrides) {
   YAML::Node tree = path.empty() ? YAML::Node(YAML::NodeType::Map) : YamlMap::parse_file(path);
   std::string label = path.empty() ? "built-in scenario" : path;
+  std::map<std::string, std::string> given;  // key -> value, to refuse a key set twice
   for (const auto& o : overrides) {
+    const auto [it, fresh] = given.emplace(o.key, o.value);
+    if (!fresh)
+      throw ScenarioError("--set " + o.key + " is given twice (" + it->second + ", then " + o.value +
+                          "; --speed-mps sets motion.speed_mps too): give it once");
     apply_override(tree, o);
     label += (&o == &overrides.front() ? " with --set " : ", --set ") + o.key + "=" + o.value;
   }
@@ -295,6 +302,12 @@ void validate(const Scenario& s) {
                         std::to_string(s.controller.visual_min_height_m) +
                         ") must be below 'grasp.approach_height_m' (" +
                         std::to_string(s.grasp.approach_height_m) + ")");
+  }
+  if (s.judge.min_finger_force_n >= s.grasp.close_force_n) {
+    throw ScenarioError(where + ": key 'judge.min_finger_force_n' (" +
+                        std::to_string(s.judge.min_finger_force_n) +
+                        " N) must be below 'grasp.close_force_n' (" + std::to_string(s.grasp.close_force_n) +
+                        " N): the jaws never press harder than that, so no finger would count as touching");
   }
   if (s.controller.firl.sigma_schedule == "constant" && s.controller.firl.rule == "paper") {
     throw ScenarioError(where +

@@ -36,10 +36,20 @@ void apply_override(YAML::Node& tree, const ScenarioOverride& o) {
   }
   YAML::Node value;
   try {
-    value = YAML::Load(o.value);
+    const std::vector<YAML::Node> docs = YAML::LoadAll(o.value);
+    if (docs.size() > 1)
+      throw ScenarioError("--set " + o.key + "=" + o.value + ": the value holds " +
+                          std::to_string(docs.size()) + " YAML documents; give one value");
+    if (!docs.empty()) value = docs.front();
   } catch (const YAML::Exception& e) {
     throw ScenarioError("--set " + o.key + "=" + o.value + ": the value is not valid YAML: " + e.msg);
   }
+  // "~", "null", "..." or blanks read as YAML null, which a scenario takes as "use the default": a --set
+  // that silently sets nothing
+  if (!value.IsDefined() || value.IsNull())
+    throw ScenarioError("--set " + o.key + "=" + o.value +
+                        ": the value is empty or YAML null; give a value (to keep the default, leave the "
+                        "--set out)");
   YAML::Node at;
   at.reset(tree);
   std::string walked;

@@ -15,6 +15,7 @@
 #include "runs/episode_runner.h"
 #include "runs/line_chart.h"
 #include "runs/output_folder.h"
+#include "runs/provenance.h"
 #include "runs/run_command.h"
 #include "runs/run_output.h"
 #include "runs/scenario_error.h"
@@ -160,16 +161,37 @@ void sweep(const SweepArgs& a) {
     throw ScenarioError("sweep: --out " + a.out + " exists and is not a folder");
   if (fs::exists(out) && !a.resume && !a.run.overwrite)
     throw ScenarioError("sweep: --out " + a.out + " exists: continue it with --resume, or pass --overwrite");
+  // a sweep writes only into a folder of its own (sweep.json from its start, sweep.csv at its end)
+  if (fs::exists(out) && !fs::is_empty(out) && !fs::exists(out / "sweep.json") &&
+      !fs::exists(out / "sweep.csv"))
+    throw ScenarioError(
+        "sweep: --out " + a.out +
+        " is not a vsgrasp sweep folder (no sweep.json): vsgrasp writes a sweep only into a new "
+        "folder or one of its own sweeps; choose another --out");
   const Shard shard = a.shard.empty() ? shard_from_environment() : parse_shard(a.shard);
-  // every point's scenario is checked before the first run starts
+  // every point is checked as its run would check it (scenario, flags, weights, folder) before the first
+  // one runs; two values that give one scenario are the same point
   std::vector<Point> points;
+  std::vector<RunRequest> requests;
+  std::map<std::string, std::string> value_of_hash;  // controller + scenario hash -> the value giving it
   for (const auto& c : controllers) {
     for (const auto& v : values) {
-      std::vector<ScenarioOverride> overrides;
-      for (const auto& f : fixed) overrides.push_back(parse_override(f));
-      overrides.push_back({swept.key, v});
-      load_scenario(a.run.scenario_file, overrides);
-      points.push_back({c, v, (out / c / (swept.key + "=" + v)).string()});
+      Point p{c, v, (out / c / (swept.key + "=" + v)).string()};
+      RunRequest r = a.run;
+      r.options.controller = c;
+      if (c != "firl") r.options.weights.clear(), r.options.freeze = false, r.options.rule.clear();
+      r.sets = fixed;
+      r.sets.push_back(swept.key + "=" + v);
+      r.out_dir = p.dir;
+      r.resume_dir = a.resume ? p.dir : "";
+      r.shard = "0/1";
+      const std::string hash = check_run_request(r);
+      const auto [it, fresh] = value_of_hash.emplace(c + " " + hash, v);
+      if (!fresh)
+        throw ScenarioError("sweep: --set " + swept.key + "=" + swept.value + ": '" + it->second + "' and '" +
+                            v + "' give the same scenario (one point twice)");
+      points.push_back(p);
+      requests.push_back(r);
     }
   }
   std::error_code ec;
@@ -177,19 +199,18 @@ void sweep(const SweepArgs& a) {
   if (ec)
     throw ScenarioError("sweep: cannot create --out " + a.out + ": " + ec.message() +
                         " (choose a writable folder)");
+  if (!fs::exists(out / "sweep.json"))
+    write_file_atomically(out / "sweep.json", Json{{"command_line", remembered_command_line()},
+                                                   {"key", swept.key},
+                                                   {"values", values},
+                                                   {"controllers", controllers}}
+                                                      .dump(2) +
+                                                  "\n");
   for (std::size_t k = static_cast<std::size_t>(shard.index); k < points.size(); k += shard.count) {
     const Point& p = points[k];
     std::cerr << "vsgrasp sweep: point " << k + 1 << "/" << points.size() << ": --controller " << p.controller
               << " --set " << swept.key << "=" << p.value << "\n";
-    RunRequest r = a.run;
-    r.options.controller = p.controller;
-    if (p.controller != "firl") r.options.weights.clear(), r.options.freeze = false, r.options.rule.clear();
-    r.sets = fixed;
-    r.sets.push_back(swept.key + "=" + p.value);
-    r.out_dir = p.dir;
-    r.resume_dir = a.resume ? p.dir : "";
-    r.shard = "0/1";
-    run_batch(r);
+    run_batch(requests[k]);
   }
   std::size_t complete = 0;
   for (const auto& p : points) complete += fs::exists(fs::path(p.dir) / "summary.json");

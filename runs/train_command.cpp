@@ -91,6 +91,7 @@ void train(const TrainArgs& args) {
   const fs::path final_dir =
       output_folder_path(args.out_dir.empty() ? "out/train_" + rule : args.out_dir, "--out");
   const fs::path dir = final_dir.string() + ".partial";
+  check_inputs_outside(final_dir, {{"--scenario", args.scenario_file}, {"--init", args.init_weights}});
   const nlohmann::ordered_json id = identity(args, scenario, rule);
 
   std::unique_ptr<learning::FirlLearner> learner = make_firl_learner(scenario, options, args.seed);
@@ -112,12 +113,39 @@ void train(const TrainArgs& args) {
   double wall_before = 0;
   std::vector<CurveRow> curve;
   std::string last_weights;  // the checkpoint's weights file, replaced after each episode
-  if (args.resume) {
-    if (!fs::exists(dir / kState))
-      throw ScenarioError("--resume: no checkpoint " + (dir / kState).string() +
-                          (fs::exists(final_dir)
-                               ? " (that training already finished: " + final_dir.string() + ")"
-                               : " (start the training without --resume)"));
+  // the checkpoint: the two files' lengths and the weights after `next` episodes (atomic replace)
+  const auto write_state = [&](int next, const std::string& weights_file, double wall) {
+    nlohmann::ordered_json st;
+    st["identity"] = id;
+    st["next_episode"] = next;
+    st["curve_bytes"] = fs::file_size(dir / kCurve);
+    st["results_bytes"] = fs::file_size(dir / kResults);
+    st["weights_file"] = weights_file;  // "" before the first episode: the initial net of (seed, --init)
+    st["wall_s"] = wall;
+    write_file_atomically(dir / kState, st.dump(2) + "\n");
+  };
+  bool fresh = !args.resume;
+  if (args.resume && !fs::exists(dir / kState)) {
+    if (fs::exists(final_dir)) {  // finished: this training (nothing to do) or another one
+      nlohmann::ordered_json done =
+          nlohmann::ordered_json::parse(std::ifstream(final_dir / "summary.json"), nullptr, false);
+      if (!done.is_discarded() && done.contains("identity") && done["identity"] == id) {
+        std::cerr << "vsgrasp train: " << final_dir.string()
+                  << " already holds this training, complete; nothing to do\n";
+        return;
+      }
+      throw ScenarioError(
+          "--resume: " + final_dir.string() +
+          " exists and is not this training, finished (another command's, or not a training): "
+          "choose another --out");
+    }
+    if (fs::exists(dir) && !fs::is_empty(dir))
+      throw ScenarioError(
+          "--resume: " + dir.string() + " holds no checkpoint (" + kState +
+          "): it is not a training this command can continue; move it away or choose another --out");
+    fresh = true;  // nothing to resume: start, so one command line serves the first start and every requeue
+    std::cerr << "vsgrasp train: nothing to resume in " << dir.string() << "; starting the training\n";
+  } else if (args.resume) {
     nlohmann::ordered_json st;
     try {
       st = nlohmann::ordered_json::parse(std::ifstream(dir / kState));
@@ -137,17 +165,25 @@ void train(const TrainArgs& args) {
     fs::resize_file(dir / kCurve, st["curve_bytes"].get<std::uintmax_t>());
     fs::resize_file(dir / kResults, st["results_bytes"].get<std::uintmax_t>());
     last_weights = st["weights_file"].get<std::string>();
-    const std::string weights = (dir / last_weights).string();
-    learning::apply_weights(learning::load_weights(weights), *learner, weights);
+    if (!last_weights.empty()) {
+      const std::string weights = (dir / last_weights).string();
+      learning::apply_weights(learning::load_weights(weights), *learner, weights);
+    }
     curve = read_learning_curve(dir / kCurve);
     std::cerr << "vsgrasp train: resuming " << dir.string() << " at episode " << first << "\n";
   } else {
     if (fs::exists(final_dir) && !args.overwrite)
       throw ScenarioError("output folder " + final_dir.string() + " exists (use --overwrite to replace it)");
     if (fs::exists(dir) && !args.overwrite)
-      throw ScenarioError(dir.string() +
-                          " holds an unfinished training (continue it with --resume, or "
-                          "start afresh with --overwrite)");
+      throw ScenarioError(
+          fs::exists(dir / kState)
+              ? dir.string() +
+                    " holds an unfinished training (continue it with --resume, or start afresh "
+                    "with --overwrite)"
+              : dir.string() + " exists and is not an unfinished vsgrasp training (no " + kState +
+                    "): move it away or choose another --out");
+  }
+  if (fresh) {
     check_ours_to_replace(final_dir, "--overwrite would replace it");
     check_ours_to_replace(dir, "--overwrite would replace it");
     fs::remove_all(dir);
@@ -157,13 +193,14 @@ void train(const TrainArgs& args) {
   try {
     renderer = render::Renderer::create();
   } catch (...) {  // no EGL: a fresh training leaves nothing behind
-    if (!args.resume) fs::remove_all(dir);
+    if (fresh) fs::remove_all(dir);
     throw;
   }
-  if (!args.resume) {
+  if (fresh) {
     fs::create_directories(dir / "checkpoints");
     append_and_sync(dir / kCurve, learning_curve_header());
     append_and_sync(dir / kResults, "");
+    write_state(0, "", 0.0);  // a kill in the first episode resumes from the start
   }
 
   std::vector<LearningSample> samples;
@@ -195,14 +232,7 @@ void train(const TrainArgs& args) {
     learning::save_weights(firl_weights_to_save(*learner, scenario), (dir / name).string());
     const double wall =
         wall_before + std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    nlohmann::ordered_json st;
-    st["identity"] = id;
-    st["next_episode"] = ep + 1;
-    st["curve_bytes"] = fs::file_size(dir / kCurve);
-    st["results_bytes"] = fs::file_size(dir / kResults);
-    st["weights_file"] = name;
-    st["wall_s"] = wall;
-    write_file_atomically(dir / kState, st.dump(2) + "\n");
+    write_state(ep + 1, name, wall);
     if (!last_weights.empty() && last_weights != name) fs::remove(dir / last_weights);
     last_weights = name;
     // progress
@@ -296,6 +326,7 @@ void add_train_command(CLI::App& app) {
       throw ScenarioError(e.what());
     }
     if (rows.empty()) throw ScenarioError(plot->first + ": no learning steps in it");
+    check_not_the_input(plot->second, "--out", plot->first, "--curve");
     prepare_output_file(plot->second, "--out");
     write_fig6(rows, plot->second, *title);
     const CurveFigures f = curve_figures(rows);

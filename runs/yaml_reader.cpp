@@ -71,6 +71,7 @@ YAML::Node YamlMap::parse_file(const std::string& path) {
   } catch (const YAML::Exception& e) {
     throw ScenarioError(path + ":" + std::to_string(e.mark.line + 1) + ": not valid YAML: " + e.msg);
   }
+  if (!root.IsDefined() || root.IsNull()) return YAML::Node(YAML::NodeType::Map);  // empty: all defaults
   if (!root.IsMap()) {
     throw ScenarioError(path + ": a scenario file must be a YAML mapping of sections (cube:, motion:, ...)");
   }

@@ -154,6 +154,36 @@ TEST(CliFirl, TrainSetOverridesAKeyAndResumeRefusesOtherOverrides) {
   EXPECT_NE(refused.err.find("input_scale_px=4"), std::string::npos) << refused.describe();
 }
 
+// `train --resume` works as the first start too (a Slurm requeue runs one command line), and on a finished
+// training it does nothing; a folder that is not a training is refused, untouched.
+TEST(CliFirl, TrainResumeStartsANewTrainingAndLeavesAFinishedOneAlone) {
+  ScratchDir dir("firl_train_resume");
+  const fs::path scenario = short_scenario(dir);
+  std::vector<std::string> resume = train_args(scenario, "a", 1);
+  resume.push_back("--resume");
+  const CliResult first = run_cli(dir.path(), resume);
+  ASSERT_EQ(first.exit_code, 0) << first.describe();
+  EXPECT_NE(first.err.find("nothing to resume"), std::string::npos) << first.describe();
+  const CliResult plain = run_cli(dir.path(), train_args(scenario, "b", 1));
+  ASSERT_EQ(plain.exit_code, 0) << plain.describe();
+  EXPECT_EQ(read_file(dir / "a" / "weights.ckpt"), read_file(dir / "b" / "weights.ckpt"));
+  const std::string before = read_file(dir / "a" / "summary.json");
+  const CliResult again = run_cli(dir.path(), resume);
+  ASSERT_EQ(again.exit_code, 0) << again.describe();
+  EXPECT_NE(again.err.find("nothing to do"), std::string::npos) << again.describe();
+  EXPECT_EQ(read_file(dir / "a" / "summary.json"), before);
+  // a .partial folder of the user's: refused with and without --resume and with --overwrite, untouched
+  fs::create_directories(dir / "mine.partial");
+  write_file(dir / "mine.partial" / "notes.txt", "mine\n");
+  for (const auto& extra : std::vector<std::vector<std::string>>{{"--resume"}, {}, {"--overwrite"}}) {
+    std::vector<std::string> args = train_args(scenario, "mine", 1);
+    args.insert(args.end(), extra.begin(), extra.end());
+    const CliResult r = run_cli(dir.path(), args);
+    EXPECT_EQ(r.exit_code, 2) << r.describe();
+    EXPECT_EQ(read_file(dir / "mine.partial" / "notes.txt"), "mine\n");
+  }
+}
+
 struct BadFirl {
   std::string name;
   std::vector<std::string> args;  // after "run --controller firl --episodes 1" unless train
@@ -252,7 +282,8 @@ INSTANTIATE_TEST_SUITE_P(
                 {"controller.firl.bogus", "unknown key", "learning_rate"},
                 true},
         BadFirl{"TrainInitMissing", {"--init", "nope.weights"}, "", {"nope.weights"}, true},
-        BadFirl{"TrainResumeWithoutCheckpoint", {"--resume"}, "", {"--resume", "out.partial"}, true}));
+        BadFirl{
+            "TrainInitIsTheScenario", {"--init", "short.yaml"}, "", {"short.yaml", "weights file"}, true}));
 
 }  // namespace
 }  // namespace vsgrasp::tests

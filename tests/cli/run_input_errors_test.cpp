@@ -96,7 +96,7 @@ const std::vector<BadRun>& bad_runs() {
       BadRun{"MergeUnshardedWithShard", {"merge", "m", "s0", "done"}, {"shard count"}},
       BadRun{"MergeShardNotFound", {"merge", "m", "s0", "nope"}, {"nope", "not found"}},
       BadRun{"MergeUnfinishedShard", {"merge", "m", "s0", "half"}, {"not finished", "--resume half"}},
-      BadRun{"MergeIntoAShard", {"merge", "s0", "s0", "s1"}, {"also a shard"}},
+      BadRun{"MergeIntoAShard", {"merge", "s0", "s0", "s1"}, {"is or holds the shard s0"}},
       BadRun{"MergeIntoAnExistingFolder", {"merge", "done", "s0", "s1"}, {"done", "--overwrite"}},
       BadRun{"MergeNoShards", {"merge", "m"}, {"shards"}},
       BadRun{"ConfigBadSet", {"config", "--set", "camera.width"}, {"KEY=VALUE"}},
@@ -127,7 +127,7 @@ const std::vector<BadRun>& bad_runs() {
              {"tr.partial", "training checkpoint", "vsgrasp train"}},
       BadRun{
           "OutHoldsAFolderOfYours", oracle("mine2", {}), {"mine2.partial", "not an interrupted vsgrasp run"}},
-      BadRun{"MergeIntoAShardThroughDotDot", {"merge", "y/../s0", "s0", "s1"}, {"also a shard"}},
+      BadRun{"MergeIntoAShardThroughDotDot", {"merge", "y/../s0", "s0", "s1"}, {"is or holds the shard"}},
       BadRun{"MergeShardMissingAnEpisodeFolder",
              {"merge", "m", "s0", "s1_broken"},
              {"s1_broken", "episode_0001", "incomplete"}},
@@ -171,6 +171,41 @@ const std::vector<BadRun>& bad_runs() {
              oracle("x", {"--set", "motion.speed_mps={max: 0.05}"}),
              {"motion.speed_mps", "both ends"}},
       BadRun{"NameWithASlash", oracle("x", {"--set", "name=a/b"}), {"name", "letters, digits"}},
+      // outputs that would replace the command's own inputs, and --set values that set nothing
+      BadRun{"OverwriteTheFolderHoldingTheScenario",
+             oracle("done", {"--overwrite", "--scenario", "done/s.yaml"}),
+             {"--scenario done/s.yaml", "lies inside the output folder"}},
+      BadRun{"MergeIntoAFolderHoldingTheShards",
+             {"merge", "--overwrite", "done", "done/s0", "s1"},
+             {"the shard"}},
+      BadRun{"MergeInsideAShard", {"merge", "s0/inner", "s0", "s1"}, {"lies inside the shard s0"}},
+      BadRun{"Fig6OverItsCurve",
+             {"fig6", "--curve", "good_curve.csv", "--out", "good_curve.csv"},
+             {"is the input"}},
+      BadRun{"CriticOverItsRules",
+             {"critic", "--rules", "rules.fll", "--out", "rules.fll"},
+             {"is the input --rules"}},
+      BadRun{"SetNull", oracle("x", {"--set", "scene.lighting=~"}), {"scene.lighting", "YAML null"}},
+      BadRun{"SetDocumentEnd", oracle("x", {"--set", "scene.lighting=..."}), {"YAML null"}},
+      BadRun{"SetTwoDocuments", oracle("x", {"--set", "camera.width=320\n---\n999"}), {"2 YAML documents"}},
+      BadRun{"SetTwice",
+             oracle("x", {"--set", "camera.width=320", "--set", "camera.width=640"}),
+             {"camera.width is given twice"}},
+      BadRun{"SweepTwoSpellingsOfOneValue",
+             {"sweep", "--set", "motion.speed_mps=0.01,1e-2", "--out", "sw"},
+             {"'0.01' and '1e-2' give the same scenario"}},
+      BadRun{"SweepFirlPointWithOtherAdapterSettings",
+             {"sweep", "--controllers", "ibvs,firl", "--set", "motion.speed_mps=0.01,0.02", "--set",
+              "controller.firl.input_scale_px=3", "--out", "sw"},
+             {"input_scale_px"}},
+      BadRun{"SweepIntoAFolderOfYours",
+             {"sweep", "--overwrite", "--set", "motion.speed_mps=0.01,0.02", "--out", "mine"},
+             {"not a vsgrasp sweep folder"}},
+      BadRun{"OutNameTooLong", oracle(std::string(250, 'd'), {}), {"--out", "at most 247"}},
+      BadRun{"OpposingDotMinusOne", oracle("x", {"--set", "judge.opposing_dot=-1"}), {"judge.opposing_dot"}},
+      BadRun{"FingerForceAboveTheCloseForce",
+             oracle("x", {"--set", "judge.min_finger_force_n=20"}),
+             {"judge.min_finger_force_n", "grasp.close_force_n"}},
       BadRun{
           "WeightsWithTextAfterTheEnd",
           {"run", "--controller", "firl", "--weights", "trailing.weights", "--episodes", "1", "--out", "x"},
@@ -205,6 +240,8 @@ void prepare_folders(const fs::path& dir) {
   write_file(dir / "two_docs.yaml", "name: one\n---\nname: two\n");
   write_file(dir / "trailing.weights",
              read_file(std::string(VSGRASP_ASSETS_DIR) + "/firl/srv.weights") + "garbage\n");
+  write_file(dir / "done" / "s.yaml", "name: inside\n");
+  fs::copy(std::string(VSGRASP_ASSETS_DIR) + "/critic/firl_critic.fll", dir / "rules.fll");
   fs::copy(dir / "s1", dir / "s1_broken", fs::copy_options::recursive);
   fs::remove_all(dir / "s1_broken" / "episode_0001");
 }
@@ -214,7 +251,7 @@ TEST(CliRunBadInput, EachCaseExitsTwoNamingTheProblemAndChangesNothing) {
   ScratchDir dir("run_bad_input");
   prepare_folders(dir.path());
   ASSERT_FALSE(HasFailure());
-  EXPECT_GE(bad_runs().size(), 55u);
+  EXPECT_GE(bad_runs().size(), 87u);
   for (const BadRun& c : bad_runs()) {
     SCOPED_TRACE(c.name);
     const auto before = snapshot(dir.path());
