@@ -6,7 +6,7 @@ set(RUNS_SOURCES
   firl_settings.cpp firl_servo.cpp firl_episode_controller.cpp fig7.cpp train_command.cpp learning_curve.cpp
   provenance.cpp critic_command.cpp scenario_overrides.cpp scenario_yaml.cpp
   config_command.cpp shard.cpp run_summary.cpp results_log.cpp episode_pool.cpp run_manifest.cpp trajectory_schema.cpp
-  run_progress.cpp run_folder.cpp merge_command.cpp sweep_command.cpp output_folder.cpp)
+  run_progress.cpp run_folder.cpp merge_command.cpp sweep_command.cpp output_folder.cpp fig6_command.cpp)
 
 add_library(vsgrasp_runs STATIC ${RUNS_SOURCES})
 target_include_directories(vsgrasp_runs PUBLIC ${CMAKE_SOURCE_DIR})

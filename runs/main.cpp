@@ -7,6 +7,7 @@
 #include "common/user_input_error.h"
 #include "runs/config_command.h"
 #include "runs/critic_command.h"
+#include "runs/fig6_command.h"
 #include "runs/merge_command.h"
 #include "runs/provenance.h"
 #include "runs/run_command.h"
@@ -23,6 +24,7 @@ int main(int argc, char** argv) {
   vsgrasp::runs::remember_command_line(argc, argv);
   vsgrasp::runs::add_run_command(app);
   vsgrasp::runs::add_train_command(app);
+  vsgrasp::runs::add_fig6_command(app);
   vsgrasp::runs::add_critic_command(app);
   vsgrasp::runs::add_config_command(app);
   vsgrasp::runs::add_merge_command(app);

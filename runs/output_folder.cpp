@@ -57,14 +57,9 @@ fs::path output_folder_path(const std::string& text, const std::string& flag) {
   fs::path p = fs::path(text).lexically_normal();
   if (p.has_relative_path() && p.filename().empty()) p = p.parent_path();  // "x/" -> "x"
   std::error_code ec;
-  const fs::path full = fs::weakly_canonical(fs::absolute(p, ec), ec);
   const fs::path here = fs::current_path(ec);
-  bool encloses_here = p.empty() || p == "." || p.filename() == ".." || full == full.root_path();
-  if (!ec && !full.empty()) {  // is `full` here or above here?
-    auto f = full.begin(), h = here.begin();
-    while (f != full.end() && h != here.end() && *f == *h) ++f, ++h;
-    encloses_here = encloses_here || f == full.end();
-  }
+  const bool encloses_here = p.empty() || p == "." || p.filename() == ".." ||
+                             resolved(p) == resolved(p).root_path() || (!ec && path_within(here, p));
   for (const auto& part : p)  // NAME_MAX; the last part gets ".partial" while it is written
     if (part.string().size() > (part == p.filename() ? 247u : 255u))
       throw ScenarioError(flag + ": the name '" + part.string().substr(0, 40) + "...' has " +

@@ -56,6 +56,7 @@ PreparedRun prepare(const RunRequest& args) {
     sim::load_urdf(args.urdf_path);  // throws UrdfError naming the file and the problem
     control::ArmKinematics::from_urdf_file(args.urdf_path);
   }
+  check_grip_force(p.scenario, args.urdf_path);
   if (args.options.controller == "firl") {
     p.firl.emplace();
     p.firl->initial = initial_firl_weights(p.scenario, args.options, args.seed);  // exit 2 on a bad file

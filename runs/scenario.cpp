@@ -3,7 +3,6 @@
 #include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
-#include <map>
 #include <numbers>
 #include <sstream>
 
@@ -266,15 +265,21 @@ SceneSpec published_look() {
 Scenario load_scenario(const std::string& path, const std::vector<ScenarioOverride>& overrides) {
   YAML::Node tree = path.empty() ? YAML::Node(YAML::NodeType::Map) : YamlMap::parse_file(path);
   std::string label = path.empty() ? "built-in scenario" : path;
-  std::map<std::string, std::string> given;  // key -> value, to refuse a key set twice
   for (const auto& o : overrides) {
-    const auto [it, fresh] = given.emplace(o.key, o.value);
-    if (!fresh)
-      throw ScenarioError("--set " + o.key + " is given twice (" + it->second + ", then " + o.value +
-                          "; --speed-mps sets motion.speed_mps too): give it once");
-    apply_override(tree, o);
+    apply_override(tree, o);  // a key below a value fails here, naming it
     label += (&o == &overrides.front() ? " with --set " : ", --set ") + o.key + "=" + o.value;
   }
+  // a key set twice, or set beside its whole section (--set 'motion={...}' and motion.speed_mps): the later
+  // one would silently win
+  const auto overlap = [](const std::string& a, const std::string& b) {
+    return a == b || a.rfind(b + ".", 0) == 0 || b.rfind(a + ".", 0) == 0;
+  };
+  for (std::size_t i = 0; i < overrides.size(); ++i)
+    for (std::size_t k = 0; k < i; ++k)
+      if (overlap(overrides[k].key, overrides[i].key))
+        throw ScenarioError("--set " + overrides[i].key + "=" + overrides[i].value + " and --set " +
+                            overrides[k].key + "=" + overrides[k].value +
+                            " set the same key twice (--speed-mps sets motion.speed_mps too): give it once");
   YamlMap root = YamlMap::from_root(tree, label);
   Scenario s = default_scenario();
   s.file = path;

@@ -168,6 +168,16 @@ void sweep(const SweepArgs& a) {
         "sweep: --out " + a.out +
         " is not a vsgrasp sweep folder (no sweep.json): vsgrasp writes a sweep only into a new "
         "folder or one of its own sweeps; choose another --out");
+  const Json definition = {{"key", swept.key}, {"values", values}, {"controllers", controllers}};
+  if (fs::exists(out / "sweep.json")) {  // our folder, but is it this sweep?
+    Json theirs = Json::parse(std::ifstream(out / "sweep.json"), nullptr, false);
+    if (!theirs.is_discarded()) theirs.erase("command_line");
+    if (theirs != definition)
+      throw ScenarioError("sweep: --out " + a.out + " holds another sweep (" +
+                          (theirs.is_discarded() ? std::string("an unreadable sweep.json") : theirs.dump()) +
+                          "; this command: " + definition.dump() +
+                          "): its results would be mixed or replaced; choose another --out");
+  }
   const Shard shard = a.shard.empty() ? shard_from_environment() : parse_shard(a.shard);
   // every point is checked as its run would check it (scenario, flags, weights, folder) before the first
   // one runs; two values that give one scenario are the same point
@@ -199,13 +209,11 @@ void sweep(const SweepArgs& a) {
   if (ec)
     throw ScenarioError("sweep: cannot create --out " + a.out + ": " + ec.message() +
                         " (choose a writable folder)");
-  if (!fs::exists(out / "sweep.json"))
-    write_file_atomically(out / "sweep.json", Json{{"command_line", remembered_command_line()},
-                                                   {"key", swept.key},
-                                                   {"values", values},
-                                                   {"controllers", controllers}}
-                                                      .dump(2) +
-                                                  "\n");
+  if (!fs::exists(out / "sweep.json")) {
+    Json marker = {{"command_line", remembered_command_line()}};
+    marker.update(definition);
+    write_file_atomically(out / "sweep.json", marker.dump(2) + "\n");
+  }
   for (std::size_t k = static_cast<std::size_t>(shard.index); k < points.size(); k += shard.count) {
     const Point& p = points[k];
     std::cerr << "vsgrasp sweep: point " << k + 1 << "/" << points.size() << ": --controller " << p.controller

@@ -51,7 +51,8 @@ constexpr const char* kResults = "results.jsonl";
 /// What identifies a training: resuming with other settings would silently mix two configurations.
 nlohmann::ordered_json identity(const TrainArgs& a, const Scenario& s, const std::string& rule) {
   nlohmann::ordered_json id = {{"scenario_file", s.file}, {"scenario_hash", file_hash(s.file)}};
-  if (!a.sets.empty()) id["set"] = a.sets;  // absent without --set: older checkpoints still resume
+  // every key as trained (--set and defaults included): `--set k=6` and `k=6.0` are one training
+  id["scenario_resolved_hash"] = scenario_hash(s);
   id["rule"] = rule;
   id["episodes"] = a.episodes;
   id["seed"] = a.seed;
@@ -83,6 +84,7 @@ void train(const TrainArgs& args) {
   for (const auto& s : args.sets) overrides.push_back(parse_override(s));
   Scenario scenario = load_scenario(args.scenario_file, overrides);
   validate(scenario);
+  check_grip_force(scenario, "");
   RunOptions options;
   options.controller = "firl";
   options.rule = args.rule;
@@ -106,6 +108,7 @@ void train(const TrainArgs& args) {
   }
   for (int i = 0; i < args.episodes; ++i) draw_episode_setup(scenario, episode_seed(args.seed, i));
 
+  const bool final_existed = fs::exists(final_dir);  // replaced at the end only with --overwrite
   // nothing in DIR.partial is looked at, kept or removed while another process writes it
   FolderLock lock;
   if (fs::is_directory(dir)) lock = FolderLock::lock_existing(dir);
@@ -146,6 +149,10 @@ void train(const TrainArgs& args) {
     fresh = true;  // nothing to resume: start, so one command line serves the first start and every requeue
     std::cerr << "vsgrasp train: nothing to resume in " << dir.string() << "; starting the training\n";
   } else if (args.resume) {
+    if (fs::exists(final_dir))
+      throw ScenarioError("--resume: both " + final_dir.string() + " and " + dir.string() +
+                          " exist; finishing the training would replace " + final_dir.string() +
+                          ": move one of them away");
     nlohmann::ordered_json st;
     try {
       st = nlohmann::ordered_json::parse(std::ifstream(dir / kState));
@@ -160,8 +167,19 @@ void train(const TrainArgs& args) {
                           "\nresume it with its own command (" + dir.string() +
                           "/train_state.json: identity), or start afresh with --overwrite");
     }
-    first = st["next_episode"].get<int>();
+    first = st.value("next_episode", -1);
+    if (first < 0 || first > args.episodes)
+      throw ScenarioError("--resume: " + (dir / kState).string() + ": next_episode " + std::to_string(first) +
+                          " is outside 0.." + std::to_string(args.episodes) + " (a damaged checkpoint)");
     wall_before = st["wall_s"].get<double>();
+    // the two files may hold a partly appended episode beyond the recorded lengths, never less
+    for (const auto& [file, key] : {std::pair{kCurve, "curve_bytes"}, std::pair{kResults, "results_bytes"}}) {
+      const std::uintmax_t recorded = st[key].get<std::uintmax_t>();
+      if (!fs::exists(dir / file) || fs::file_size(dir / file) < recorded)
+        throw ScenarioError("--resume: " + (dir / file).string() +
+                            " is shorter than the checkpoint recorded (" + std::to_string(recorded) +
+                            " bytes): the checkpoint is damaged; start afresh with --overwrite");
+    }
     fs::resize_file(dir / kCurve, st["curve_bytes"].get<std::uintmax_t>());
     fs::resize_file(dir / kResults, st["results_bytes"].get<std::uintmax_t>());
     last_weights = st["weights_file"].get<std::string>();
@@ -275,11 +293,18 @@ void train(const TrainArgs& args) {
   fs::remove(dir / kState);
   fs::remove_all(dir / "checkpoints");
   fs::remove_all(dir / "scratch");
+  if (fs::exists(final_dir) && !(args.overwrite && final_existed)) {  // it appeared during the training
+    throw std::runtime_error(final_dir.string() +
+                             " appeared while this training ran (another process?); it is "
+                             "left as it is, and this training's output stays in " +
+                             dir.string());
+  }
   if (fs::exists(final_dir)) fs::remove_all(final_dir);
   fs::rename(dir, final_dir);
-  std::cerr << "vsgrasp train: " << f.steps << " learning steps, mean e first 10 % " << f.first_mean_err_px
-            << " px -> last 10 % " << f.last_mean_err_px << " px (ratio " << f.ratio << "), wall "
-            << clock_text(wall) << " -> " << final_dir.string() << "\n";
+  std::cerr << std::defaultfloat << std::setprecision(3) << "vsgrasp train: " << f.steps
+            << " learning steps, mean e first 10 % " << f.first_mean_err_px << " px -> last 10 % "
+            << f.last_mean_err_px << " px (ratio " << f.ratio << "), wall " << clock_text(wall) << " -> "
+            << final_dir.string() << "\n";
 }
 
 }  // namespace
@@ -305,35 +330,12 @@ void add_train_command(CLI::App& app) {
   cmd->add_option("--out", args->out_dir, "output folder (default out/train_<rule>)")->check(kNonEmpty);
   cmd->add_option("--init", args->init_weights, "start from this weights file instead of a fresh net")
       ->check(kInputFile);
-  cmd->add_flag("--resume", args->resume, "continue the unfinished training in OUT.partial");
+  cmd->add_flag(
+      "--resume", args->resume,
+      "continue the unfinished training in OUT.partial (starts it when there is none; a finished OUT: "
+      "nothing to do)");
   cmd->add_flag("--overwrite", args->overwrite, "replace an existing output folder");
   cmd->callback([args] { train(*args); });
-
-  // re-draws Fig. 6 from an existing learning_curve.csv (e.g. of a shipped training)
-  auto plot = std::make_shared<std::pair<std::string, std::string>>();
-  auto title = std::make_shared<std::string>("FIRL-DRNN training (paper Fig. 6)");
-  CLI::App* fig6 = app.add_subcommand("fig6", "draw the paper's Fig. 6 from a training's learning_curve.csv");
-  fig6->add_option("--curve", plot->first, "learning_curve.csv of `vsgrasp train`")
-      ->required()
-      ->check(kInputFile);
-  fig6->add_option("--out", plot->second, "PNG to write")->required();
-  fig6->add_option("--title", *title, "chart title")->capture_default_str();
-  fig6->callback([plot, title] {
-    std::vector<CurveRow> rows;
-    try {
-      rows = read_learning_curve(plot->first);
-    } catch (const std::runtime_error& e) {
-      throw ScenarioError(e.what());
-    }
-    if (rows.empty()) throw ScenarioError(plot->first + ": no learning steps in it");
-    check_not_the_input(plot->second, "--out", plot->first, "--curve");
-    prepare_output_file(plot->second, "--out");
-    write_fig6(rows, plot->second, *title);
-    const CurveFigures f = curve_figures(rows);
-    std::cerr << "vsgrasp fig6: " << f.steps << " steps, mean e first 10 % " << f.first_mean_err_px
-              << " px, last 10 % " << f.last_mean_err_px << " px (ratio " << f.ratio << ") -> "
-              << plot->second << "\n";
-  });
 }
 
 }  // namespace vsgrasp::runs

@@ -8,7 +8,7 @@
 
 namespace vsgrasp::runs {
 
-/// Adds `train` and `fig6` (re-draws Fig. 6 from a learning_curve.csv).
+/// Adds `train` (runs/fig6_command.h re-draws Fig. 6 from a learning_curve.csv).
 void add_train_command(CLI::App& app);
 
 }  // namespace vsgrasp::runs

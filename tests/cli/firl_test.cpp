@@ -122,7 +122,8 @@ TEST(CliFirl, DivergedLearnerEndsTheEpisodeAndTheRunGoesOn) {
 }
 
 // `train --set` trains under the overridden key: the weights and summary.json record it, and a resume
-// with other overrides is refused (it would mix two configurations in one training).
+// with other overrides is refused (it would mix two configurations in one training): the identity holds
+// the resolved scenario's hash.
 TEST(CliFirl, TrainSetOverridesAKeyAndResumeRefusesOtherOverrides) {
   ScratchDir dir("firl_train_set");
   const fs::path scenario = short_scenario(dir);
@@ -133,7 +134,7 @@ TEST(CliFirl, TrainSetOverridesAKeyAndResumeRefusesOtherOverrides) {
   EXPECT_NE(read_file(dir / "a" / "weights.ckpt").find("\ninput_scale_px 0x1.4p+2\n"), std::string::npos);
   const auto summary = nlohmann::json::parse(read_file(dir / "a" / "summary.json"));
   EXPECT_EQ(summary["scenario_resolved"]["controller"]["firl"]["input_scale_px"].get<double>(), 5.0);
-  EXPECT_EQ(summary["identity"]["set"], nlohmann::json::array({"controller.firl.input_scale_px=5"}));
+  EXPECT_EQ(summary["identity"]["scenario_resolved_hash"], summary["scenario_resolved_hash"]);
   // the resolved-scenario hash is the one `vsgrasp config` prints for the same overrides
   const CliResult config =
       run_cli(dir.path(), {"config", scenario.string(), "--set", "controller.firl.input_scale_px=5"});
@@ -151,7 +152,7 @@ TEST(CliFirl, TrainSetOverridesAKeyAndResumeRefusesOtherOverrides) {
   const CliResult refused = run_cli(dir.path(), other);
   EXPECT_EQ(refused.exit_code, 2) << refused.describe();
   EXPECT_NE(refused.err.find("other settings"), std::string::npos) << refused.describe();
-  EXPECT_NE(refused.err.find("input_scale_px=4"), std::string::npos) << refused.describe();
+  EXPECT_NE(refused.err.find("scenario_resolved_hash"), std::string::npos) << refused.describe();
 }
 
 // `train --resume` works as the first start too (a Slurm requeue runs one command line), and on a finished

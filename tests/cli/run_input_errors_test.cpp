@@ -190,7 +190,10 @@ const std::vector<BadRun>& bad_runs() {
       BadRun{"SetTwoDocuments", oracle("x", {"--set", "camera.width=320\n---\n999"}), {"2 YAML documents"}},
       BadRun{"SetTwice",
              oracle("x", {"--set", "camera.width=320", "--set", "camera.width=640"}),
-             {"camera.width is given twice"}},
+             {"set the same key twice"}},
+      BadRun{"SetASectionAndOneOfItsKeys",
+             oracle("x", {"--set", "motion={speed_mps: 0.02}", "--speed-mps", "0.03"}),
+             {"motion.speed_mps=0.03", "set the same key twice"}},
       BadRun{"SweepTwoSpellingsOfOneValue",
              {"sweep", "--set", "motion.speed_mps=0.01,1e-2", "--out", "sw"},
              {"'0.01' and '1e-2' give the same scenario"}},
@@ -202,6 +205,12 @@ const std::vector<BadRun>& bad_runs() {
              {"sweep", "--overwrite", "--set", "motion.speed_mps=0.01,0.02", "--out", "mine"},
              {"not a vsgrasp sweep folder"}},
       BadRun{"OutNameTooLong", oracle(std::string(250, 'd'), {}), {"--out", "at most 247"}},
+      BadRun{"CloseForceAboveTheFingerEffort",
+             oracle("x", {"--set", "grasp.close_force_n=40"}),
+             {"grasp.close_force_n", "effort", "rvm2.urdf"}},
+      BadRun{"SweepIntoAnotherSweep",
+             {"sweep", "--resume", "--set", "motion.speed_mps=0.01,0.02", "--out", "sw_other"},
+             {"holds another sweep", "cube.mass_kg"}},
       BadRun{"OpposingDotMinusOne", oracle("x", {"--set", "judge.opposing_dot=-1"}), {"judge.opposing_dot"}},
       BadRun{"FingerForceAboveTheCloseForce",
              oracle("x", {"--set", "judge.min_finger_force_n=20"}),
@@ -241,6 +250,10 @@ void prepare_folders(const fs::path& dir) {
   write_file(dir / "trailing.weights",
              read_file(std::string(VSGRASP_ASSETS_DIR) + "/firl/srv.weights") + "garbage\n");
   write_file(dir / "done" / "s.yaml", "name: inside\n");
+  fs::create_directories(dir / "sw_other");
+  write_file(
+      dir / "sw_other" / "sweep.json",
+      R"({"command_line": "x", "key": "cube.mass_kg", "values": ["0.1", "0.2"], "controllers": ["ibvs"]})");
   fs::copy(std::string(VSGRASP_ASSETS_DIR) + "/critic/firl_critic.fll", dir / "rules.fll");
   fs::copy(dir / "s1", dir / "s1_broken", fs::copy_options::recursive);
   fs::remove_all(dir / "s1_broken" / "episode_0001");
@@ -251,7 +264,7 @@ TEST(CliRunBadInput, EachCaseExitsTwoNamingTheProblemAndChangesNothing) {
   ScratchDir dir("run_bad_input");
   prepare_folders(dir.path());
   ASSERT_FALSE(HasFailure());
-  EXPECT_GE(bad_runs().size(), 87u);
+  EXPECT_GE(bad_runs().size(), 90u);
   for (const BadRun& c : bad_runs()) {
     SCOPED_TRACE(c.name);
     const auto before = snapshot(dir.path());
