@@ -105,8 +105,9 @@ void print_timing(const Json& timing, const Json& parts) {
 
 }  // namespace
 
-std::string check_run_request(const RunRequest& args) {
+std::string check_run_request(const RunRequest& args, bool check_folder) {
   const PreparedRun p = prepare(args);
+  if (!check_folder) return p.identity["scenario_hash"].get<std::string>();
   const fs::path staging = p.out + ".partial";
   const bool resume = !args.resume_dir.empty();
   if (resume && fs::is_directory(p.out)) {  // a finished run: it must be this one

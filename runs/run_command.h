@@ -36,9 +36,10 @@ struct RunRequest {
 nlohmann::ordered_json run_batch(const RunRequest& request);
 
 /// Every check run_batch makes before it writes anything (scenario, flags, weights, URDF, the episode
-/// draws, the output folder's state), without writing; returns the resolved scenario's hash. `vsgrasp
-/// sweep` checks all its points with it before the first one runs.
-std::string check_run_request(const RunRequest& request);
+/// draws, and with `check_folder` the output folder's state), without writing; returns the resolved
+/// scenario's hash. `vsgrasp sweep` checks all its points with it before the first one runs (the folders
+/// of the points its shard runs: another shard may be writing the others).
+std::string check_run_request(const RunRequest& request, bool check_folder);
 
 /// The flags `run` and `sweep` share (scenario, episodes, seed, jobs, controller options, ...).
 void add_run_flags(CLI::App* cmd, RunRequest* request);

@@ -195,7 +195,11 @@ void sweep(const SweepArgs& a) {
       r.out_dir = p.dir;
       r.resume_dir = a.resume ? p.dir : "";
       r.shard = "0/1";
-      const std::string hash = check_run_request(r);
+      const std::size_t index = points.size();
+      const bool ours =
+          index >= static_cast<std::size_t>(shard.index) &&
+          (index - static_cast<std::size_t>(shard.index)) % static_cast<std::size_t>(shard.count) == 0;
+      const std::string hash = check_run_request(r, ours);
       const auto [it, fresh] = value_of_hash.emplace(c + " " + hash, v);
       if (!fresh)
         throw ScenarioError("sweep: --set " + swept.key + "=" + swept.value + ": '" + it->second + "' and '" +
