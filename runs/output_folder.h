@@ -38,9 +38,9 @@ void check_not_the_input(const std::filesystem::path& out, const std::string& ou
 /// flag, the path and the reason. Writes nothing else.
 void prepare_output_file(const std::filesystem::path& path, const std::string& flag);
 
-/// An exclusive advisory lock (flock) on a folder, held while the object lives and by the worker
-/// processes forked meanwhile; the kernel drops it when the process dies, so a killed run's folder is
-/// free again. Movable, not copyable.
+/// An exclusive advisory lock (flock) on a folder, held while the object lives (the fd is close-on-exec);
+/// the kernel drops it when the process dies, so a killed run's folder is free again. Movable, not
+/// copyable.
 class FolderLock {
  public:
   FolderLock() = default;
