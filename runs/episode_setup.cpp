@@ -96,7 +96,7 @@ EpisodeSetup draw_episode_setup(const Scenario& scenario, std::uint64_t seed) {
     }
     if (fits) return s;
   }
-  throw ScenarioError((scenario.file.empty() ? std::string("scenario") : scenario.file) +
+  throw ScenarioError(scenario.source() +
                       ": no cube path in 1000 draws stays inside 'workspace.reach_radius_m' for "
                       "'workspace.path_check_s'; lower the speed or path_check_s, or widen the bands");
 }

@@ -11,7 +11,7 @@
 namespace vsgrasp::runs {
 namespace {
 
-std::string where(const Scenario& s) { return s.file.empty() ? std::string("built-in scenario") : s.file; }
+std::string where(const Scenario& s) { return s.source(); }
 
 std::string shortest(double v) {  // the shortest text that reads back as v
   char buf[32];

@@ -24,8 +24,7 @@ control::GraspStage make_stage(const Scenario& s, const RunOptions& o, const con
   try {
     return control::GraspStage(arm, k, cube_model(s), grasp_stage_config(s), ibvs);
   } catch (const std::invalid_argument& e) {
-    throw ScenarioError((s.file.empty() ? std::string("built-in scenario") : s.file) +
-                        ": the ibvs controller refuses these settings: " + e.what());
+    throw ScenarioError(s.source() + ": the ibvs controller refuses these settings: " + e.what());
   }
 }
 

@@ -283,6 +283,7 @@ Scenario load_scenario(const std::string& path, const std::vector<ScenarioOverri
   YamlMap root = YamlMap::from_root(tree, label);
   Scenario s = default_scenario();
   s.file = path;
+  s.label = label;
   s.name = root.folder_name("name", s.name);
   s.episode_timeout_s = root.number("episode_timeout_s", s.episode_timeout_s, 1.0, 600.0);
   read_cube(root.map("cube"), s.cube);
@@ -301,7 +302,7 @@ Scenario load_scenario(const std::string& path, const std::vector<ScenarioOverri
 }
 
 void validate(const Scenario& s) {
-  const std::string where = s.file.empty() ? "built-in scenario" : s.file;
+  const std::string where = s.source();
   if (s.controller.visual_min_height_m >= s.grasp.approach_height_m) {
     throw ScenarioError(where + ": key 'controller.visual_min_height_m' (" +
                         std::to_string(s.controller.visual_min_height_m) +

@@ -169,6 +169,9 @@ struct ControllerSpec {
 struct Scenario {
   std::string name = "default";
   std::string file;  // where it was loaded from ("" = built-in defaults)
+  /// What messages name: the file (or "built-in scenario") and its --set overrides.
+  std::string source() const { return label.empty() ? (file.empty() ? "built-in scenario" : file) : label; }
+  std::string label;  // set by load_scenario: "FILE with --set K=V, --set ..." ("" = as `file`)
   /// Every key with the value used (file, --set or default), as load_scenario read them: the resolved
   /// scenario of manifests, hashes and `vsgrasp config` (runs/scenario_yaml.h). Empty for Scenario{}.
   ResolvedTree resolved;
