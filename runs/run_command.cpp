@@ -107,25 +107,7 @@ void print_timing(const Json& timing, const Json& parts) {
 
 std::string check_run_request(const RunRequest& args, bool check_folder) {
   const PreparedRun p = prepare(args);
-  if (!check_folder) return p.identity["scenario_hash"].get<std::string>();
-  const fs::path staging = p.out + ".partial";
-  const bool resume = !args.resume_dir.empty();
-  if (resume && fs::is_directory(p.out)) {  // a finished run: it must be this one
-    const auto diffs =
-        identity_differences(read_manifest(p.out)["identity"], p.out, p.identity, "this command");
-    if (!diffs.empty())
-      throw ScenarioError("--resume " + p.out + ": the folder holds another run configuration (" +
-                          diffs.front() + ")");
-  } else if (!resume || !fs::exists(staging)) {
-    RunOutput check(p.out, args.overwrite);  // exists without --overwrite, or not ours to replace
-    if (!args.overwrite && fs::exists(staging))
-      throw ScenarioError("--out " + p.out + ": " + staging.string() +
-                          " exists (an interrupted run? continue it with --resume, or pass --overwrite)");
-    if (args.overwrite) check_ours_to_replace(staging, "--overwrite would replace it");
-  } else if (!fs::exists(staging / "manifest.json") && !fs::is_empty(staging)) {
-    throw ScenarioError("--resume " + p.out + ": " + staging.string() +
-                        " is not an interrupted `vsgrasp run`");
-  }
+  if (check_folder) check_run_folder(p.out, args.overwrite, !args.resume_dir.empty(), p.identity, p.shard);
   return p.identity["scenario_hash"].get<std::string>();
 }
 

@@ -56,17 +56,16 @@ void RunFolder::write_manifest(const ManifestInputs& inputs) {
   write_file_atomically(path, m.dump(2) + "\n");
 }
 
-RunFolder open_run_folder(const std::string& dir, bool overwrite, bool resume, const Json& identity,
-                          const Shard& shard, const std::vector<int>& episode_order) {
+namespace {
+
+/// Every refusal of open_run_folder, with DIR.partial (if any) locked by the caller; changes nothing.
+void check_folder_state(const std::string& dir, bool overwrite, bool resume, const Json& identity,
+                        const Shard& shard) {
   const fs::path staging = staging_of(dir);
-  // nothing in DIR.partial is looked at, kept or removed while another process writes it
-  FolderLock lock;
-  if (fs::is_directory(staging)) lock = FolderLock::lock_existing(staging);
   const bool staged_run = fs::exists(staging / "manifest.json");
-  if (resume && !overwrite && fs::is_directory(dir)) {
+  if (resume && !overwrite && fs::is_directory(dir)) {  // a finished run: it must be this one
     check_same_run(dir, read_manifest(dir), identity, shard);
-    RunFolder done{RunOutput(dir, true), {}, true, Json()};
-    return done;
+    return;
   }
   if (!resume && !overwrite && fs::exists(staging)) {
     std::size_t finished = 0;
@@ -90,11 +89,39 @@ RunFolder open_run_folder(const std::string& dir, bool overwrite, bool resume, c
                   : "no manifest.json: move it away or choose another folder") +
         "); nothing was changed");
   }
+  const RunOutput final_folder(dir, overwrite);  // existing without --overwrite, or not ours to replace
+  if (overwrite) check_ours_to_replace(staging, "--overwrite would replace it");
+  if (resume && !overwrite && fs::is_directory(staging) && staged_run)
+    check_same_run(staging, read_manifest(staging), identity, shard);
+}
+
+FolderLock lock_staging_if_any(const std::string& dir) {
+  const fs::path staging = staging_of(dir);
+  return fs::is_directory(staging) ? FolderLock::lock_existing(staging) : FolderLock();
+}
+
+}  // namespace
+
+void check_run_folder(const std::string& dir, bool overwrite, bool resume, const Json& identity,
+                      const Shard& shard) {
+  const FolderLock lock = lock_staging_if_any(dir);
+  check_folder_state(dir, overwrite, resume, identity, shard);
+}
+
+RunFolder open_run_folder(const std::string& dir, bool overwrite, bool resume, const Json& identity,
+                          const Shard& shard, const std::vector<int>& episode_order) {
+  const fs::path staging = staging_of(dir);
+  // nothing in DIR.partial is looked at, kept or removed while another process writes it
+  FolderLock lock = lock_staging_if_any(dir);
+  check_folder_state(dir, overwrite, resume, identity, shard);
+  if (resume && !overwrite && fs::is_directory(dir)) {
+    RunFolder done{RunOutput(dir, true), {}, true, Json()};
+    return done;
+  }
   RunFolder f{RunOutput(dir, overwrite), {}, false, Json()};
   f.output.adopt_lock(std::move(lock));
-  if (resume && !overwrite && fs::is_directory(staging) && staged_run) {
+  if (resume && !overwrite && fs::exists(staging / "manifest.json")) {
     f.previous_manifest = read_manifest(staging);
-    check_same_run(staging, f.previous_manifest, identity, shard);
     f.lines = recover_results(staging / "results.jsonl", episode_order);
     std::set<int> kept(episode_order.begin(), episode_order.begin() + static_cast<long>(f.lines.size()));
     for (const auto& e : fs::directory_iterator(staging)) {
@@ -104,7 +131,6 @@ RunFolder open_run_folder(const std::string& dir, bool overwrite, bool resume, c
         fs::remove_all(e.path());
     }
     f.output.continue_staging();
-    return f;
   }
   return f;  // a new run (also --resume of a run killed before its manifest was written): write_manifest
              // creates the folder, once the workers have started

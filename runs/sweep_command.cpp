@@ -197,8 +197,7 @@ void sweep(const SweepArgs& a) {
       r.shard = "0/1";
       const std::size_t index = points.size();
       const bool ours =
-          index >= static_cast<std::size_t>(shard.index) &&
-          (index - static_cast<std::size_t>(shard.index)) % static_cast<std::size_t>(shard.count) == 0;
+          index % static_cast<std::size_t>(shard.count) == static_cast<std::size_t>(shard.index);
       const std::string hash = check_run_request(r, ours);
       const auto [it, fresh] = value_of_hash.emplace(c + " " + hash, v);
       if (!fresh)
