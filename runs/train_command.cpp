@@ -108,7 +108,6 @@ void train(const TrainArgs& args) {
   }
   for (int i = 0; i < args.episodes; ++i) draw_episode_setup(scenario, episode_seed(args.seed, i));
 
-  const bool final_existed = fs::exists(final_dir);  // replaced at the end only with --overwrite
   // nothing in DIR.partial is looked at, kept or removed while another process writes it
   FolderLock lock;
   if (fs::is_directory(dir)) lock = FolderLock::lock_existing(dir);
@@ -190,8 +189,6 @@ void train(const TrainArgs& args) {
     curve = read_learning_curve(dir / kCurve);
     std::cerr << "vsgrasp train: resuming " << dir.string() << " at episode " << first << "\n";
   } else {
-    if (fs::exists(final_dir) && !args.overwrite)
-      throw ScenarioError("output folder " + final_dir.string() + " exists (use --overwrite to replace it)");
     if (fs::exists(dir) && !args.overwrite)
       throw ScenarioError(
           fs::exists(dir / kState)
@@ -201,12 +198,13 @@ void train(const TrainArgs& args) {
               : dir.string() + " exists and is not an unfinished vsgrasp training (no " + kState +
                     "): move it away or choose another --out");
   }
-  if (fresh) {
-    check_ours_to_replace(final_dir, "--overwrite would replace it");
-    check_ours_to_replace(dir, "--overwrite would replace it");
-    fs::remove_all(dir);
-    lock = FolderLock::create(dir);  // exit 2 naming the folder when it cannot be created
-  }
+  // DIR exists only without --resume here: RunOutput refuses it without --overwrite, or if it is not ours
+  RunOutput output(final_dir, args.overwrite);
+  output.adopt_lock(std::move(lock));
+  if (fresh)
+    output.begin();  // replaces a stale DIR.partial (ours) and creates it, locked
+  else
+    output.continue_staging();
   std::unique_ptr<render::Renderer> renderer;
   try {
     renderer = render::Renderer::create();
@@ -293,14 +291,7 @@ void train(const TrainArgs& args) {
   fs::remove(dir / kState);
   fs::remove_all(dir / "checkpoints");
   fs::remove_all(dir / "scratch");
-  if (fs::exists(final_dir) && !(args.overwrite && final_existed)) {  // it appeared during the training
-    throw std::runtime_error(final_dir.string() +
-                             " appeared while this training ran (another process?); it is "
-                             "left as it is, and this training's output stays in " +
-                             dir.string());
-  }
-  if (fs::exists(final_dir)) fs::remove_all(final_dir);
-  fs::rename(dir, final_dir);
+  output.commit();  // a DIR that appeared meanwhile is left alone: exit 1, the output stays in DIR.partial
   std::cerr << std::defaultfloat << std::setprecision(3) << "vsgrasp train: " << f.steps
             << " learning steps, mean e first 10 % " << f.first_mean_err_px << " px -> last 10 % "
             << f.last_mean_err_px << " px (ratio " << f.ratio << "), wall " << clock_text(wall) << " -> "
