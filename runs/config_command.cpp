@@ -1,5 +1,4 @@
 #include "runs/config_command.h"
-#include "runs/cli_checks.h"
 
 #include <CLI/CLI.hpp>
 #include <iostream>
@@ -7,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "runs/arm_checks.h"
+#include "runs/cli_checks.h"
 #include "runs/scenario_overrides.h"
 #include "runs/scenario_yaml.h"
 
@@ -16,6 +17,7 @@ void add_config_command(CLI::App& app) {
   struct Args {
     std::string file;
     std::vector<std::string> sets;
+    std::string urdf;
   };
   auto args = std::make_shared<Args>();
   CLI::App* cmd = app.add_subcommand("config", "print the resolved scenario (every key, defaults filled in)");
@@ -24,10 +26,14 @@ void add_config_command(CLI::App& app) {
                   "one-colour cube, model detector)")
       ->check(kInputFile);
   cmd->add_option("--set", args->sets, "override a scenario key, KEY=VALUE (repeatable)");
+  cmd->add_option("--urdf", args->urdf,
+                  "check the scenario against this arm (default: assets/rvm2/rvm2.urdf)")
+      ->check(kInputFile);
   cmd->callback([args] {
     std::vector<ScenarioOverride> overrides;
     for (const auto& s : args->sets) overrides.push_back(parse_override(s));
     const Scenario scenario = load_scenario(args->file, overrides);
+    check_scenario_against_arm(scenario, args->urdf);  // what run refuses, config refuses
     std::cout << "# resolved scenario of " << (args->file.empty() ? "the built-in defaults" : args->file)
               << ", hash " << scenario_hash(scenario) << "\n"
               << scenario_yaml(scenario);

@@ -3,11 +3,8 @@
 #include <cmath>
 #include <numbers>
 #include <random>
-#include <sstream>
 
 #include "runs/scenario_error.h"
-#include "sim/urdf_model.h"
-#include "sim/world_config.h"
 
 namespace vsgrasp::runs {
 namespace {
@@ -99,23 +96,6 @@ EpisodeSetup draw_episode_setup(const Scenario& scenario, std::uint64_t seed) {
   throw ScenarioError(scenario.source() +
                       ": no cube path in 1000 draws stays inside 'workspace.reach_radius_m' for "
                       "'workspace.path_check_s'; lower the speed or path_check_s, or widen the bands");
-}
-
-void check_grip_force(const Scenario& scenario, const std::string& urdf_path) {
-  const std::string path = urdf_path.empty() ? sim::default_urdf_path() : urdf_path;
-  const sim::RobotModel robot = sim::load_urdf(path);
-  const sim::RobotNames names;
-  for (const std::string& joint : {names.finger_left_joint, names.finger_right_joint}) {
-    const double effort = robot.links[static_cast<std::size_t>(robot.joint_link_index(joint))].joint.effort;
-    if (scenario.grasp.close_force_n > effort + 1e-12) {
-      std::ostringstream msg;
-      msg << "key 'grasp.close_force_n' (" << scenario.grasp.close_force_n
-          << " N) exceeds the effort limit of " << joint << " in " << path << " (" << effort
-          << " N): the jaws cannot press harder, so the key would do nothing; give at most " << effort
-          << " N";
-      throw ScenarioError(msg.str());
-    }
-  }
 }
 
 }  // namespace vsgrasp::runs

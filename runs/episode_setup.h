@@ -46,8 +46,4 @@ Eigen::Vector2d path_position(const EpisodeSetup& setup, MotionType type, double
 /// ScenarioError if no draw in 1000 fits (the scenario's bands cannot hold its motion).
 EpisodeSetup draw_episode_setup(const Scenario& scenario, std::uint64_t seed);
 
-/// Throws ScenarioError when grasp.close_force_n exceeds the finger joints' effort in the URDF (`urdf_path`,
-/// empty: the default): the world caps the squeeze at that effort, so the key would silently do nothing.
-void check_grip_force(const Scenario& scenario, const std::string& urdf_path);
-
 }  // namespace vsgrasp::runs

@@ -11,7 +11,7 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 
-#include "control/arm_kinematics.h"
+#include "runs/arm_checks.h"
 #include "runs/cli_checks.h"
 #include "runs/episode_pool.h"
 #include "runs/episode_setup.h"
@@ -26,7 +26,6 @@
 #include "runs/scenario_overrides.h"
 #include "runs/seeding.h"
 #include "runs/video_writer.h"
-#include "sim/urdf_model.h"
 
 namespace vsgrasp::runs {
 namespace {
@@ -52,11 +51,8 @@ PreparedRun prepare(const RunRequest& args) {
   p.scenario = load_scenario(args.scenario_file, overrides);
   check_run_options(args.options);
   if (args.options.video) find_video_encoder();  // now, not after the first episode (exit 1 if missing)
-  if (!args.urdf_path.empty()) {
-    sim::load_urdf(args.urdf_path);  // throws UrdfError naming the file and the problem
-    control::ArmKinematics::from_urdf_file(args.urdf_path);
-  }
-  check_grip_force(p.scenario, args.urdf_path);
+  // a bad URDF throws UrdfError / KinematicsError naming the file and the problem
+  check_scenario_against_arm(p.scenario, args.urdf_path);
   if (args.options.controller == "firl") {
     p.firl.emplace();
     p.firl->initial = initial_firl_weights(p.scenario, args.options, args.seed);  // exit 2 on a bad file

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 
+#include "runs/arm_checks.h"
 #include "runs/cli_checks.h"
 #include "runs/episode_runner.h"
 #include "runs/episode_setup.h"
@@ -84,7 +85,7 @@ void train(const TrainArgs& args) {
   for (const auto& s : args.sets) overrides.push_back(parse_override(s));
   Scenario scenario = load_scenario(args.scenario_file, overrides);
   validate(scenario);
-  check_grip_force(scenario, "");
+  check_scenario_against_arm(scenario, "");
   RunOptions options;
   options.controller = "firl";
   options.rule = args.rule;

@@ -21,6 +21,15 @@ std::string describe(const YAML::Node& value) {
   return "nothing";
 }
 
+// a digit 1-9 before the exponent: the text names a number other than zero
+bool nonzero_mantissa(const std::string& text) {
+  for (const char c : text) {
+    if (c == 'e' || c == 'E') break;
+    if (c >= '1' && c <= '9') return true;
+  }
+  return false;
+}
+
 }  // namespace
 
 YamlMap::YamlMap(YAML::Node node, std::string key_path, std::shared_ptr<const std::string> file,
@@ -126,6 +135,11 @@ double YamlMap::parse_number(const std::string& key, const YAML::Node& value, do
   }
   if (!std::isfinite(x))
     fail(key, value, "expected a finite number in " + range_text(lo, hi) + ", got " + describe(value));
+  if (x == 0 && nonzero_mantissa(value.Scalar()))  // yaml-cpp reads 1e-400 as 0
+    fail(key, value,
+         "'" + value.Scalar() + "' is below the smallest double and would read as 0; give 0 or a number in " +
+             range_text(lo, hi));
+  if (x == 0) x = 0.0;  // -0 reads as 0
   if (x < lo || x > hi)
     fail(key, value, "out of range: allowed " + range_text(lo, hi) + ", got " + describe(value));
   return x;

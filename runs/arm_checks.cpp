@@ -1,0 +1,151 @@
+#include "runs/arm_checks.h"
+
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <sstream>
+#include <vector>
+
+#include "control/top_down_ik.h"
+#include "runs/ibvs_episode_controller.h"
+#include "runs/scenario_error.h"
+#include "sim/urdf_model.h"
+#include "sim/world_config.h"
+
+namespace vsgrasp::runs {
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180.0;
+
+struct GraspHeight {
+  double z_m = 0;
+  std::string what;
+};
+
+// TCP heights of the grasp stage (control/grasp_stage.cpp): the pre-grasp above the top face, the visual
+// descent in 1 cm steps, the grasp and the top of the lift; the face sits on the set-up's tray as the
+// stage's search assumes
+std::vector<GraspHeight> grasp_heights(const Scenario& s) {
+  const sim::WorldConfig world;
+  const control::GraspStageConfig g = grasp_stage_config(s);
+  const double top_z = world.table.top_z_m + world.tray.size_m.z() + s.cube.size_m[2];
+  const double pre_z = top_z + g.approach_height_m;
+  const double grasp_z = top_z - s.cube.size_m[2] + g.tip_clearance_m + g.tcp_above_tips_m;
+  std::vector<GraspHeight> h{{pre_z, "the pre-grasp (grasp.approach_height_m above the top face)"},
+                             {grasp_z, "the grasp"},
+                             {grasp_z + g.lift_m, "the top of the lift (grasp.lift_m)"}};
+  for (double z = pre_z - 0.01; z > grasp_z; z -= 0.01) h.push_back({z, "the visual descent"});
+  return h;
+}
+
+// the first height at which the top-down IK has no solution at (radius, azimuth), or the IK's message
+struct ReachFailure {
+  bool failed = false;
+  std::string message;
+};
+
+ReachFailure reach_at(const control::TopDownIk& ik, const std::vector<GraspHeight>& heights, double r,
+                      double azimuth_rad) {
+  for (const GraspHeight& h : heights) {
+    const Eigen::Vector3d tcp(r * std::cos(azimuth_rad), r * std::sin(azimuth_rad), h.z_m);
+    // jaws across the arm's plane: J5 at 0, so only J1-J4 decide (the cube's 90 degree symmetry leaves
+    // J5 a solution for any yaw)
+    const control::IkResult res = ik.solve(tcp, azimuth_rad + std::numbers::pi / 2, 0.0);
+    if (!res.ok()) {
+      std::ostringstream m;
+      m << "at " << h.what << ", TCP z = " << h.z_m << " m: " << res.message;
+      return {true, m.str()};
+    }
+  }
+  return {};
+}
+
+std::string fmt(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
+void check_grip_force(const Scenario& scenario, const sim::RobotModel& robot, const std::string& path) {
+  const sim::RobotNames names;
+  for (const std::string& joint : {names.finger_left_joint, names.finger_right_joint}) {
+    const double effort = robot.links[static_cast<std::size_t>(robot.joint_link_index(joint))].joint.effort;
+    if (scenario.grasp.close_force_n > effort + 1e-12) {
+      std::ostringstream msg;
+      msg << "key 'grasp.close_force_n' (" << scenario.grasp.close_force_n
+          << " N) exceeds the effort limit of " << joint << " in " << path << " (" << effort
+          << " N): the jaws cannot press harder, so the key would do nothing; give at most " << effort
+          << " N";
+      throw ScenarioError(msg.str());
+    }
+  }
+}
+
+void check_reach_band(const Scenario& s, const control::ArmKinematics& arm, const std::string& path) {
+  const control::TopDownIk ik(arm);
+  const std::vector<GraspHeight> heights = grasp_heights(s);
+  const WorkspaceSpec& w = s.workspace;
+  const Interval band = w.reach_radius_m;
+  // the arm is symmetric about J1: radii at azimuth 0 (1 mm steps and both ends), J1's range at the band's
+  // azimuth ends
+  const int n = std::max(1, static_cast<int>(std::ceil((band.max - band.min) / 0.001)));
+  for (int i = 0; i <= n; ++i) {
+    const double r = band.min + (band.max - band.min) * i / n;
+    const ReachFailure f = reach_at(ik, heights, r, 0.0);
+    if (!f.failed) continue;
+    const TopDownReach reach = top_down_reach(s, arm);
+    std::ostringstream msg;
+    msg << s.source() << ": key 'workspace.reach_radius_m' {min: " << band.min << ", max: " << band.max
+        << "} goes where the arm in " << path << " has no top-down grasp: " << r << " m from the J1 axis, "
+        << f.message << ". ";
+    if (std::isnan(reach.min_m))
+      msg << "With these grasp settings the arm reaches no radius; lower grasp.approach_height_m or "
+             "grasp.lift_m";
+    else
+      msg << "With these grasp settings (grasp.approach_height_m " << fmt(s.grasp.approach_height_m)
+          << ", grasp.lift_m " << fmt(s.grasp.lift_m) << ", cube.size_m height " << fmt(s.cube.size_m[2])
+          << ") it reaches " << fmt(std::ceil(reach.min_m * 1000) / 1000) << "-"
+          << fmt(std::floor(reach.max_m * 1000) / 1000)
+          << " m: keep reach_radius_m (and start_radius_m inside it) within that, or change those settings";
+    throw ScenarioError(msg.str());
+  }
+  const double r_mid = 0.5 * (band.min + band.max);
+  for (double az : {-w.reach_azimuth_deg, w.reach_azimuth_deg}) {
+    const ReachFailure f = reach_at(ik, heights, r_mid, az * kDeg);
+    if (f.failed)
+      throw ScenarioError(s.source() + ": key 'workspace.reach_azimuth_deg' (" + fmt(w.reach_azimuth_deg) +
+                          ") goes where the arm in " + path + " has no top-down grasp: azimuth " + fmt(az) +
+                          " deg, " + fmt(r_mid) + " m from the J1 axis, " + f.message +
+                          "; give a smaller reach_azimuth_deg (and start_azimuth_deg inside it)");
+  }
+}
+
+}  // namespace
+
+TopDownReach top_down_reach(const Scenario& scenario, const control::ArmKinematics& arm) {
+  const control::TopDownIk ik(arm);
+  const std::vector<GraspHeight> heights = grasp_heights(scenario);
+  constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+  TopDownReach best{kNaN, kNaN};
+  double run_start = kNaN;
+  for (int mm = 50; mm <= 1001; ++mm) {
+    const double r = mm * 0.001;
+    const bool ok = mm <= 1000 && !reach_at(ik, heights, r, 0.0).failed;
+    if (ok && std::isnan(run_start)) run_start = r;
+    if (!ok && !std::isnan(run_start)) {
+      const double run_end = r - 0.001;
+      if (std::isnan(best.min_m) || run_end - run_start > best.max_m - best.min_m)
+        best = {run_start, run_end};
+      run_start = kNaN;
+    }
+  }
+  return best;
+}
+
+void check_scenario_against_arm(const Scenario& scenario, const std::string& urdf_path) {
+  const std::string path = urdf_path.empty() ? sim::default_urdf_path() : urdf_path;
+  check_grip_force(scenario, sim::load_urdf(path), path);
+  check_reach_band(scenario, control::ArmKinematics::from_urdf_file(path), path);
+}
+
+}  // namespace vsgrasp::runs
