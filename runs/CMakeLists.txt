@@ -25,4 +25,4 @@ vsgrasp_add_unit_tests(runs_tests LIBS vsgrasp_runs SOURCES
 
 # manifest.json names the library versions this binary was built with
 set_source_files_properties(run_manifest.cpp PROPERTIES COMPILE_DEFINITIONS
-  "VSGRASP_BULLET_VERSION=\"${BULLET_VERSION}\";VSGRASP_URDFDOM_VERSION=\"${URDFDOM_VERSION}\";VSGRASP_FUZZYLITE_VERSION=\"${FUZZYLITE_VERSION}\";VSGRASP_YAMLCPP_VERSION=\"${yaml-cpp_VERSION}\"")
+  "VSGRASP_BULLET_VERSION=\"${BULLET_VERSION}\";VSGRASP_URDFDOM_VERSION=\"${URDFDOM_VERSION}\";VSGRASP_YAMLCPP_VERSION=\"${yaml-cpp_VERSION}\"")

@@ -19,7 +19,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.footer(
       "Exit codes: 0 success (also a run whose episodes failed to grasp: see summary.json), 1 runtime "
-      "failure (EGL, I/O, a worker died), 2 bad input (a file, key, value or flag; the message names it "
+      "failure (EGL, I/O, a worker died, --video without a working ffmpeg), 2 bad input (a file, key, value or flag; the message names it "
       "and the fix); a signal gives 128 + its number (130 Ctrl-C, 137 kill -9).");
   vsgrasp::runs::remember_command_line(argc, argv);
   vsgrasp::runs::add_run_command(app);

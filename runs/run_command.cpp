@@ -103,14 +103,16 @@ void print_timing(const Json& timing, const Json& parts) {
 
 std::string check_run_request(const RunRequest& args, bool check_folder) {
   const PreparedRun p = prepare(args);
-  if (check_folder) check_run_folder(p.out, args.overwrite, !args.resume_dir.empty(), p.identity, p.shard);
+  if (check_folder)
+    check_run_folder(p.out, args.overwrite, !args.resume_dir.empty(), p.identity, p.shard,
+                     p.scenario.resolved);
   return p.identity["scenario_hash"].get<std::string>();
 }
 
 Json run_batch(const RunRequest& args) {
   PreparedRun p = prepare(args);
-  RunFolder folder =
-      open_run_folder(p.out, args.overwrite, !args.resume_dir.empty(), p.identity, p.shard, p.episodes);
+  RunFolder folder = open_run_folder(p.out, args.overwrite, !args.resume_dir.empty(), p.identity, p.shard,
+                                     p.scenario.resolved, p.episodes);
   if (folder.already_complete) {
     std::cerr << "vsgrasp: " << p.out << " already holds this run, complete; nothing to do\n";
     std::ifstream in(fs::path(p.out) / "summary.json");
@@ -241,8 +243,8 @@ void add_run_command(CLI::App& app) {
                   "episodes (starts the run if the folder does not exist)")
       ->check(kNonEmpty);
   cmd->add_option("--shard", args->shard,
-                  "i/N: run every N-th episode starting at the i-th (default: from SLURM_ARRAY_TASK_ID "
-                  "and SLURM_ARRAY_TASK_COUNT, else 0/1); combine the shards with `vsgrasp merge`");
+                  "i/N: run every N-th episode starting at the i-th (default: SLURM_ARRAY_TASK_ID minus "
+                  "SLURM_ARRAY_TASK_MIN / SLURM_ARRAY_TASK_COUNT, else 0/1); combine the shards with `vsgrasp merge`");
   cmd->add_flag("--overwrite", args->overwrite, "replace an existing output folder (or an interrupted run)");
   add_run_flags(cmd, args.get());
   cmd->callback([args] {

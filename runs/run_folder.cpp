@@ -14,8 +14,13 @@ using Json = nlohmann::ordered_json;
 namespace {
 
 /// Throws ScenarioError unless the folder's manifest describes this run.
-void check_same_run(const fs::path& dir, const Json& manifest, const Json& identity, const Shard& shard) {
+void check_same_run(const fs::path& dir, const Json& manifest, const Json& identity, const Shard& shard,
+                    const Json& scenario) {
   auto diffs = identity_differences(manifest["identity"], dir.string(), identity, "this command");
+  if (manifest.contains("scenario")) {  // the keys behind a different scenario_hash
+    const auto keys = scenario_differences(manifest["scenario"], dir.string(), scenario, "this command");
+    diffs.insert(diffs.end(), keys.begin(), keys.end());
+  }
   const Shard theirs{manifest["shard"].value("index", 0), manifest["shard"].value("count", 1)};
   if (!(theirs == shard))
     diffs.push_back("shard: " + to_string(theirs) + " in " + dir.string() + ", " + to_string(shard) +
@@ -60,11 +65,11 @@ namespace {
 
 /// Every refusal of open_run_folder, with DIR.partial (if any) locked by the caller; changes nothing.
 void check_folder_state(const std::string& dir, bool overwrite, bool resume, const Json& identity,
-                        const Shard& shard) {
+                        const Shard& shard, const Json& scenario) {
   const fs::path staging = staging_of(dir);
   const bool staged_run = fs::exists(staging / "manifest.json");
   if (resume && !overwrite && fs::is_directory(dir)) {  // a finished run: it must be this one
-    check_same_run(dir, read_manifest(dir), identity, shard);
+    check_same_run(dir, read_manifest(dir), identity, shard, scenario);
     return;
   }
   if (!resume && !overwrite && fs::exists(staging)) {
@@ -92,7 +97,7 @@ void check_folder_state(const std::string& dir, bool overwrite, bool resume, con
   const RunOutput final_folder(dir, overwrite);  // existing without --overwrite, or not ours to replace
   if (overwrite) check_ours_to_replace(staging, "--overwrite would replace it");
   if (resume && !overwrite && fs::is_directory(staging) && staged_run)
-    check_same_run(staging, read_manifest(staging), identity, shard);
+    check_same_run(staging, read_manifest(staging), identity, shard, scenario);
 }
 
 FolderLock lock_staging_if_any(const std::string& dir) {
@@ -103,17 +108,17 @@ FolderLock lock_staging_if_any(const std::string& dir) {
 }  // namespace
 
 void check_run_folder(const std::string& dir, bool overwrite, bool resume, const Json& identity,
-                      const Shard& shard) {
+                      const Shard& shard, const Json& scenario) {
   const FolderLock lock = lock_staging_if_any(dir);
-  check_folder_state(dir, overwrite, resume, identity, shard);
+  check_folder_state(dir, overwrite, resume, identity, shard, scenario);
 }
 
 RunFolder open_run_folder(const std::string& dir, bool overwrite, bool resume, const Json& identity,
-                          const Shard& shard, const std::vector<int>& episode_order) {
+                          const Shard& shard, const Json& scenario, const std::vector<int>& episode_order) {
   const fs::path staging = staging_of(dir);
   // nothing in DIR.partial is looked at, kept or removed while another process writes it
   FolderLock lock = lock_staging_if_any(dir);
-  check_folder_state(dir, overwrite, resume, identity, shard);
+  check_folder_state(dir, overwrite, resume, identity, shard, scenario);
   if (resume && !overwrite && fs::is_directory(dir)) {
     RunFolder done{RunOutput(dir, true), {}, true, Json()};
     return done;

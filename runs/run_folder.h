@@ -28,14 +28,16 @@ struct RunFolder {
 /// `resume` false: a new run (DIR or DIR.partial existing is an error naming --overwrite / --resume).
 /// `resume` true: continues DIR.partial when its manifest matches (ScenarioError listing every difference
 /// otherwise), keeping its whole results.jsonl lines and removing the unfinished episodes' folders; a
-/// complete DIR of the same configuration gives already_complete; no folder: a new run.
+/// complete DIR of the same configuration gives already_complete; no folder: a new run. `scenario`: this
+/// command's resolved scenario (Scenario::resolved), to name the keys behind a different scenario hash.
 /// The refusals of open_run_folder alone (exit 2 naming the folder and the fix), without keeping,
 /// removing or creating anything: `vsgrasp sweep` checks its points' folders before the first one runs.
 void check_run_folder(const std::string& dir, bool overwrite, bool resume,
-                      const nlohmann::ordered_json& identity, const Shard& shard);
+                      const nlohmann::ordered_json& identity, const Shard& shard,
+                      const nlohmann::ordered_json& scenario);
 
 RunFolder open_run_folder(const std::string& dir, bool overwrite, bool resume,
                           const nlohmann::ordered_json& identity, const Shard& shard,
-                          const std::vector<int>& episode_order);
+                          const nlohmann::ordered_json& scenario, const std::vector<int>& episode_order);
 
 }  // namespace vsgrasp::runs

@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <fl/fuzzylite.h>  // fl::fuzzylite::version(): Debian's fuzzylite.pc has an empty Version
 #include <Eigen/Core>
 #include <ctime>
 #include <fstream>
@@ -19,6 +20,22 @@ namespace {
 using Json = nlohmann::ordered_json;
 
 std::string default_urdf() { return std::string(VSGRASP_ASSETS_DIR) + "/rvm2/rvm2.urdf"; }
+
+void scenario_differences_at(const Json& a, const std::string& a_name, const Json& b,
+                             const std::string& b_name, const std::string& prefix,
+                             std::vector<std::string>* out) {
+  if (a.is_object() && b.is_object() && !a.contains("min")) {  // a section (an interval is a leaf)
+    std::set<std::string> keys;
+    for (const auto& [k, v] : a.items()) keys.insert(k);
+    for (const auto& [k, v] : b.items()) keys.insert(k);
+    for (const auto& k : keys)
+      scenario_differences_at(a.contains(k) ? a[k] : Json(), a_name, b.contains(k) ? b[k] : Json(), b_name,
+                              prefix.empty() ? k : prefix + "." + k, out);
+  } else if (a != b) {
+    out->push_back("scenario key " + prefix + ": " + a.dump() + " in " + a_name + ", " + b.dump() + " in " +
+                   b_name);
+  }
+}
 
 }  // namespace
 
@@ -69,13 +86,20 @@ std::vector<std::string> identity_differences(const Json& a, const std::string& 
   return out;
 }
 
+std::vector<std::string> scenario_differences(const Json& a, const std::string& a_name, const Json& b,
+                                              const std::string& b_name) {
+  std::vector<std::string> out;
+  scenario_differences_at(a, a_name, b, b_name, "", &out);
+  return out;
+}
+
 Json library_versions() {
   return {{"bullet", VSGRASP_BULLET_VERSION},
           {"urdfdom", VSGRASP_URDFDOM_VERSION},
           {"opencv", CV_VERSION},
           {"eigen", std::to_string(EIGEN_WORLD_VERSION) + "." + std::to_string(EIGEN_MAJOR_VERSION) + "." +
                         std::to_string(EIGEN_MINOR_VERSION)},
-          {"fuzzylite", VSGRASP_FUZZYLITE_VERSION},
+          {"fuzzylite", fl::fuzzylite::version()},
           {"yaml-cpp", VSGRASP_YAMLCPP_VERSION},
           {"compiler", __VERSION__}};
 }

@@ -29,6 +29,11 @@ std::string binary_hash();
 std::vector<std::string> identity_differences(const nlohmann::ordered_json& a, const std::string& a_name,
                                               const nlohmann::ordered_json& b, const std::string& b_name);
 
+/// "scenario key motion.speed_mps: ... in A, ... in B" for every dotted key where two resolved scenarios
+/// (Scenario::resolved) differ: what an identity's scenario hash stands for, spelled out.
+std::vector<std::string> scenario_differences(const nlohmann::ordered_json& a, const std::string& a_name,
+                                              const nlohmann::ordered_json& b, const std::string& b_name);
+
 struct ManifestInputs {
   nlohmann::ordered_json identity;
   nlohmann::ordered_json summary_header;  // runs/run_summary.h

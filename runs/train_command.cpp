@@ -120,6 +120,7 @@ void train(const TrainArgs& args) {
   const auto write_state = [&](int next, const std::string& weights_file, double wall) {
     nlohmann::ordered_json st;
     st["identity"] = id;
+    st["scenario_resolved"] = scenario.resolved;  // names the keys of a different scenario_resolved_hash
     st["next_episode"] = next;
     st["curve_bytes"] = fs::file_size(dir / kCurve);
     st["results_bytes"] = fs::file_size(dir / kResults);
@@ -163,6 +164,10 @@ void train(const TrainArgs& args) {
       std::string text;
       for (const auto& d : identity_differences(st["identity"], dir.string(), id, "this command"))
         text += "\n  " + d;
+      if (st.contains("scenario_resolved"))
+        for (const auto& d :
+             scenario_differences(st["scenario_resolved"], dir.string(), scenario.resolved, "this command"))
+          text += "\n  " + d;
       throw ScenarioError("--resume: " + dir.string() + " was started with other settings:" + text +
                           "\nresume it with its own command (" + dir.string() +
                           "/train_state.json: identity), or start afresh with --overwrite");
@@ -277,6 +282,7 @@ void train(const TrainArgs& args) {
   summary["commit"] = commit;
   summary["identity"] = id;
   summary["scenario"] = scenario.name;
+  summary["sets"] = args.sets;  // the --set overrides as given
   // identity.scenario_hash is the file's bytes; this one is of every key as trained (--set and defaults
   // included), the hash `run` writes in manifest.json and `vsgrasp config` prints
   summary["scenario_resolved_hash"] = scenario_hash(scenario);

@@ -135,6 +135,7 @@ TEST(CliFirl, TrainSetOverridesAKeyAndResumeRefusesOtherOverrides) {
   const auto summary = nlohmann::json::parse(read_file(dir / "a" / "summary.json"));
   EXPECT_EQ(summary["scenario_resolved"]["controller"]["firl"]["input_scale_px"].get<double>(), 5.0);
   EXPECT_EQ(summary["identity"]["scenario_resolved_hash"], summary["scenario_resolved_hash"]);
+  EXPECT_EQ(summary["sets"], nlohmann::json::array({"controller.firl.input_scale_px=5"})) << summary.dump(2);
   // the resolved-scenario hash is the one `vsgrasp config` prints for the same overrides
   const CliResult config =
       run_cli(dir.path(), {"config", scenario.string(), "--set", "controller.firl.input_scale_px=5"});
@@ -145,7 +146,9 @@ TEST(CliFirl, TrainSetOverridesAKeyAndResumeRefusesOtherOverrides) {
 
   // a checkpoint of that training, resumed with another --set
   fs::create_directories(dir / "b.partial");
-  nlohmann::json state = {{"identity", summary["identity"]}, {"next_episode", 0}};
+  nlohmann::json state = {{"identity", summary["identity"]},
+                          {"scenario_resolved", summary["scenario_resolved"]},
+                          {"next_episode", 0}};
   write_file(dir / "b.partial" / "train_state.json", state.dump());
   std::vector<std::string> other = train_args(scenario, "b", 1);
   other.insert(other.end(), {"--set", "controller.firl.input_scale_px=4", "--resume"});
@@ -153,6 +156,10 @@ TEST(CliFirl, TrainSetOverridesAKeyAndResumeRefusesOtherOverrides) {
   EXPECT_EQ(refused.exit_code, 2) << refused.describe();
   EXPECT_NE(refused.err.find("other settings"), std::string::npos) << refused.describe();
   EXPECT_NE(refused.err.find("scenario_resolved_hash"), std::string::npos) << refused.describe();
+  EXPECT_NE(
+      refused.err.find("scenario key controller.firl.input_scale_px: 5.0 in b.partial, 4.0 in this command"),
+      std::string::npos)
+      << refused.describe();
 }
 
 // `train --resume` works as the first start too (a Slurm requeue runs one command line), and on a finished

@@ -42,6 +42,11 @@ TEST(CliOracle, ThreeEpisodesOfSeed1AllGrasped) {
     EXPECT_TRUE(fs::exists(out / ("episode_000" + std::to_string(i)) / "trajectory.csv"));
   }
   EXPECT_EQ(successes, summary["successes"].get<int>()) << "summary.json disagrees with results.jsonl";
+
+  // manifest.json names every library version this binary was built with
+  const auto versions = nlohmann::json::parse(read_file(out / "manifest.json"))["versions"];
+  for (const char* lib : {"bullet", "urdfdom", "opencv", "eigen", "fuzzylite", "yaml-cpp", "compiler"})
+    EXPECT_FALSE(versions.value(lib, std::string()).empty()) << lib << " in " << versions.dump();
 }
 
 }  // namespace

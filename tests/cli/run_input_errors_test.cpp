@@ -58,6 +58,9 @@ const std::vector<BadRun>& bad_runs() {
       BadRun{
           "SlurmIdOutsideTheArray", oracle("x", {}), {"SLURM_ARRAY_TASK_ID=7", "--array"}, kEnvShard + "7 "},
       BadRun{"SetOutOfRange", oracle("x", {"--set", "motion.speed_mps=9"}), {"motion.speed_mps", "[0, 0.2]"}},
+      BadRun{"ResumeWithAnotherSet",
+             oracle("done", {"--resume", "done", "--set", "cube.mass_kg=0.2"}),
+             {"another run configuration", "scenario key cube.mass_kg: 0.1 in done, 0.2 in this command"}},
       BadRun{"SetBelowTheSmallestDouble",
              oracle("x", {"--set", "motion.speed_mps=1e-400"}),
              {"motion.speed_mps", "'1e-400'", "would read as 0"}},
