@@ -104,8 +104,7 @@ void check_reach_band(const Scenario& s, const control::ArmKinematics& arm, cons
     else
       msg << "With these grasp settings (grasp.approach_height_m " << fmt(s.grasp.approach_height_m)
           << ", grasp.lift_m " << fmt(s.grasp.lift_m) << ", cube.size_m height " << fmt(s.cube.size_m[2])
-          << ") it reaches " << fmt(std::ceil(reach.min_m * 1000) / 1000) << "-"
-          << fmt(std::floor(reach.max_m * 1000) / 1000)
+          << ") it reaches " << fmt(reach.min_m) << "-" << fmt(reach.max_m)
           << " m: keep reach_radius_m (and start_radius_m inside it) within that, or change those settings";
     throw ScenarioError(msg.str());
   }

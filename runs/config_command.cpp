@@ -34,8 +34,13 @@ void add_config_command(CLI::App& app) {
     for (const auto& s : args->sets) overrides.push_back(parse_override(s));
     const Scenario scenario = load_scenario(args->file, overrides);
     check_scenario_against_arm(scenario, args->urdf);  // what run refuses, config refuses
+    const TopDownReach reach =
+        top_down_reach(scenario, args->urdf.empty() ? control::ArmKinematics::rvm2()
+                                                    : control::ArmKinematics::from_urdf_file(args->urdf));
     std::cout << "# resolved scenario of " << (args->file.empty() ? "the built-in defaults" : args->file)
               << ", hash " << scenario_hash(scenario) << "\n"
+              << "# the arm's top-down reach at these grasp heights: " << reach.min_m << "-" << reach.max_m
+              << " m from the J1 axis (workspace.reach_radius_m must lie inside)\n"
               << scenario_yaml(scenario);
   });
 }

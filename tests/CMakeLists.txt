@@ -35,7 +35,8 @@ if(TARGET vsgrasp_runs AND TARGET vsgrasp)
     cli/parallel_runs_test.cpp
     cli/run_input_errors_test.cpp
     cli/firl_test.cpp
-    cli/video_test.cpp)
+    cli/video_test.cpp
+    cli/config_test.cpp)
   add_dependencies(cli_tests vsgrasp)
 
   vsgrasp_add_unit_tests(golden_tests LIBS vsgrasp_cli_test_support vsgrasp_runs SOURCES

@@ -1,6 +1,6 @@
 # The paper's 10 mm/s motion over a wide workspace: the cube starts anywhere in +-120 degrees of azimuth
 # about J1 at 0.38-0.55 m and must stay within +-135 degrees at 0.36-0.56 m (the arm's top-down reach
-# at the grasp stage's heights is 0.351-0.562 m, docs/facts.md). The search sweeps the
+# at the grasp stage's heights is 0.35-0.562 m, docs/facts.md). The search sweeps the
 # scenario's start band (docs/closed_loop.md), not a fixed +-40 degrees.
 name: wide
 workspace:
