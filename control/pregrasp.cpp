@@ -43,11 +43,12 @@ ReferenceFeatures reference_features(const ArmKinematics& arm, const render::Int
     px[i] = project_px(k, pc);
     z[i] = pc.z();
     if (px[i].x() < 0 || px[i].y() < 0 || px[i].x() > k.width - 1 || px[i].y() > k.height - 1)
-      throw std::invalid_argument("reference features: cube corner at (" + std::to_string(px[i].x()) + ", " +
-                                  std::to_string(px[i].y()) + ") px is outside the " +
-                                  std::to_string(k.width) + "x" + std::to_string(k.height) +
-                                  " image at pre-grasp height " + std::to_string(h) +
-                                  " m; raise the height or widen the field of view");
+      throw std::invalid_argument(
+          "reference features: cube corner at (" + std::to_string(px[i].x()) + ", " +
+          std::to_string(px[i].y()) + ") px is outside the " + std::to_string(k.width) + "x" +
+          std::to_string(k.height) + " image at pre-grasp height " + std::to_string(h) +
+          " m (the camera sits beside the approach axis, tilted toward it); widen the field of view, "
+          "or try another height");
   }
   const std::array<int, kNumCorners> o = clockwise_order(px);
   for (int i = 0; i < kNumCorners; ++i) {

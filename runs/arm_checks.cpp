@@ -6,6 +6,7 @@
 #include <sstream>
 #include <vector>
 
+#include "control/pregrasp.h"
 #include "control/top_down_ik.h"
 #include "runs/ibvs_episode_controller.h"
 #include "runs/scenario_error.h"
@@ -119,6 +120,26 @@ void check_reach_band(const Scenario& s, const control::ArmKinematics& arm, cons
   }
 }
 
+// the servo's reference s*(h) must lie in the image from the pre-grasp down to the lowest visual height
+void check_reference_view(const Scenario& s, const control::ArmKinematics& arm) {
+  const control::GraspStageConfig g = grasp_stage_config(s);
+  control::CubeModel cube;
+  cube.size_m = Eigen::Vector3d(s.cube.size_m[0], s.cube.size_m[1], s.cube.size_m[2]);
+  for (double h : {g.approach_height_m, g.visual_min_height_m}) {
+    try {
+      control::reference_features(arm, camera_intrinsics(s.camera), cube, h);
+    } catch (const std::invalid_argument& e) {
+      throw ScenarioError(
+          s.source() + ": the eye-in-hand camera cannot see the whole top face at " +
+          (h == g.approach_height_m
+               ? "the pre-grasp (grasp.approach_height_m " + fmt(h) + " m)"
+               : "the lowest visual height (controller.visual_min_height_m " + fmt(h) + " m)") +
+          " with camera.fov_y_deg " + fmt(s.camera.fov_y_deg) + " and a " + std::to_string(s.camera.width) +
+          "x" + std::to_string(s.camera.height) + " image, so the servo has no reference there: " + e.what());
+    }
+  }
+}
+
 }  // namespace
 
 TopDownReach top_down_reach(const Scenario& scenario, const control::ArmKinematics& arm) {
@@ -144,7 +165,9 @@ TopDownReach top_down_reach(const Scenario& scenario, const control::ArmKinemati
 void check_scenario_against_arm(const Scenario& scenario, const std::string& urdf_path) {
   const std::string path = urdf_path.empty() ? sim::default_urdf_path() : urdf_path;
   check_grip_force(scenario, sim::load_urdf(path), path);
-  check_reach_band(scenario, control::ArmKinematics::from_urdf_file(path), path);
+  const control::ArmKinematics arm = control::ArmKinematics::from_urdf_file(path);
+  check_reach_band(scenario, arm, path);
+  check_reference_view(scenario, arm);
 }
 
 }  // namespace vsgrasp::runs

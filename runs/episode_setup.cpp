@@ -93,9 +93,18 @@ EpisodeSetup draw_episode_setup(const Scenario& scenario, std::uint64_t seed) {
     }
     if (fits) return s;
   }
-  throw ScenarioError(scenario.source() +
-                      ": no cube path in 1000 draws stays inside 'workspace.reach_radius_m' for "
-                      "'workspace.path_check_s'; lower the speed or path_check_s, or widen the bands");
+  if (w.boundary == "shuttle")
+    throw ScenarioError(
+        scenario.source() +
+        ": boundary shuttle: no start in 1000 draws has a stroke of 2 cm inside the reach band "
+        "('workspace.reach_radius_m' x +-'workspace.reach_azimuth_deg') along its heading; "
+        "widen the bands (a zero-width band has no stroke)");
+  throw ScenarioError(
+      scenario.source() +
+      ": no cube path in 1000 draws stays inside the reach band ('workspace.reach_radius_m' x "
+      "+-'workspace.reach_azimuth_deg') for 'workspace.path_check_s'; lower motion.speed_mps"
+      "/motion.accel_mps2 or path_check_s, widen the bands, or use workspace.boundary shuttle "
+      "(motion.type line)");
 }
 
 }  // namespace vsgrasp::runs

@@ -184,8 +184,9 @@ void validate_camera_and_scene(const Scenario& s, const std::string& where) {
   const sensor::LensDistortion lens = lens_distortion(c);
   if (const auto why = sensor::distortion_folds(camera_intrinsics(c), lens)) {
     throw ScenarioError(where + ": key 'camera.distortion' does not describe a usable lens: " + *why +
-                        " (allowed: coefficients in [-1, 1] whose map stays one-to-one over the image; "
-                        "cheap webcams have k1 about -0.3 to 0.1)");
+                        " (allowed: coefficients in [-1, 1] whose map stays one-to-one over the image; the "
+                        "wider camera.fov_y_deg, the further the image reaches into the lens's edge: at the "
+                        "default 60 deg and 640x480, k1 alone must be at least about -0.23)");
   }
   const SceneSpec& sc = s.scene;
   if (s.perception.method == "top_colour") {
@@ -334,13 +335,20 @@ void validate(const Scenario& s) {
         to_string(s.motion.type) + "'; use boundary: redraw)");
   }
   if (w.start_radius_m.min < w.reach_radius_m.min || w.start_radius_m.max > w.reach_radius_m.max) {
-    throw ScenarioError(where +
-                        ": key 'workspace.start_radius_m' must lie inside 'workspace.reach_radius_m'");
+    std::ostringstream msg;
+    msg << where << ": key 'workspace.start_radius_m' {min: " << w.start_radius_m.min
+        << ", max: " << w.start_radius_m.max
+        << "} must lie inside 'workspace.reach_radius_m' {min: " << w.reach_radius_m.min
+        << ", max: " << w.reach_radius_m.max << "}: narrow the one or widen the other";
+    throw ScenarioError(msg.str());
   }
   if (std::abs(w.start_azimuth_deg.min) > w.reach_azimuth_deg ||
       std::abs(w.start_azimuth_deg.max) > w.reach_azimuth_deg) {
-    throw ScenarioError(
-        where + ": key 'workspace.start_azimuth_deg' must lie within +-'workspace.reach_azimuth_deg'");
+    std::ostringstream msg;
+    msg << where << ": key 'workspace.start_azimuth_deg' {min: " << w.start_azimuth_deg.min
+        << ", max: " << w.start_azimuth_deg.max << "} must lie within +-'workspace.reach_azimuth_deg' ("
+        << w.reach_azimuth_deg << "): narrow the one or raise the other";
+    throw ScenarioError(msg.str());
   }
 }
 

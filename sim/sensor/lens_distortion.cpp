@@ -41,8 +41,10 @@ std::optional<std::string> distortion_folds(const PinholeIntrinsics& k, const Le
       const double det = dx.x * dy.y - dx.y * dy.x;
       if (!(det > 0.05)) {  // a nearly singular lens squeezes a whole ring onto a line
         std::ostringstream msg;
-        msg << "the lens map folds (Jacobian determinant " << det << ") at the ideal pixel ("
-            << std::lround(k.fx * x + k.cx) << ", " << std::lround(k.fy * y + k.cy) << ")";
+        msg << "the lens map folds or nearly folds (Jacobian determinant " << det
+            << "; a usable lens keeps it above 0.05) at the ideal pixel (" << std::lround(k.fx * x + k.cx)
+            << ", " << std::lround(k.fy * y + k.cy)
+            << "; the check covers the image and 10 % beyond its border)";
         return msg.str();
       }
     }
