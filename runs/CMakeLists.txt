@@ -7,7 +7,7 @@ set(RUNS_SOURCES
   provenance.cpp critic_command.cpp scenario_overrides.cpp scenario_yaml.cpp
   config_command.cpp shard.cpp run_summary.cpp results_log.cpp episode_pool.cpp run_manifest.cpp trajectory_schema.cpp
   run_progress.cpp run_folder.cpp merge_command.cpp sweep_command.cpp output_folder.cpp fig6_command.cpp
-  arm_checks.cpp)
+  arm_checks.cpp scenario_warnings.cpp)
 
 add_library(vsgrasp_runs STATIC ${RUNS_SOURCES})
 target_include_directories(vsgrasp_runs PUBLIC ${CMAKE_SOURCE_DIR})
@@ -21,7 +21,8 @@ target_link_libraries(vsgrasp PRIVATE vsgrasp_runs)
 vsgrasp_add_unit_tests(runs_tests LIBS vsgrasp_runs SOURCES
   test/scenario_test.cpp test/judge_test.cpp test/seeding_test.cpp test/episode_setup_test.cpp
   test/firl_servo_test.cpp test/judge_decides_test.cpp test/critic_command_test.cpp test/run_summary_test.cpp
-  test/shard_test.cpp test/scenario_yaml_test.cpp test/arm_checks_test.cpp)
+  test/shard_test.cpp test/scenario_yaml_test.cpp test/arm_checks_test.cpp
+  test/scenario_warnings_test.cpp)
 
 # manifest.json names the library versions this binary was built with
 set_source_files_properties(run_manifest.cpp PROPERTIES COMPILE_DEFINITIONS

@@ -9,6 +9,7 @@
 #include "runs/arm_checks.h"
 #include "runs/cli_checks.h"
 #include "runs/scenario_overrides.h"
+#include "runs/scenario_warnings.h"
 #include "runs/scenario_yaml.h"
 
 namespace vsgrasp::runs {
@@ -34,6 +35,7 @@ void add_config_command(CLI::App& app) {
     for (const auto& s : args->sets) overrides.push_back(parse_override(s));
     const Scenario scenario = load_scenario(args->file, overrides);
     check_scenario_against_arm(scenario, args->urdf);  // what run refuses, config refuses
+    warn_about(scenario);
     const TopDownReach reach =
         top_down_reach(scenario, args->urdf.empty() ? control::ArmKinematics::rvm2()
                                                     : control::ArmKinematics::from_urdf_file(args->urdf));

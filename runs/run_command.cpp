@@ -24,6 +24,7 @@
 #include "runs/run_progress.h"
 #include "runs/run_summary.h"
 #include "runs/scenario_overrides.h"
+#include "runs/scenario_warnings.h"
 #include "runs/seeding.h"
 #include "runs/video_writer.h"
 
@@ -49,6 +50,7 @@ PreparedRun prepare(const RunRequest& args) {
   for (const auto& s : args.sets) overrides.push_back(parse_override(s));
   if (args.speed_mps >= 0) overrides.push_back({"motion.speed_mps", Json(args.speed_mps).dump()});
   p.scenario = load_scenario(args.scenario_file, overrides);
+  warn_about(p.scenario);
   check_run_options(args.options);
   if (args.options.video) find_video_encoder();  // now, not after the first episode (exit 1 if missing)
   // a bad URDF throws UrdfError / KinematicsError naming the file and the problem
@@ -207,7 +209,7 @@ void add_run_flags(CLI::App* cmd, RunRequest* args) {
   cmd->add_option("--jobs", args->jobs, "worker processes, each with its own EGL context (0: one per core)")
       ->check(CLI::Range(0, 256))
       ->capture_default_str();
-  cmd->add_flag("--quiet", args->quiet, "no progress lines (errors and the final line only)");
+  cmd->add_flag("--quiet", args->quiet, "no progress lines (warnings, errors and the final line only)");
   cmd->add_option("--urdf", args->urdf_path, "robot description (default assets/rvm2/rvm2.urdf)")
       ->check(kInputFile);
   cmd->add_option("--speed-mps", args->speed_mps, "override the cube speed (--set motion.speed_mps=X), m/s")
@@ -242,9 +244,10 @@ void add_run_command(CLI::App& app) {
                   "output folder of an interrupted run of the same command: redo only its unfinished "
                   "episodes (starts the run if the folder does not exist)")
       ->check(kNonEmpty);
-  cmd->add_option("--shard", args->shard,
-                  "i/N: run every N-th episode starting at the i-th (default: SLURM_ARRAY_TASK_ID minus "
-                  "SLURM_ARRAY_TASK_MIN / SLURM_ARRAY_TASK_COUNT, else 0/1); combine the shards with `vsgrasp merge`");
+  cmd->add_option(
+      "--shard", args->shard,
+      "i/N: run every N-th episode starting at the i-th (default: SLURM_ARRAY_TASK_ID minus "
+      "SLURM_ARRAY_TASK_MIN / SLURM_ARRAY_TASK_COUNT, else 0/1); combine the shards with `vsgrasp merge`");
   cmd->add_flag("--overwrite", args->overwrite, "replace an existing output folder (or an interrupted run)");
   add_run_flags(cmd, args.get());
   cmd->callback([args] {

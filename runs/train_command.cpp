@@ -22,6 +22,7 @@
 #include "runs/scenario.h"
 #include "runs/scenario_error.h"
 #include "runs/scenario_overrides.h"
+#include "runs/scenario_warnings.h"
 #include "runs/scenario_yaml.h"
 #include "runs/seeding.h"
 #include "sim/render/renderer.h"
@@ -85,6 +86,7 @@ void train(const TrainArgs& args) {
   for (const auto& s : args.sets) overrides.push_back(parse_override(s));
   Scenario scenario = load_scenario(args.scenario_file, overrides);
   validate(scenario);
+  warn_about(scenario);
   check_scenario_against_arm(scenario, "");
   RunOptions options;
   options.controller = "firl";

@@ -195,8 +195,8 @@ std::string YamlMap::folder_name(const std::string& key, const std::string& fall
                       std::string::npos;
   if (!ok)
     fail(key, value,
-         "expected a name of 1 to 100 letters, digits and . _ + - (it names the default output folder "
-         "out/<name>), got '" +
+         "expected a name of 1 to 100 letters, digits and . _ + -, other than . and .. (it names the default "
+         "output folder out/<name>), got '" +
              t + "'");
   return t;
 }

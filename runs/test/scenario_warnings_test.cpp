@@ -1,0 +1,39 @@
+// Settings that run but cannot do what a user likely wants are named; the shipped scenarios have none.
+#include "runs/scenario_warnings.h"
+
+#include <gtest/gtest.h>
+
+namespace vsgrasp::runs {
+namespace {
+
+bool names(const std::vector<std::string>& warnings, const std::string& key) {
+  for (const auto& w : warnings)
+    if (w.find(key) != std::string::npos) return true;
+  return false;
+}
+
+TEST(ScenarioWarnings, KeysThatDoNothingOrCannotWorkAreNamed) {
+  Scenario s = default_scenario();
+  EXPECT_TRUE(scenario_warnings(s).empty());
+  s.motion.accel_mps2 = 0.01;  // type line
+  s.motion.circle_radius_m = 0.1;
+  s.perception.method = "shading";  // default scene: lit, shadows, world light
+  s.controller.depth_mode = "apparent_size";
+  const auto w = scenario_warnings(s);
+  EXPECT_EQ(w.size(), 4u);
+  for (const char* key : {"'motion.accel_mps2'", "'motion.circle_radius_m'", "'perception.method' shading",
+                          "'controller.depth_mode' apparent_size"})
+    EXPECT_TRUE(names(w, key)) << key;
+  s.scene.shadows = false;  // the shading detector works without shadows
+  EXPECT_FALSE(names(scenario_warnings(s), "'perception.method'"));
+}
+
+TEST(ScenarioWarnings, ShippedScenariosHaveNone) {
+  for (const char* name : {"paper", "fast", "accel", "circle", "shuttle", "wide", "realistic"}) {
+    const std::string path = std::string(VSGRASP_ASSETS_DIR) + "/scenarios/" + name + ".yaml";
+    EXPECT_TRUE(scenario_warnings(load_scenario(path)).empty()) << path;
+  }
+}
+
+}  // namespace
+}  // namespace vsgrasp::runs
