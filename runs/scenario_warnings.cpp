@@ -1,7 +1,10 @@
 #include "runs/scenario_warnings.h"
 
+#include <cmath>
 #include <iostream>
 #include <sstream>
+
+#include "sim/world_config.h"
 
 namespace vsgrasp::runs {
 
@@ -27,6 +30,18 @@ std::vector<std::string> scenario_warnings(const Scenario& s) {
          "the static servo settles 4.5-7.8 px off s*, above controller.align_err_px "
       << s.controller.align_err_px << ", so episodes do not reach the descent (measured: every episode ends "
       << "joint_limit)";
+    out.push_back(w.str());
+  }
+  // the grip's nominal friction: both pads at close_force_n, Bullet's combined coefficient the product of
+  // the pad's and the cube's
+  const double mu = sim::GripperConfig().pad_friction * s.cube.friction;
+  const double share = s.cube.mass_kg * 9.81 / (2.0 * mu * s.grasp.close_force_n);
+  if (share > 0.15) {
+    std::ostringstream w;
+    w << "the cube's weight is " << std::lround(100 * share)
+      << " % of the grip's nominal friction (2 x cube.friction x pad friction x grasp.close_force_n); the "
+         "pads' compliant contact holds less than that: measured, 3 % (the defaults) holds, 16 % held 3 of 4 "
+         "episodes, 33 % and more dropped every one (docs/scenarios.md)";
     out.push_back(w.str());
   }
   return out;

@@ -28,6 +28,16 @@ TEST(ScenarioWarnings, KeysThatDoNothingOrCannotWorkAreNamed) {
   EXPECT_FALSE(names(scenario_warnings(s), "'perception.method'"));
 }
 
+TEST(ScenarioWarnings, AGripThatCannotHoldTheCubeIsNamed) {
+  Scenario s = default_scenario();
+  s.cube.mass_kg = 1.0;  // 33 % of 2 x 1 x 15 N: measured to drop
+  EXPECT_TRUE(names(scenario_warnings(s), "33 % of the grip's nominal friction"));
+  s.cube.mass_kg = 0.5;  // 16 %: held 3 of 4
+  EXPECT_TRUE(names(scenario_warnings(s), "16 %"));
+  s.cube.mass_kg = 0.4;
+  EXPECT_TRUE(scenario_warnings(s).empty());
+}
+
 TEST(ScenarioWarnings, ShippedScenariosHaveNone) {
   for (const char* name : {"paper", "fast", "accel", "circle", "shuttle", "wide", "realistic"}) {
     const std::string path = std::string(VSGRASP_ASSETS_DIR) + "/scenarios/" + name + ".yaml";
