@@ -82,7 +82,41 @@ void check_grip_force(const Scenario& scenario, const sim::RobotModel& robot, co
   }
 }
 
+// J1 must turn the arm over the reach band's azimuths and the search's sweep; J5 must turn the jaws to any
+// cube yaw modulo its 90 degree symmetry
+void check_waist_and_wrist(const Scenario& s, const control::ArmKinematics& arm, const std::string& path) {
+  const control::Vector5d lo = arm.lower_rad(), hi = arm.upper_rad();
+  const auto deg = [](double rad) { return fmt(rad / kDeg); };
+  const std::string j1 = std::string(control::ArmKinematics::kJointNames[0]) + " range " + deg(lo(0)) + ".." +
+                         deg(hi(0)) + " deg in " + path;
+  const control::GraspStageConfig g = grasp_stage_config(s);
+  const double reach = s.workspace.reach_azimuth_deg;
+  if (lo(0) > 1e-9 || hi(0) < -1e-9)
+    throw ScenarioError(s.source() +
+                        ": the workspace bands are centred on azimuth 0 (the +x axis), outside the " + j1 +
+                        ": this arm cannot face them (the bands have no azimuth offset)");
+  for (double az : {-reach, reach})
+    if (az * kDeg < lo(0) - 1e-9 || az * kDeg > hi(0) + 1e-9)
+      throw ScenarioError(s.source() + ": key 'workspace.reach_azimuth_deg' (" + fmt(reach) +
+                          ") goes where the arm cannot turn: azimuth " + fmt(az) + " deg is outside the " +
+                          j1 + "; give a smaller reach_azimuth_deg (and start_azimuth_deg inside it)");
+  for (double az : {g.search_centre_deg - g.search_sweep_deg, g.search_centre_deg + g.search_sweep_deg})
+    if (az * kDeg < lo(0) - 1e-9 || az * kDeg > hi(0) + 1e-9)
+      throw ScenarioError(
+          s.source() + ": key 'workspace.start_azimuth_deg' {min: " + fmt(s.workspace.start_azimuth_deg.min) +
+          ", max: " + fmt(s.workspace.start_azimuth_deg.max) +
+          "}: the search sweeps the start band's azimuths and 5 deg beyond, to " + fmt(az) +
+          " deg, outside the " + j1 + "; narrow the start band by 5 deg at that end");
+  if (hi(4) - lo(4) < std::numbers::pi / 2 - 1e-9)
+    throw ScenarioError(
+        s.source() + ": " + control::ArmKinematics::kJointNames[4] + " range " + deg(lo(4)) + ".." +
+        deg(hi(4)) + " deg in " + path +
+        " spans less than 90 deg: the top-down grasp turns the jaws to the cube's yaw modulo its "
+        "90 deg symmetry, which needs J5 to span 90 deg");
+}
+
 void check_reach_band(const Scenario& s, const control::ArmKinematics& arm, const std::string& path) {
+  check_waist_and_wrist(s, arm, path);
   const control::TopDownIk ik(arm);
   const std::vector<GraspHeight> heights = grasp_heights(s);
   const WorkspaceSpec& w = s.workspace;

@@ -44,13 +44,14 @@ struct PreparedRun {
   std::string out;
 };
 
-PreparedRun prepare(const RunRequest& args) {
+// `warn`: print the scenario's warnings (once per batch: not in sweep's pre-check of its points)
+PreparedRun prepare(const RunRequest& args, bool warn) {
   PreparedRun p;
   std::vector<ScenarioOverride> overrides;
   for (const auto& s : args.sets) overrides.push_back(parse_override(s));
   if (args.speed_mps >= 0) overrides.push_back({"motion.speed_mps", Json(args.speed_mps).dump()});
   p.scenario = load_scenario(args.scenario_file, overrides);
-  warn_about(p.scenario);
+  if (warn) warn_about(p.scenario);
   check_run_options(args.options);
   if (args.options.video) find_video_encoder();  // now, not after the first episode (exit 1 if missing)
   // a bad URDF throws UrdfError / KinematicsError naming the file and the problem
@@ -104,7 +105,7 @@ void print_timing(const Json& timing, const Json& parts) {
 }  // namespace
 
 std::string check_run_request(const RunRequest& args, bool check_folder) {
-  const PreparedRun p = prepare(args);
+  const PreparedRun p = prepare(args, false);
   if (check_folder)
     check_run_folder(p.out, args.overwrite, !args.resume_dir.empty(), p.identity, p.shard,
                      p.scenario.resolved);
@@ -112,7 +113,7 @@ std::string check_run_request(const RunRequest& args, bool check_folder) {
 }
 
 Json run_batch(const RunRequest& args) {
-  PreparedRun p = prepare(args);
+  PreparedRun p = prepare(args, true);
   RunFolder folder = open_run_folder(p.out, args.overwrite, !args.resume_dir.empty(), p.identity, p.shard,
                                      p.scenario.resolved, p.episodes);
   if (folder.already_complete) {

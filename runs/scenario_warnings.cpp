@@ -1,6 +1,7 @@
 #include "runs/scenario_warnings.h"
 
 #include <cmath>
+#include <iomanip>
 #include <iostream>
 #include <sstream>
 
@@ -17,6 +18,14 @@ std::vector<std::string> scenario_warnings(const Scenario& s) {
   if (s.motion.type != MotionType::kCircle && s.motion.circle_radius_m != defaults.circle_radius_m)
     out.push_back("'motion.circle_radius_m' acts on motion.type circle only; with '" +
                   to_string(s.motion.type) + "' it does nothing");
+  if (s.camera.fov_y_deg < 47.0) {
+    std::ostringstream w;
+    w << "'camera.fov_y_deg' " << s.camera.fov_y_deg
+      << ": the face fits the image at the pre-grasp, but the search (from 0.32 m) and the coarse approach "
+         "lose it: measured at 640x480, 40.6-45 deg failed 8 of 8 episodes, 47 and 50 grasped "
+         "(docs/scenarios.md)";
+    out.push_back(w.str());
+  }
   const SceneSpec& sc = s.scene;
   if (s.perception.method == "shading" && sc.lighting == "lit" && sc.shadows && sc.light_mount == "world")
     out.push_back(
@@ -26,10 +35,9 @@ std::vector<std::string> scenario_warnings(const Scenario& s) {
         "perception.method: model avoid it");
   if (s.controller.depth_mode == "apparent_size") {
     std::ostringstream w;
-    w << "'controller.depth_mode' apparent_size is the biased depth kept for comparison (docs/control.md): "
-         "the static servo settles 4.5-7.8 px off s*, above controller.align_err_px "
-      << s.controller.align_err_px << ", so episodes do not reach the descent (measured: every episode ends "
-      << "joint_limit)";
+    w << "'controller.depth_mode' apparent_size is the biased depth kept for comparison (docs/control.md: "
+         "the static servo settles 4.5-7.8 px off s*); measured, every episode ends joint_limit (with "
+         "controller.align_err_px 3 and 20)";
     out.push_back(w.str());
   }
   // the grip's nominal friction: both pads at close_force_n, Bullet's combined coefficient the product of
@@ -38,7 +46,7 @@ std::vector<std::string> scenario_warnings(const Scenario& s) {
   const double share = s.cube.mass_kg * 9.81 / (2.0 * mu * s.grasp.close_force_n);
   if (share > 0.15) {
     std::ostringstream w;
-    w << "the cube's weight is " << std::lround(100 * share)
+    w << "the cube's weight is " << std::fixed << std::setprecision(1) << 100 * share
       << " % of the grip's nominal friction (2 x cube.friction x pad friction x grasp.close_force_n); the "
          "pads' compliant contact holds less than that: measured, 3 % (the defaults) holds, 16 % held 3 of 4 "
          "episodes, 33 % and more dropped every one (docs/scenarios.md)";

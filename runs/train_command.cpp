@@ -140,10 +140,19 @@ void train(const TrainArgs& args) {
                   << " already holds this training, complete; nothing to do\n";
         return;
       }
+      std::string text;
+      if (!done.is_discarded() && done.contains("identity")) {  // a training of other settings: which
+        for (const auto& d : identity_differences(done["identity"], final_dir.string(), id, "this command"))
+          text += "\n  " + d;
+        if (done.contains("scenario_resolved"))
+          for (const auto& d : scenario_differences(done["scenario_resolved"], final_dir.string(),
+                                                    scenario.resolved, "this command"))
+            text += "\n  " + d;
+      }
       throw ScenarioError(
           "--resume: " + final_dir.string() +
-          " exists and is not this training, finished (another command's, or not a training): "
-          "choose another --out");
+          " exists and is not this training, finished (another command's, or not a training)" +
+          (text.empty() ? std::string() : ":" + text + "\n") + "; choose another --out");
     }
     if (fs::exists(dir) && !fs::is_empty(dir))
       throw ScenarioError(

@@ -24,6 +24,8 @@ TEST(ScenarioWarnings, KeysThatDoNothingOrCannotWorkAreNamed) {
   for (const char* key : {"'motion.accel_mps2'", "'motion.circle_radius_m'", "'perception.method' shading",
                           "'controller.depth_mode' apparent_size"})
     EXPECT_TRUE(names(w, key)) << key;
+  s.camera.fov_y_deg = 45;  // accepted (the face fits the image at the pre-grasp), but the search loses it
+  EXPECT_TRUE(names(scenario_warnings(s), "'camera.fov_y_deg' 45"));
   s.scene.shadows = false;  // the shading detector works without shadows
   EXPECT_FALSE(names(scenario_warnings(s), "'perception.method'"));
 }
@@ -31,9 +33,9 @@ TEST(ScenarioWarnings, KeysThatDoNothingOrCannotWorkAreNamed) {
 TEST(ScenarioWarnings, AGripThatCannotHoldTheCubeIsNamed) {
   Scenario s = default_scenario();
   s.cube.mass_kg = 1.0;  // 33 % of 2 x 1 x 15 N: measured to drop
-  EXPECT_TRUE(names(scenario_warnings(s), "33 % of the grip's nominal friction"));
+  EXPECT_TRUE(names(scenario_warnings(s), "32.7 % of the grip's nominal friction"));
   s.cube.mass_kg = 0.5;  // 16 %: held 3 of 4
-  EXPECT_TRUE(names(scenario_warnings(s), "16 %"));
+  EXPECT_TRUE(names(scenario_warnings(s), "16.4 %"));
   s.cube.mass_kg = 0.4;
   EXPECT_TRUE(scenario_warnings(s).empty());
 }

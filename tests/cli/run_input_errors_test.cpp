@@ -71,6 +71,13 @@ const std::vector<BadRun>& bad_runs() {
       BadRun{"AccelerationTooHighForThePathCheck",
              oracle("x", {"--set", "motion={type: accel, accel_mps2: 0.1}"}),
              {"no cube path", "motion.accel_mps2"}},
+      BadRun{"UrdfWaistNarrowerThanTheSearch",
+             oracle("x", {"--urdf", "narrow_waist.urdf", "--set",
+                          "workspace.start_azimuth_deg={min: -60, max: 60}"}),
+             {"the search sweeps", "-65 deg", "joint1_waist", "narrow_waist.urdf"}},
+      BadRun{"UrdfWristUnder90Degrees",
+             oracle("x", {"--urdf", "narrow_wrist.urdf"}),
+             {"joint5_wrist_roll", "spans less than 90 deg", "narrow_wrist.urdf"}},
       BadRun{"ResumeWithAnotherSet",
              oracle("done", {"--resume", "done", "--set", "cube.mass_kg=0.2"}),
              {"another run configuration", "scenario key cube.mass_kg: 0.1 in done, 0.2 in this command"}},
@@ -287,6 +294,18 @@ void prepare_folders(const fs::path& dir) {
       dir / "sw_other" / "sweep.json",
       R"({"command_line": "x", "key": "cube.mass_kg", "values": ["0.1", "0.2"], "controllers": ["ibvs"]})");
   fs::copy(std::string(VSGRASP_ASSETS_DIR) + "/critic/firl_critic.fll", dir / "rules.fll");
+  // the shipped arm with a narrower waist (J1 +-62 deg) and a narrower wrist roll (J5 +-0.2 rad)
+  const std::string urdf = read_file(std::string(VSGRASP_ASSETS_DIR) + "/rvm2/rvm2.urdf");
+  const auto narrowed = [&](const std::string& limits, const std::string& with) {
+    std::string u = urdf;
+    const std::size_t at = u.find(limits);
+    EXPECT_NE(at, std::string::npos) << limits;
+    return at == std::string::npos ? u : u.replace(at, limits.size(), with);
+  };
+  write_file(dir / "narrow_waist.urdf", narrowed(R"(lower="-2.617993877991" upper="2.617993877991")",
+                                                 R"(lower="-1.082104136236" upper="1.082104136236")"));
+  write_file(dir / "narrow_wrist.urdf",
+             narrowed(R"(lower="-3.141592653590" upper="3.141592653590")", R"(lower="-0.2" upper="0.2")"));
   fs::copy(dir / "s1", dir / "s1_broken", fs::copy_options::recursive);
   fs::remove_all(dir / "s1_broken" / "episode_0001");
 }
