@@ -33,17 +33,16 @@ std::vector<std::string> scenario_warnings(const Scenario& s) {
         "world light breaks it (docs/perception.md: 17 % of lit + shadows views found; measured: every "
         "closed-loop episode target_lost). scene.shadows: false, scene.light_mount: camera or "
         "perception.method: model avoid it");
-  if (s.controller.depth_mode == "apparent_size") {
-    std::ostringstream w;
-    w << "'controller.depth_mode' apparent_size is the biased depth kept for comparison (docs/control.md: "
-         "the static servo settles 4.5-7.8 px off s*); measured, every episode ends joint_limit (with "
-         "controller.align_err_px 3 and 20)";
-    out.push_back(w.str());
-  }
+  if (s.controller.depth_mode == "apparent_size")
+    out.push_back(
+        "'controller.depth_mode' apparent_size is the biased depth kept for comparison (docs/control.md: the "
+        "static servo settles 4.5-7.8 px off s*); measured, every episode ends joint_limit (with "
+        "controller.align_err_px 3 and 20)");
   // the grip's nominal friction: both pads at close_force_n, Bullet's combined coefficient the product of
   // the pad's and the cube's
   const double mu = sim::GripperConfig().pad_friction * s.cube.friction;
-  const double share = s.cube.mass_kg * 9.81 / (2.0 * mu * s.grasp.close_force_n);
+  constexpr double kGravity = 9.81;  // m/s^2
+  const double share = s.cube.mass_kg * kGravity / (2.0 * mu * s.grasp.close_force_n);
   if (share > 0.15) {
     std::ostringstream w;
     w << "the cube's weight is " << std::fixed << std::setprecision(1) << 100 * share

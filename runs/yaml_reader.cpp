@@ -137,7 +137,8 @@ double YamlMap::parse_number(const std::string& key, const YAML::Node& value, do
     fail(key, value, "expected a finite number in " + range_text(lo, hi) + ", got " + describe(value));
   if (x == 0 && nonzero_mantissa(value.Scalar()))  // yaml-cpp reads 1e-400 as 0
     fail(key, value,
-         "'" + value.Scalar() + "' is nearer 0 than the smallest double and would read as 0; give 0 or a number in " +
+         "'" + value.Scalar() +
+             "' is nearer 0 than the smallest double and would read as 0; give 0 or a number in " +
              range_text(lo, hi));
   if (x == 0) x = 0.0;  // -0 reads as 0
   if (x < lo || x > hi)
