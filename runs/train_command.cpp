@@ -65,6 +65,19 @@ nlohmann::ordered_json identity(const TrainArgs& a, const Scenario& s, const std
   return id;
 }
 
+/// "\n  item: A in WHERE, B in this command" for every identity item and scenario key where a saved
+/// training (train_state.json or summary.json: identity, scenario_resolved) differs from this command.
+std::string training_differences(const nlohmann::ordered_json& saved, const std::string& where,
+                                 const nlohmann::ordered_json& id, const Scenario& scenario) {
+  std::string text;
+  for (const auto& d : identity_differences(saved["identity"], where, id, "this command")) text += "\n  " + d;
+  if (saved.contains("scenario_resolved"))
+    for (const auto& d :
+         scenario_differences(saved["scenario_resolved"], where, scenario.resolved, "this command"))
+      text += "\n  " + d;
+  return text;
+}
+
 void append_and_sync(const fs::path& path, const std::string& text) {
   std::FILE* f = std::fopen(path.c_str(), "ab");
   if (!f) throw std::runtime_error("cannot append to " + path.string());
@@ -140,19 +153,13 @@ void train(const TrainArgs& args) {
                   << " already holds this training, complete; nothing to do\n";
         return;
       }
-      std::string text;
-      if (!done.is_discarded() && done.contains("identity")) {  // a training of other settings: which
-        for (const auto& d : identity_differences(done["identity"], final_dir.string(), id, "this command"))
-          text += "\n  " + d;
-        if (done.contains("scenario_resolved"))
-          for (const auto& d : scenario_differences(done["scenario_resolved"], final_dir.string(),
-                                                    scenario.resolved, "this command"))
-            text += "\n  " + d;
-      }
+      const std::string text = !done.is_discarded() && done.contains("identity")  // which settings differ
+                                   ? training_differences(done, final_dir.string(), id, scenario)
+                                   : "";
       throw ScenarioError(
           "--resume: " + final_dir.string() +
           " exists and is not this training, finished (another command's, or not a training)" +
-          (text.empty() ? std::string() : ":" + text + "\n") + "; choose another --out");
+          (text.empty() ? std::string(": ") : ":" + text + "\n") + "choose another --out");
     }
     if (fs::exists(dir) && !fs::is_empty(dir))
       throw ScenarioError(
@@ -172,14 +179,8 @@ void train(const TrainArgs& args) {
       throw ScenarioError("--resume: " + (dir / kState).string() + " is not valid JSON: " + e.what());
     }
     if (st["identity"] != id) {
-      std::string text;
-      for (const auto& d : identity_differences(st["identity"], dir.string(), id, "this command"))
-        text += "\n  " + d;
-      if (st.contains("scenario_resolved"))
-        for (const auto& d :
-             scenario_differences(st["scenario_resolved"], dir.string(), scenario.resolved, "this command"))
-          text += "\n  " + d;
-      throw ScenarioError("--resume: " + dir.string() + " was started with other settings:" + text +
+      throw ScenarioError("--resume: " + dir.string() + " was started with other settings:" +
+                          training_differences(st, dir.string(), id, scenario) +
                           "\nresume it with its own command (" + dir.string() +
                           "/train_state.json: identity), or start afresh with --overwrite");
     }
