@@ -174,6 +174,24 @@ void check_reference_view(const Scenario& s, const control::ArmKinematics& arm) 
   }
 }
 
+// the episode starts at the world's home pose: the fingertips must clear the cube's top face there
+void check_home_pose(const Scenario& s, const control::ArmKinematics& arm, const std::string& path) {
+  const sim::WorldConfig world;
+  control::Vector5d q;
+  for (int i = 0; i < control::kNumArmJoints; ++i) q(i) = world.initial_q[static_cast<std::size_t>(i)];
+  q = q.cwiseMax(arm.lower_rad()).cwiseMin(arm.upper_rad());  // the world clamps it to the joint ranges
+  const double top_z = world.table.top_z_m + world.tray.size_m.z() + s.cube.size_m[2];
+  const double tips_z = arm.base_T_tcp(q).translation().z() - grasp_stage_config(s).tcp_above_tips_m;
+  std::string home;
+  for (int i = 0; i < control::kNumArmJoints; ++i) home += (i ? ", " : "") + fmt(q(i) / kDeg);
+  if (tips_z < top_z + 0.005)
+    throw ScenarioError(s.source() + ": the arm in " + path + " starts (home pose " + home +
+                        " deg) with the fingertips at z = " + fmt(tips_z) +
+                        " m, not 5 mm above the cube's top face at z = " + fmt(top_z) +
+                        " m (cube.size_m height " + fmt(s.cube.size_m[2]) +
+                        "): the hand would hit the cube at t = 0; use a shorter arm or a lower cube");
+}
+
 }  // namespace
 
 TopDownReach top_down_reach(const Scenario& scenario, const control::ArmKinematics& arm) {
@@ -202,6 +220,7 @@ void check_scenario_against_arm(const Scenario& scenario, const std::string& urd
   const control::ArmKinematics arm = control::ArmKinematics::from_urdf_file(path);
   check_reach_band(scenario, arm, path);
   check_reference_view(scenario, arm);
+  check_home_pose(scenario, arm, path);
 }
 
 }  // namespace vsgrasp::runs

@@ -23,7 +23,8 @@ TopDownReach top_down_reach(const Scenario& scenario, const control::ArmKinemati
 ///   key would silently do nothing);
 /// - a workspace.reach_radius_m x reach_azimuth_deg band with a place that has no top-down grasp at one of
 ///   the grasp stage's heights (every cube that goes there would end its episode unreachable/joint_limit);
-/// - a J1 range that does not cover the reach band's azimuths or the search's sweep, a J5 range under 90 deg;
+/// - a J1 range that does not cover the reach band's azimuths or the search's sweep, a J5 range under 90 deg,
+///   a home pose with the fingertips not above the cube's top face;
 /// - a camera that cannot see the whole top face from the pre-grasp or the lowest visual height (the
 ///   servo's reference s* would leave the image).
 void check_scenario_against_arm(const Scenario& scenario, const std::string& urdf_path);

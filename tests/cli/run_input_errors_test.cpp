@@ -75,6 +75,9 @@ const std::vector<BadRun>& bad_runs() {
              oracle("x", {"--urdf", "narrow_waist.urdf", "--set",
                           "workspace.start_azimuth_deg={min: -60, max: 60}"}),
              {"the search sweeps", "-65 deg", "joint1_waist", "narrow_waist.urdf"}},
+      BadRun{"UrdfHomePoseInTheCube",
+             oracle("x", {"--urdf", "long_forearm.urdf"}),
+             {"long_forearm.urdf", "home pose", "fingertips", "hit the cube"}},
       BadRun{"UrdfWristUnder90Degrees",
              oracle("x", {"--urdf", "narrow_wrist.urdf"}),
              {"joint5_wrist_roll", "spans less than 90 deg", "narrow_wrist.urdf"}},
@@ -304,6 +307,8 @@ void prepare_folders(const fs::path& dir) {
   };
   write_file(dir / "narrow_waist.urdf", narrowed(R"(lower="-2.617993877991" upper="2.617993877991")",
                                                  R"(lower="-1.082104136236" upper="1.082104136236")"));
+  write_file(dir / "long_forearm.urdf",
+             narrowed(R"(<origin xyz="0.2 0 0" rpy="0 0 0"/>)", R"(<origin xyz="0.3 0 0" rpy="0 0 0"/>)"));
   write_file(dir / "narrow_wrist.urdf",
              narrowed(R"(lower="-3.141592653590" upper="3.141592653590")", R"(lower="-0.2" upper="0.2")"));
   fs::copy(dir / "s1", dir / "s1_broken", fs::copy_options::recursive);
