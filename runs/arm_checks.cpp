@@ -24,12 +24,11 @@ struct GraspHeight {
 };
 
 // TCP heights of the grasp stage (control/grasp_stage.cpp): the pre-grasp above the top face, the visual
-// descent in 1 cm steps, the grasp and the top of the lift; the face sits on the set-up's tray as the
-// stage's search assumes
+// descent in 1 cm steps, the grasp and the top of the lift; the face sits where the stage's search
+// assumes it (the set-up's tray + the cube height)
 std::vector<GraspHeight> grasp_heights(const Scenario& s) {
-  const sim::WorldConfig world;
   const control::GraspStageConfig g = grasp_stage_config(s);
-  const double top_z = world.table.top_z_m + world.tray.size_m.z() + s.cube.size_m[2];
+  const double top_z = g.search_face_z_m;
   const double pre_z = top_z + g.approach_height_m;
   const double grasp_z = top_z - s.cube.size_m[2] + g.tip_clearance_m + g.tcp_above_tips_m;
   std::vector<GraspHeight> h{{pre_z, "the pre-grasp (grasp.approach_height_m above the top face)"},
@@ -157,11 +156,9 @@ void check_reach_band(const Scenario& s, const control::ArmKinematics& arm, cons
 // the servo's reference s*(h) must lie in the image from the pre-grasp down to the lowest visual height
 void check_reference_view(const Scenario& s, const control::ArmKinematics& arm) {
   const control::GraspStageConfig g = grasp_stage_config(s);
-  control::CubeModel cube;
-  cube.size_m = Eigen::Vector3d(s.cube.size_m[0], s.cube.size_m[1], s.cube.size_m[2]);
   for (double h : {g.approach_height_m, g.visual_min_height_m}) {
     try {
-      control::reference_features(arm, camera_intrinsics(s.camera), cube, h);
+      control::reference_features(arm, camera_intrinsics(s.camera), cube_model(s), h);
     } catch (const std::invalid_argument& e) {
       throw ScenarioError(
           s.source() + ": the eye-in-hand camera cannot see the whole top face at " +
@@ -180,8 +177,9 @@ void check_home_pose(const Scenario& s, const control::ArmKinematics& arm, const
   control::Vector5d q;
   for (int i = 0; i < control::kNumArmJoints; ++i) q(i) = world.initial_q[static_cast<std::size_t>(i)];
   q = q.cwiseMax(arm.lower_rad()).cwiseMin(arm.upper_rad());  // the world clamps it to the joint ranges
-  const double top_z = world.table.top_z_m + world.tray.size_m.z() + s.cube.size_m[2];
-  const double tips_z = arm.base_T_tcp(q).translation().z() - grasp_stage_config(s).tcp_above_tips_m;
+  const control::GraspStageConfig g = grasp_stage_config(s);
+  const double top_z = g.search_face_z_m;
+  const double tips_z = arm.base_T_tcp(q).translation().z() - g.tcp_above_tips_m;
   std::string home;
   for (int i = 0; i < control::kNumArmJoints; ++i) home += (i ? ", " : "") + fmt(q(i) / kDeg);
   if (tips_z < top_z + 0.005)

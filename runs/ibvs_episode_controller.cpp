@@ -10,12 +10,6 @@
 namespace vsgrasp::runs {
 namespace {
 
-control::CubeModel cube_model(const Scenario& s) {
-  control::CubeModel c;
-  c.size_m = Eigen::Vector3d(s.cube.size_m[0], s.cube.size_m[1], s.cube.size_m[2]);
-  return c;
-}
-
 control::GraspStage make_stage(const Scenario& s, const RunOptions& o, const control::ArmKinematics& arm,
                                const render::Intrinsics& k, std::optional<control::IbvsVariant> variant) {
   const double ts = camera_frame_period_s(s.camera);
@@ -47,6 +41,12 @@ control::IbvsConfig ibvs_config(const Scenario& s, const RunOptions& o, double f
   cfg.kalman.measurement_std_px = c.kalman_measurement_std_px;
   cfg.kalman.max_missed_frames = c.kalman_max_missed_frames;
   return cfg;
+}
+
+control::CubeModel cube_model(const Scenario& s) {
+  control::CubeModel c;
+  c.size_m = Eigen::Vector3d(s.cube.size_m[0], s.cube.size_m[1], s.cube.size_m[2]);
+  return c;
 }
 
 control::GraspStageConfig grasp_stage_config(const Scenario& s) {

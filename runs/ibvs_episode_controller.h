@@ -22,6 +22,8 @@ namespace vsgrasp::runs {
 /// period (the Kalman filter's Ts). Throws ScenarioError for values the controller refuses.
 control::IbvsConfig ibvs_config(const Scenario& scenario, const RunOptions& options, double frame_period_s);
 control::GraspStageConfig grasp_stage_config(const Scenario& scenario);
+/// The cube as the grasp stage knows it (cube.size_m).
+control::CubeModel cube_model(const Scenario& scenario);
 
 class IbvsEpisodeController : public EpisodeController {
  public:
