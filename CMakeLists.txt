@@ -1,7 +1,7 @@
 cmake_minimum_required(VERSION 3.25)
 project(vsgrasp LANGUAGES CXX)
 
-# One library target per folder (DESIGN.md section 2); unit tests sit beside the code in <folder>/test,
+# One library target per folder (docs/design.md §2); unit tests sit beside the code in <folder>/test,
 # cross-module tests and benchmarks in tests/.
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)

@@ -1,4 +1,4 @@
-// The project's one pinhole camera model (DESIGN.md section 3), used by the renderer (sim/render), the
+// The project's one pinhole camera model (docs/design.md §3), used by the renderer (sim/render), the
 // ground-truth projection (sim), perception and control: pixel (u, v) with u right and v down, the centre
 // of pixel (i, j) at (i, j); optical frame x right, y down, z forward; u = fx x/z + cx, v = fy y/z + cy.
 #pragma once

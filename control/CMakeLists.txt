@@ -1,5 +1,5 @@
 # control: RV-M2 kinematics from the URDF (urdfdom, not Bullet), top-down IK, pre-grasp reference
-# features, the classical image-Jacobian servo (DESIGN.md section 9). Never includes Bullet or EGL.
+# features, the classical image-Jacobian servo (docs/design.md §9). Never includes Bullet or EGL.
 add_library(vsgrasp_control STATIC
   arm_kinematics.cpp
   command_math.cpp

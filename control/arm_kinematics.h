@@ -1,6 +1,6 @@
 // RV-M2 arm kinematics from the URDF model (assets/rvm2/rvm2.urdf), independent of the simulator: forward
 // kinematics of the TCP and the eye-in-hand camera, their 6x5 geometric Jacobians, the hand-eye transform
-// and the twist transform cVe used by the image-Jacobian servo (DESIGN.md sections 4 and 9).
+// and the twist transform cVe used by the image-Jacobian servo (docs/design.md §4 and §9).
 #pragma once
 
 #include <Eigen/Geometry>

@@ -1,4 +1,4 @@
-// What a controller may see each camera frame (DESIGN.md section 1, the testbed's hard rule): the corners
+// What a controller may see each camera frame (docs/design.md §1, the testbed's hard rule): the corners
 // perception found in the rendered image and the robot's own joint readings. Nothing else - in particular
 // no cube pose, no true corner projections, no contacts. control/test/controller_input_test.cpp checks
 // these member lists at compile time.

@@ -1,6 +1,6 @@
 // Where the cube's top face is, from its four image corners, the camera intrinsics, the camera pose from the
 // arm's forward kinematics of the measured joints, and two known facts of the object model: the face is
-// horizontal (normal = world z) and its edges are sx, sy (DESIGN.md section 1: only perception output, the
+// horizontal (normal = world z) and its edges are sx, sy (docs/design.md §1: only perception output, the
 // robot's own readings and models). Used for per-corner depths in the interaction matrix and the ego-motion
 // compensation of the Kalman filter, and by the grasp stage (descent height, predict-only end of the
 // descent).

@@ -1,5 +1,5 @@
 // The grasp state machine of the closed-loop controllers, driven by perception output and the arm's own
-// joint readings only (DESIGN.md section 1). Reported phases (control::GraspPhase) and the stages inside:
+// joint readings only (docs/design.md §1). Reported phases (control::GraspPhase) and the stages inside:
 //
 //   kApproach  search   no full face seen yet: a face-coloured blob (cut by the image border, occluded)
 //                       steers the TCP over the point its centroid's ray meets on the expected face plane;

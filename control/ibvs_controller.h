@@ -1,5 +1,5 @@
 // The classical image-Jacobian servo, the baseline the paper argues against (ViSP's EYEINHAND_L_cVe_eJe;
-// DESIGN.md section 9):
+// docs/design.md §9):
 //   qdot = -(L cVe eJe(q))+ (lambda e + f),   e = s - s*   (px, 8 rows for 4 corners)
 // L: stacked point interaction matrices in pixels at the current features with one depth estimate Z;
 // (.)+: damped SVD pseudo-inverse (command_math.h); the result is saturated as a whole vector at the joint

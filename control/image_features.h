@@ -1,4 +1,4 @@
-// Point features of the classical servo (DESIGN.md section 9): projection, normalised coordinates, the
+// Point features of the classical servo (docs/design.md §9): projection, normalised coordinates, the
 // point interaction matrix, the image error of eq. (14), the canonical corner order and a depth estimate.
 #pragma once
 
@@ -29,7 +29,7 @@ using PointInteraction = Eigen::Matrix<double, 2, 6>;
 /// throws std::invalid_argument when p_c.z() <= 0.
 Eigen::Vector2d project_px(const render::Intrinsics& k, const Eigen::Vector3d& p_c);
 
-/// Point interaction matrix in normalised coordinates (DESIGN.md section 9), x' = L [v; w] for the camera
+/// Point interaction matrix in normalised coordinates (docs/design.md §9), x' = L [v; w] for the camera
 /// twist (v, w) expressed in the camera frame:
 ///   Lx = [-1/Z, 0, x/Z, x y, -(1 + x^2), y],  Ly = [0, -1/Z, y/Z, 1 + y^2, -x y, -x].  Z > 0 (m).
 PointInteraction point_interaction(double x, double y, double z_m);

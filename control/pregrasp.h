@@ -1,6 +1,6 @@
 // The pre-grasp pose and the reference features s* of the classical servo: the camera above the cube, the
 // hand vertical, the jaws square to the cube's faces. s* follows from the cube's known size, the camera
-// intrinsics and the hand-eye transform only - no ground truth (DESIGN.md sections 1 and 9).
+// intrinsics and the hand-eye transform only - no ground truth (docs/design.md §1 and §9).
 #pragma once
 
 #include <Eigen/Geometry>

@@ -26,7 +26,7 @@ struct IkResult {
   bool ok() const { return status == IkStatus::kOk; }
 };
 
-/// Closed-form IK in the Movemaster convention (DESIGN.md section 4). With theta234 = -pi/2 the wrist-pitch
+/// Closed-form IK in the Movemaster convention (docs/design.md §4). With theta234 = -pi/2 the wrist-pitch
 /// axis sits L = |J4 -> TCP| straight above the TCP; then, in the arm plane (r, z) about the shoulder,
 ///   theta1 = atan2(y, x),  rho = r - a1,  h = z + L - d1,
 ///   cos theta3 = (rho^2 + h^2 - a2^2 - a3^2) / (2 a2 a3),  theta3 = -acos(.) (elbow up, theta3 <= 0),

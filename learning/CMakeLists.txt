@@ -1,5 +1,5 @@
 # learning: fuzzy critic (fuzzylite, FLL), DRNN with RTRL (Eigen), FIRL learner, checkpoints.
-# Depends on Eigen, fuzzylite and common/ only (DESIGN.md section 2): no simulator, no OpenCV.
+# Depends on Eigen, fuzzylite and common/ only (docs/design.md §2): no simulator, no OpenCV.
 add_library(vsgrasp_learning STATIC
   checkpoint.cpp
   hex_text.cpp

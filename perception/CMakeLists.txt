@@ -1,5 +1,5 @@
 # perception: corner extraction and tracking (corners.cmake), Kalman predictor (kalman.cmake).
-# Each part lists its sources and tests in its own .cmake file; OpenCV and Eigen only (DESIGN.md section 2).
+# Each part lists its sources and tests in its own .cmake file; OpenCV and Eigen only (docs/design.md §2).
 set(PERCEPTION_SOURCES "")
 set(PERCEPTION_TEST_SOURCES "")
 include(${CMAKE_CURRENT_SOURCE_DIR}/corners.cmake)

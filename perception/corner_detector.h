@@ -1,4 +1,4 @@
-// Finds the four corners of the cube's top face in one RGB image (DESIGN.md section 1, "perception"):
+// Finds the four corners of the cube's top face in one RGB image (docs/design.md §1, "perception"):
 // colour segmentation → largest blob → convex hull → quadrilateral → sub-pixel edge lines → corners, with
 // checks that refuse to invent corners when the face is cut by the image border or occluded.
 // CornerMethod::kShading (shaded_corner_detector.h) needs no colour of the top's own.

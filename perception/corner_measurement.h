@@ -25,7 +25,7 @@ struct FaceBlob {
 };
 
 /// The corners found in one camera frame.
-/// px[i] = (u, v) in pixels, DESIGN.md section 3 (u right, v down, centre of pixel (i, j) at (i, j)).
+/// px[i] = (u, v) in pixels, docs/design.md §3 (u right, v down, centre of pixel (i, j) at (i, j)).
 /// visible[i] = false means corner i was not found in this frame; px[i] is then meaningless.
 /// Corner indices must be stable over time (corner i is the same physical corner from frame to frame);
 /// which physical corner gets which index is the detector's choice (control/ re-orders them itself).

@@ -1,5 +1,5 @@
 // The paper's constant-acceleration model for one image coordinate (Jun & Sim, section 2, eq. 1-2) and the
-// discrete Riccati equation that gives its steady-state Kalman gain (eq. 4-5, discrete form; DESIGN.md
+// discrete Riccati equation that gives its steady-state Kalman gain (eq. 4-5, discrete form; docs/design.md
 // section 7). Pure maths on 3x3 matrices; the multi-corner filter is kalman_predictor.h.
 #pragma once
 

@@ -1,4 +1,4 @@
-// Kalman prediction of the four corners' image coordinates (Jun & Sim, section 2; DESIGN.md section 7).
+// Kalman prediction of the four corners' image coordinates (Jun & Sim, section 2; docs/design.md §7).
 //
 // WHAT IT TRACKS. Eight independent constant-acceleration filters, one per image coordinate
 // (u0 v0 u1 v1 u2 v2 u3 v3, px), of RAW eye-in-hand image coordinates. Raw image motion is the target's

@@ -38,7 +38,7 @@ learning::FirlConfig firl_config(const Scenario& scenario, const RunOptions& opt
   c.max_abs_weight = f.max_abs_weight;
   c.frozen = options.freeze;
   if (c.rule == learning::LearningRule::kSrv) {
-    // DESIGN.md section 8's recipe: noise on the output units, running baseline, clipped updates; sigma of
+    // docs/design.md §8's recipe: noise on the output units, running baseline, clipped updates; sigma of
     // eq. (8) (shrinking as positive reinforcement accumulates in a servo segment) or constant
     c.sigma_from_eq8 = f.sigma_schedule == "eq8";
     c.constant_sigma = f.sigma;

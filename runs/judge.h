@@ -1,4 +1,4 @@
-// Grasp success judged from contacts (DESIGN.md section 10). Pure logic over per-step samples, so it is
+// Grasp success judged from contacts (docs/design.md §10). Pure logic over per-step samples, so it is
 // tested without a simulator; the episode runner fills the samples from the world's contacts.
 #pragma once
 

@@ -22,7 +22,7 @@ std::string learning_curve_rows(const std::vector<CurveRow>& rows);
 /// Reads a learning_curve.csv back (resume); throws std::runtime_error naming the file and line.
 std::vector<CurveRow> read_learning_curve(const std::filesystem::path& path);
 
-/// First-10 % / last-10 % figures of a curve (the Fig. 6 criterion).
+/// First-10 % / last-10 % figures of a curve (the ratio of the late to the early learning error).
 struct CurveFigures {
   long long steps = 0;
   double first_mean_err_px = 0, last_mean_err_px = 0, ratio = 0;

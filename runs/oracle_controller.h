@@ -1,5 +1,5 @@
 // The "oracle": an upper-bound baseline that reads the cube's TRUE pose and velocity from the simulator
-// (DESIGN.md section 1 allows this for one clearly named baseline only). It brings the TCP above the
+// (docs/design.md §1 allows this for one clearly named baseline only). It brings the TCP above the
 // moving cube by inverse kinematics, descends while tracking it, closes, lifts and holds.
 #pragma once
 

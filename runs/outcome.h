@@ -1,4 +1,4 @@
-// Episode outcomes: every failure has a named reason (DESIGN.md section 10).
+// Episode outcomes: every failure has a named reason (docs/design.md §10).
 #pragma once
 
 #include <string>

@@ -187,7 +187,7 @@ struct Scenario {
   ControllerSpec controller;
 };
 
-/// The physics rate of every episode (sim::PhysicsConfig default, DESIGN.md section 5).
+/// The physics rate of every episode (sim::PhysicsConfig default, docs/design.md §5).
 inline constexpr double kPhysicsRateHz = 240.0;
 
 /// Physics steps per camera frame: the camera period rounded to whole steps (50 Hz -> 5 steps, 48 Hz).

@@ -1,5 +1,5 @@
 // Episode seeds: derived from (base seed, episode index) only, so a run's results do not depend on how
-// its episodes are split over processes (DESIGN.md section 3).
+// its episodes are split over processes (docs/design.md §3).
 #pragma once
 
 #include <cstdint>

@@ -1,5 +1,5 @@
 // Ground-truth image features: the cube's top-face corners in the world and projected into a camera.
-// For judging, logging and tests only — controllers never see these (DESIGN.md section 1).
+// For judging, logging and tests only — controllers never see these (docs/design.md §1).
 #pragma once
 
 #include <Eigen/Core>

@@ -1,4 +1,4 @@
-// RobotModel -> btMultiBody with fixed base (DESIGN.md section 5). Internal to sim/: includes Bullet.
+// RobotModel -> btMultiBody with fixed base (docs/design.md §5). Internal to sim/: includes Bullet.
 #pragma once
 
 #include <BulletDynamics/Featherstone/btMultiBody.h>
@@ -62,7 +62,7 @@ struct CollisionFilter {
   int base_group, base_mask, link_group, link_mask;
 };
 
-/// Builds the multibody in this order (DESIGN.md section 5): links in RobotModel (depth-first) order,
+/// Builds the multibody in this order (docs/design.md §5): links in RobotModel (depth-first) order,
 /// COM-frame transforms A = T_pi^-1 T_pj and B = T_ci^-1, colliders, self-collision OFF, link damping 0,
 /// finalizeMultiDof, base at world_T_base, forwardKinematics, updateCollisionObjectWorldTransforms,
 /// addMultiBody; then a btMultiBodyJointLimitConstraint per revolute/prismatic joint. All joints at 0.

@@ -310,7 +310,7 @@ void World::Impl::add_joints() {
   world->addMultiBodyConstraint(gear.get());
   constraints.push_back(std::move(gear));
 
-  // pads: the grasp settings of DESIGN.md section 5
+  // pads: the grasp settings of docs/design.md §5
   for (int f : {5, 6}) {
     btMultiBodyLinkCollider* c = arm.collider[static_cast<size_t>(joints[static_cast<size_t>(f)].link)];
     if (!c) continue;

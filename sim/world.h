@@ -22,7 +22,7 @@ namespace vsgrasp::sim {
 enum class Finger { kLeft, kRight };
 
 /// One episode's physics world. Owns every Bullet object (RAII), is non-copyable, and is meant to be
-/// rebuilt per episode (DESIGN.md section 3): two fresh worlds given the same config and the same
+/// rebuilt per episode (docs/design.md §3): two fresh worlds given the same config and the same
 /// command sequence produce bit-identical states.
 ///
 /// Joint vectors have kNumArmJoints = 5 entries in the order J1 waist, J2 shoulder, J3 elbow, J4 wrist

@@ -10,7 +10,7 @@
 
 namespace vsgrasp::sim {
 
-/// Physics stepping (DESIGN.md section 5: 240 Hz, 50 solver iterations, one fixed step per step()).
+/// Physics stepping (docs/design.md §5: 240 Hz, 50 solver iterations, one fixed step per step()).
 struct PhysicsConfig {
   double dt_s = 1.0 / 240.0;
   int solver_iterations = 50;
@@ -62,7 +62,7 @@ struct GripperConfig {
   double force_n = 15.0;
   /// Opening between the inner faces at the start [m], 0..0.06.
   double initial_opening_m = 0.06;
-  /// Contact properties of the finger pads (DESIGN.md section 5, the settings that held the cube).
+  /// Contact properties of the finger pads (docs/design.md §5, the settings that held the cube).
   double pad_friction = 1.0;
   double pad_spinning_friction = 0.1;
   double pad_contact_stiffness = 3e4;  // [N/m]

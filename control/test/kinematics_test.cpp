@@ -1,4 +1,4 @@
-// ArmKinematics: URDF loading and errors, FK against an independent closed-form Movemaster FK (DESIGN.md
+// ArmKinematics: URDF loading and errors, FK against an independent closed-form Movemaster FK (docs/design.md
 // section 4), Jacobians against finite differences of the FK, hand-eye and twist transforms.
 #include <gtest/gtest.h>
 
@@ -53,7 +53,7 @@ TEST(ArmKinematics, JointRangesAndSpeedsAreTable1) {
   EXPECT_FALSE(a.within_limits((Vector5d() << 0, 0, 0.1, 0, 0).finished()));
 }
 
-// Independent closed-form FK in the Movemaster convention (DESIGN.md section 4), written here from the
+// Independent closed-form FK in the Movemaster convention (docs/design.md §4), written here from the
 // published dimensions: d1 = 0.400, a1 = 0.120, a2 = 0.250, a3 = 0.200, wrist -> flange 0.070 m; the TCP is
 // 0.170 m beyond the flange on the hand axis (URDF tcp_joint), the camera 0.030 m along it and 0.060 m off.
 TEST(ArmKinematics, FkMatchesClosedFormMovemasterFk) {

@@ -92,7 +92,7 @@ inline render::Camera look_at(const Eigen::Vector3d& target, double dist_m, doub
   return cam;
 }
 
-/// u = fx x/z + cx, v = fy y/z + cy (DESIGN.md section 3), written here independently of the renderer.
+/// u = fx x/z + cx, v = fy y/z + cy (docs/design.md §3), written here independently of the renderer.
 inline Eigen::Vector2d project_px(const render::Camera& cam, const Eigen::Vector3d& p_w) {
   const Eigen::Vector3d p = cam.world_T_optical.inverse() * p_w;
   const auto& k = cam.intrinsics;

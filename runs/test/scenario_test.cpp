@@ -46,7 +46,7 @@ TEST_F(ScenarioFile, EmptyFileGivesTheDefaults) {
   EXPECT_EQ(s.motion.type, MotionType::kLine);
   EXPECT_DOUBLE_EQ(s.motion.speed_mps.min, 0.010);
   EXPECT_EQ(s.camera.width, 640);
-  // issue 9: new scenarios look like a camera's view: lit with shadows, a one-colour cube, the model
+  // new scenarios look like a camera's view: lit with shadows, a one-colour cube, the model
   // detector (the shipped scenarios state the published look)
   EXPECT_EQ(s.scene.lighting, "lit");
   EXPECT_TRUE(s.scene.shadows);

@@ -1,4 +1,4 @@
-# render: EGL offscreen renderer (DESIGN.md section 6). Core GL entry points come straight from GLVND's
+# render: EGL offscreen renderer (docs/design.md §6). Core GL entry points come straight from GLVND's
 # libOpenGL (GL_GLEXT_PROTOTYPES), no loader library.
 add_library(vsgrasp_render STATIC projection.cpp meshes.cpp egl_context.cpp lighting.cpp shaders.cpp renderer.cpp)
 target_include_directories(vsgrasp_render PUBLIC ${CMAKE_SOURCE_DIR})

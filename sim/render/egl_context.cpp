@@ -124,7 +124,7 @@ std::vector<Candidate> list_candidates(const EglOptions& options, std::vector<st
       if (options.device_index >= count)
         notes.push_back("device_index " + std::to_string(options.device_index) + " requested but only " +
                         std::to_string(count) + " EGL devices exist");
-      // libglvnd falls back to Mesa silently when the NVIDIA vendor JSON is missing (DESIGN.md section 6).
+      // libglvnd falls back to Mesa silently when the NVIDIA vendor JSON is missing (docs/design.md §6).
       std::error_code ec;
       if (!any_nvidia && std::filesystem::exists("/proc/driver/nvidia/version", ec))
         warnings.push_back(

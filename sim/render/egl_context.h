@@ -1,5 +1,5 @@
 // An offscreen OpenGL 3.3 core context through EGL, on the best EGL device the machine offers
-// (DESIGN.md section 6): an NVIDIA device (EGL_NV_device_cuda), then another hardware device, then Mesa's
+// (docs/design.md §6): an NVIDIA device (EGL_NV_device_cuda), then another hardware device, then Mesa's
 // software device (llvmpipe), then the surfaceless platform.
 #pragma once
 

@@ -1,5 +1,5 @@
 // Camera maths shared by the renderer and tests: the OpenGL projection and view matrices that match
-// DESIGN.md section 3's pixel convention, and the analytic pinhole projection they must agree with.
+// docs/design.md §3's pixel convention, and the analytic pinhole projection they must agree with.
 #pragma once
 
 #include <Eigen/Geometry>
@@ -11,7 +11,7 @@ namespace vsgrasp::render {
 
 // check_intrinsics, project_optical and normalised: common/pinhole_camera.h.
 
-/// OpenGL projection matrix (eye frame → clip) for intrinsics K and an image W×H, DESIGN.md section 3:
+/// OpenGL projection matrix (eye frame → clip) for intrinsics K and an image W×H, docs/design.md §3:
 /// P00 = 2fx/W, P11 = 2fy/H, P02 = 1 − 2(cx+0.5)/W, P12 = 2(cy+0.5)/H − 1,
 /// P22 = −(f+n)/(f−n), P23 = −2fn/(f−n), P32 = −1. With the rows of glReadPixels flipped, the centre of
 /// pixel (i, j) is at (u, v) = (i, j). Throws std::invalid_argument (check_intrinsics).

@@ -363,7 +363,7 @@ void Renderer::lit_pass(const Scene& scene, const Camera& camera, const Eigen::M
 void Renderer::render_into(const Scene& scene, const Camera& camera, RenderOutputs outputs,
                            RenderResult& out) {
   const Intrinsics& k = camera.intrinsics;
-  // DESIGN.md section 3's projection, with the window's y flipped as well (row 0 of GL memory = image row
+  // docs/design.md §3's projection, with the window's y flipped as well (row 0 of GL memory = image row
   // v = 0), so that glReadPixels writes the image top row first and no CPU flip is needed; the flip
   // mirrors the winding, hence glFrontFace(GL_CW) below.
   Eigen::Matrix4d flip_y = Eigen::Matrix4d::Identity();

@@ -33,7 +33,7 @@ struct RendererOptions {
   /// primitive yields no fragment.
   bool cull_outside_frustum = true;
   /// Throw EglError when a frame comes back all black although the background is not (a known
-  /// failure of broken EGL setups, DESIGN.md section 6). Costs one early-exit scan of the image.
+  /// failure of broken EGL setups, docs/design.md §6). Costs one early-exit scan of the image.
   bool check_black_frames = true;
   /// Where the one-line device report goes at creation (GL_VENDOR, GL_RENDERER, ...); empty = stderr.
   std::function<void(const std::string&)> log;
@@ -41,7 +41,7 @@ struct RendererOptions {
 
 enum class RenderOutputs { kRgb, kRgbAndDepth };
 
-/// One rendered frame. Pixel (u, v) = column u, row v, top row first (DESIGN.md section 3).
+/// One rendered frame. Pixel (u, v) = column u, row v, top row first (docs/design.md §3).
 struct RenderResult {
   int width = 0, height = 0;
   /// width·height·3 bytes, row-major, RGB8, row v starts at byte 3·width·v.

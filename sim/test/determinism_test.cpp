@@ -1,4 +1,4 @@
-// Two fresh worlds given the same command sequence end bit-identical (DESIGN.md section 5).
+// Two fresh worlds given the same command sequence end bit-identical (docs/design.md §5).
 #include <gtest/gtest.h>
 
 #include <random>

@@ -1,5 +1,5 @@
-// A scripted top-down grasp with the physics settings of DESIGN.md section 5: close, lift 50 mm, hold 2 s.
-// Judged from contacts as DESIGN.md section 10 does. Once on a still tray, once grasping while tracking
+// A scripted top-down grasp with the physics settings of docs/design.md §5: close, lift 50 mm, hold 2 s.
+// Judged from contacts as docs/design.md §10 does. Once on a still tray, once grasping while tracking
 // the tray at 10 mm/s.
 #include <gtest/gtest.h>
 

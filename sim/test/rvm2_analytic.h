@@ -1,5 +1,5 @@
 // Test helpers: the RV-M2's kinematics written independently of the URDF loader and of Bullet, from the
-// Movemaster formula of DESIGN.md section 4 (pitch angles from horizontal, theta234 = theta2+theta3+theta4):
+// Movemaster formula of docs/design.md §4 (pitch angles from horizontal, theta234 = theta2+theta3+theta4):
 //   r = a1 + a2 cos t2 + a3 cos t23 + L cos t234,  x = r cos t1,  y = r sin t1,
 //   z = d1 + a2 sin t2 + a3 sin t23 + L sin t234,
 // with the hand orientation Rz(t1) Ry(-t234) Rx(t5) (zero pose: hand along +x, jaws along y).

@@ -31,7 +31,7 @@ if(TARGET vsgrasp_runs AND TARGET vsgrasp)
   target_compile_definitions(bench_all PRIVATE VSGRASP_CLI="$<TARGET_FILE:vsgrasp>")
   add_dependencies(bench_all vsgrasp)
 
-  # corner_accuracy: issue 9's table (corner error against the ground-truth projection per look, noise, blur)
+  # corner_accuracy: the table (corner error against the ground-truth projection per look, noise, blur)
   add_library(vsgrasp_bench_accuracy STATIC corner_accuracy.cpp)
   target_include_directories(vsgrasp_bench_accuracy PUBLIC ${CMAKE_SOURCE_DIR})
   target_link_libraries(vsgrasp_bench_accuracy PUBLIC vsgrasp_runs)

@@ -103,7 +103,7 @@ int main(int argc, char** argv) {
                 t_forward);
     std::printf("  update eq. (13) + apply                     %8.1f us\n", t_update);
     std::printf(
-        "  forward + sensitivities + update            %8.1f us  <- the issue's figure (target <= 500)\n",
+        "  forward + sensitivities + update            %8.1f us  <- the figure to watch (target <= 500)\n",
         t_step + t_update);
     std::printf("  FirlLearner::step, external r (no critic)   %8.1f us\n", t_external);
     std::printf("  FirlLearner::step with fuzzy critic         %8.1f us  (critic ~ %.1f us)\n", t_firl,

@@ -22,7 +22,7 @@ std::vector<Figure> physics_figures(const BenchSettings& settings);
 /// Throws render::EglError when no GL context can be created.
 std::vector<Figure> render_figures(const BenchSettings& settings, nlohmann::ordered_json& machine);
 
-/// At 640×480 (issue 9's cost): "render_lit_640x480" and "render_lit_shadows_640x480" (vs the flat
+/// At 640×480 (the cost of the realistic look): "render_lit_640x480" and "render_lit_shadows_640x480" (vs the flat
 /// renderer), "sensor_noise_640x480" and "sensor_blur_noise_640x480" (realistic.yaml's sensor model, no
 /// floor), "corner_extraction_shading_640x480" (vs the top-colour detector on the flat frame).
 std::vector<Figure> look_figures(const BenchSettings& settings);

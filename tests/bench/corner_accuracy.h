@@ -1,4 +1,4 @@
-// Corner accuracy against the ground-truth projection (issue 9's table): random eye-in-hand views of the
+// Corner accuracy against the ground-truth projection (docs/perception.md's table): random eye-in-hand views of the
 // real scene as the servo sees them (hand top-down above the cube, slightly tilted), rendered in a scenario's
 // look (scene.*), passed through its sensor model (camera.*) with a chosen blur, detected with its
 // perception.method, and compared with sim::true_corner_pixels.

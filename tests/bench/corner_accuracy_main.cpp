@@ -1,4 +1,4 @@
-// corner_accuracy: issue 9's table of corner accuracy against the ground-truth projection. Rows: look
+// corner_accuracy: the table of corner accuracy against the ground-truth projection. Rows: look
 // (flat + top colour; lit + shadows with top colour; a one-colour cube, lit with and without shadows, with
 // the shading and the model detectors; the light drawn as SceneSpec's defaults) × read noise σ ∈ {0, 2, 5,
 // 10} grey levels × blur {off, on}; or, with --scenario, that scenario's look and sensor with and without
@@ -37,7 +37,7 @@ Scenario look(const std::string& lighting, const std::string& one_colour_method,
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"corner accuracy against the ground-truth projection (issue 9)"};
+  CLI::App app{"corner accuracy against the ground-truth projection"};
   int poses = 200;
   std::uint64_t seed = 9;
   double blur_px = 2.0;

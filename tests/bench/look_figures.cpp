@@ -1,4 +1,4 @@
-// bench_all's "look" figures (issue 9's cost): at 640×480 on the real eye-in-hand frame, the lit renderer
+// bench_all's "look" figures (the cost of the realistic look): at 640×480 on the real eye-in-hand frame, the lit renderer
 // without and with shadows against the flat renderer, realistic.yaml's sensor model (no floor: the goal
 // is absolute, ≤ 0.5 ms), and the colour-free corner detectors (shading, model) against the top-colour one.
 #include <string>
@@ -117,10 +117,10 @@ std::vector<Figure> look_figures(const BenchSettings& s) {
       shadow_ms, flat_ms));
   out.push_back(
       make_figure({"sensor_noise_640x480", "sensor: shot + read noise, quantisation", "ms", frames,
-                   "no floor: goal <= 0.5 ms (issue 9); realistic.yaml's noise, a frame copy subtracted"},
+                   "no floor: goal <= 0.5 ms; realistic.yaml's noise, a frame copy subtracted"},
                   sensor_noise_ms));
   out.push_back(make_figure({"sensor_blur_noise_640x480", "sensor: 2 px blur + noise + quantisation", "ms",
-                             frames, "no floor: goal <= 0.5 ms (issue 9); realistic.yaml's sensor model"},
+                             frames, "no floor: goal <= 0.5 ms; realistic.yaml's sensor model"},
                             sensor_blur_ms));
   Figure det = make_figure({"corner_extraction_shading_640x480", "corner extraction, shading (lit, noisy)",
                             "ms", frames, "floor: the top-colour detector on the flat frame"},

@@ -1,4 +1,4 @@
-// Reproducibility of `vsgrasp run` as documented (DESIGN.md section 3, `--first-episode` help): the same
+// Reproducibility of `vsgrasp run` as documented (docs/design.md §3, `--first-episode` help): the same
 // seed gives byte-identical results.jsonl, summary.json and trajectory.csv files; another seed gives other
 // episodes; episode seeds depend only on (base seed, index), so splitting a run over processes gives the
 // same result lines as one run. Oracle controller, 1–3 episodes each, to keep the suite fast.

@@ -64,7 +64,7 @@ TEST(CliIbvs, SearchFindsACubeAtTheEdgeOfAWideWorkspace) {
 }
 
 // A scenario that says nothing about the look (the built-in one here) gets a lit scene with shadows, a
-// one-colour cube and the model detector (issue 9), and the closed loop grasps in it.
+// one-colour cube and the model detector, and the closed loop grasps in it.
 TEST(CliIbvs, DefaultLookLitWithShadowsAndTheModelDetectorGrasps) {
   ScratchDir dir("ibvs_default_look");
   const CliResult r = run_cli(dir.path(), {"run", "--controller", "ibvs", "--episodes", "2", "--seed", "3",

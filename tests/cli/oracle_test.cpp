@@ -1,5 +1,5 @@
 // Regression of the ground-truth upper bound: `vsgrasp run --controller oracle --episodes 3 --seed 1`
-// grasps in every episode (the acceptance figure is >= 19/20; 3 keeps CI fast) and summary.json
+// grasps in every episode (a longer run grasps >= 19/20; 3 keeps CI fast) and summary.json
 // carries episodes / successes / success_rate consistent with results.jsonl.
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-// Runs the way researchers run them (issue 12): `--jobs 2` writes the bytes of `--jobs 1`; shards 0/2 and
+// Runs the way researchers run them: `--jobs 2` writes the bytes of `--jobs 1`; shards 0/2 and
 // 1/2 merged equal the unsharded run; a run killed with SIGKILL at a random point and resumed equals the
 // uninterrupted run. ibvs (image-driven) on paper.yaml, 4 episodes; only timing.json and manifest.json
 // may differ (wall-clock times, host, command line).

@@ -1,4 +1,4 @@
-// Bad input to run / merge / config (issue 12): each case exits 2 with a message naming the thing and
+// Bad input to run / merge / config: each case exits 2 with a message naming the thing and
 // the fix, and leaves every file in the folder as it was (nothing half-written, nothing removed).
 #include <gtest/gtest.h>
 

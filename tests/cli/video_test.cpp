@@ -1,4 +1,4 @@
-// `vsgrasp run --video` (issue 9): eye.mp4 and overview.mp4 per episode, checked with ffprobe against the
+// `vsgrasp run --video`: eye.mp4 and overview.mp4 per episode, checked with ffprobe against the
 // episode's own logs (frame count = trajectory.csv rows, frame rate = 1 / the logged camera period, size =
 // the resolved scenario's camera); and the failures: no ffmpeg in PATH (exit 1 before anything is written),
 // ffmpeg dying during an episode (exit 1 naming the file, no mp4 left, no death by SIGPIPE).

@@ -1,5 +1,5 @@
-// Rows of issue 9's corner accuracy table (tests/bench/corner_accuracy), corners against the ground-truth
-// projection of the real scene: the issue's goal row (lit with shadows, one-colour cube, read noise σ = 5
+// Rows of the corner accuracy table (tests/bench/corner_accuracy), corners against the ground-truth
+// projection of the real scene: the goal row (lit with shadows, one-colour cube, read noise σ = 5
 // grey levels, blur on) with the model detector — RMS ≤ 0.5 px, max ≤ 2 px, ≥ 95 % of the unoccluded views
 // found, no occluded view accepted with a wrong corner; the shading detector without shadows and without
 // blur (its share found is below the goal: docs/perception.md). And the noise really reaches the image the
@@ -67,7 +67,7 @@ TEST(CornerAccuracy, LitNoShadowsShadingSigma5IsSubPixelAndNeverWrong) {
   if (!renderer) GTEST_SKIP() << "EGL cannot start on this machine";
   const bench::AccuracyRow r = bench::measure_corner_accuracy(*renderer, lit_sigma5("shading", false, 0.0));
   ASSERT_GE(r.unoccluded, 30) << "too few unoccluded views: the pose generator needs fixing";
-  // the issue's goal is ≥ 95 % found; measured 88–98 % (seed-dependent, docs/perception.md): this is a
+  // the goal is ≥ 95 % found; measured 88–98 % (seed-dependent, docs/perception.md): this is a
   // regression floor below the goal, not the goal
   EXPECT_GE(r.found_share(), 0.80) << r.found << " of " << r.unoccluded;
   EXPECT_LE(r.rms_px, 0.5);

@@ -1,4 +1,4 @@
-// The GL projection/view matrices against the analytic pinhole projection (DESIGN.md section 3).
+// The GL projection/view matrices against the analytic pinhole projection (docs/design.md §3).
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -216,7 +216,7 @@ TEST(Renderer, TwoRenderersAndForcedBackends) {
   auto a = make_renderer(why, EglBackend::kDevice);
   if (!a) GTEST_SKIP() << "EGL cannot start on this machine: " << why;
   auto b = make_renderer(why, EglBackend::kSurfaceless);
-  ASSERT_TRUE(b) << why;  // Mesa offers both (DESIGN.md section 6)
+  ASSERT_TRUE(b) << why;  // Mesa offers both (docs/design.md §6)
   Scene scene;
   scene.primitives.push_back(
       box(Eigen::Vector3d(0.05, 0.05, 0.05), Eigen::Isometry3d::Identity(), {0.3f, 0.6f, 0.9f}));
