@@ -58,6 +58,26 @@ function(vsgrasp_add_unit_tests name)
   gtest_discover_tests(${name} WORKING_DIRECTORY ${CMAKE_BINARY_DIR} DISCOVERY_TIMEOUT 60)
 endfunction()
 
+# The include rules (docs/architecture.md): vsgrasp_include_rule(FOLDER ALLOWED <folders> FORBID <system
+# header prefixes>). A folder may include its own headers and those of the folders it is allowed (and theirs);
+# runs/ rooms get theirs from vsgrasp_room(). The include check at the end fails the build on any other.
+function(vsgrasp_include_rule folder)
+  cmake_parse_arguments(ARG "" "" "ALLOWED;FORBID" ${ARGN})
+  string(REPLACE ";" "," allowed "${ARG_ALLOWED}")
+  string(REPLACE ";" "," forbidden "${ARG_FORBID}")
+  set_property(GLOBAL APPEND PROPERTY VSGRASP_INCLUDE_RULES "${folder}|${allowed}|${forbidden}")
+endfunction()
+set(VSGRASP_MODULES common learning perception sim control)
+set(no_simulator btBullet Bullet LinearMath/ EGL/ GL/)
+vsgrasp_include_rule(common FORBID ${no_simulator} opencv2/ yaml-cpp/ urdf)
+vsgrasp_include_rule(learning ALLOWED common FORBID ${no_simulator} opencv2/)
+vsgrasp_include_rule(perception ALLOWED common FORBID ${no_simulator})
+vsgrasp_include_rule(sim ALLOWED common)
+vsgrasp_include_rule(control ALLOWED common perception learning sim FORBID btBullet Bullet LinearMath/)
+set(VSGRASP_INCLUDE_CHECK_SCRIPT ${CMAKE_SOURCE_DIR}/tests/architecture/check_includes.cmake)
+set(VSGRASP_INCLUDE_CHECK ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -DRULES=${CMAKE_BINARY_DIR}/include_rules.txt
+    -P ${VSGRASP_INCLUDE_CHECK_SCRIPT})
+
 # VSGRASP_SKIP_MODULES: a list of module folders to leave out (for work on one module at a time).
 set(VSGRASP_SKIP_MODULES "" CACHE STRING "module folders to leave out of the build")
 add_subdirectory(common)  # always: every module may use it
@@ -66,3 +86,9 @@ foreach(module learning sim perception control runs tests)
     add_subdirectory(${module})
   endif()
 endforeach()
+
+# the include check: a build step (the build fails on an include against the rules) and a test
+get_property(include_rules GLOBAL PROPERTY VSGRASP_INCLUDE_RULES)
+string(REPLACE ";" "\n" include_rules "${include_rules}")
+file(WRITE ${CMAKE_BINARY_DIR}/include_rules.txt "${include_rules}\n")
+add_custom_target(include_check ALL COMMAND ${VSGRASP_INCLUDE_CHECK} VERBATIM)

@@ -1,5 +1,12 @@
-# common: small pieces every module shares (the user-input error mark, atomic file writes, the pinhole
-# camera model, normal quantiles, the reach band). Depends on Eigen only.
-add_library(vsgrasp_common STATIC atomic_file.cpp normal_quantiles.cpp pinhole_camera.cpp reach_band.cpp)
+# common: small pieces every module shares (the user-input error mark, atomic file writes and the fd write
+# loop, the pinhole camera model, normal quantiles, the reach band, summary statistics, provenance: the
+# command line, the source commit and file hashes). Depends on Eigen only.
+add_library(vsgrasp_common STATIC atomic_file.cpp normal_quantiles.cpp pinhole_camera.cpp provenance.cpp
+                                  reach_band.cpp statistics.cpp)
 target_include_directories(vsgrasp_common PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(vsgrasp_common PUBLIC Eigen3::Eigen)
+
+vsgrasp_add_unit_tests(common_tests LIBS vsgrasp_common SOURCES
+  test/statistics_test.cpp
+  test/files_test.cpp
+  test/geometry_test.cpp)

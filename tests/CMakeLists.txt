@@ -3,22 +3,35 @@ add_subdirectory(bench)
 # slurm/: a real single-node Slurm runs an array of shards and the merge (docs/cluster.md)
 add_subdirectory(slurm)
 
+# architecture/: the include check passes on this tree, and fails on a small tree with an upward include
+# and a simulator header in a module that must not see one
+add_test(NAME Architecture.IncludesFollowTheRoomsAndModules COMMAND ${VSGRASP_INCLUDE_CHECK})
+set(bad_tree ${CMAKE_CURRENT_SOURCE_DIR}/architecture/bad_tree)
+add_test(NAME Architecture.IncludeCheckRefusesAnUpwardInclude
+         COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${bad_tree} -DRULES=${bad_tree}/rules.txt -P ${VSGRASP_INCLUDE_CHECK_SCRIPT})
+set_tests_properties(Architecture.IncludeCheckRefusesAnUpwardInclude PROPERTIES PASS_REGULAR_EXPRESSION
+  "runs/low/low.h: includes \"runs/high/high.h\" of runs/high, but runs/low may include only runs/low, common")
+add_test(NAME Architecture.IncludeCheckRefusesAForbiddenSystemHeader
+         COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${bad_tree} -DRULES=${bad_tree}/rules.txt -P ${VSGRASP_INCLUDE_CHECK_SCRIPT})
+set_tests_properties(Architecture.IncludeCheckRefusesAForbiddenSystemHeader PROPERTIES PASS_REGULAR_EXPRESSION
+  "common/maths.h: includes <btBulletDynamicsCommon.h>, which common must not include")
+
 # urdfdom's own checker accepts the robot description (liburdfdom-tools, installed by scripts/setup.sh)
 find_program(CHECK_URDF check_urdf REQUIRED)
 add_test(NAME Urdf.CheckUrdfAcceptsRvm2 COMMAND ${CHECK_URDF} ${CMAKE_SOURCE_DIR}/assets/rvm2/rvm2.urdf)
 set_tests_properties(Urdf.CheckUrdfAcceptsRvm2 PROPERTIES PASS_REGULAR_EXPRESSION "Successfully Parsed XML")
 
 # Test names start with their group, so `ctest -R '^Cross'`, `-R '^Cli'` and `-R '^Golden'` run one group.
-if(TARGET vsgrasp_runs AND TARGET vsgrasp)
+if(TARGET vsgrasp_cli AND TARGET vsgrasp)
   # cross/: independent formulations against each other (kinematics vs Bullet, projection vs renderer+detector)
-  vsgrasp_add_unit_tests(cross_tests LIBS vsgrasp_runs vsgrasp_control vsgrasp_sim vsgrasp_render
+  vsgrasp_add_unit_tests(cross_tests LIBS vsgrasp_episode vsgrasp_control vsgrasp_sim vsgrasp_render
                          vsgrasp_perception vsgrasp_bench_accuracy SOURCES
     cross/kinematics_cross_test.cpp
     cross/projection_cross_test.cpp
     cross/corner_accuracy_test.cpp)
 
   # mutation/: seeded mutants of the shipped URDF, scenarios and rule base through their loaders
-  vsgrasp_add_unit_tests(mutation_tests LIBS vsgrasp_runs vsgrasp_sim vsgrasp_learning vsgrasp_cli_test_support
+  vsgrasp_add_unit_tests(mutation_tests LIBS vsgrasp_scenario vsgrasp_sim vsgrasp_learning vsgrasp_cli_test_support
                          SOURCES mutation/mutation_test.cpp)
 
   # cli/ and golden/: the real vsgrasp binary in scratch folders
@@ -39,7 +52,7 @@ if(TARGET vsgrasp_runs AND TARGET vsgrasp)
     cli/config_test.cpp)
   add_dependencies(cli_tests vsgrasp)
 
-  vsgrasp_add_unit_tests(golden_tests LIBS vsgrasp_cli_test_support vsgrasp_runs SOURCES
+  vsgrasp_add_unit_tests(golden_tests LIBS vsgrasp_cli_test_support vsgrasp_scenario SOURCES
                          golden/trajectory_golden_test.cpp golden/golden_table.cpp)
   target_compile_definitions(golden_tests PRIVATE VSGRASP_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
                              VSGRASP_GOLDEN_COMPILER="${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}")

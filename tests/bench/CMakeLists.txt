@@ -20,13 +20,13 @@ target_link_libraries(bench_physics PRIVATE vsgrasp_bench_physics)
 add_executable(bench_render bench_render.cpp)
 target_link_libraries(bench_render PRIVATE vsgrasp_bench_gl vsgrasp_perception)
 
-if(TARGET vsgrasp_runs AND TARGET vsgrasp)
+if(TARGET vsgrasp_cli AND TARGET vsgrasp)
   # bench_all runs the real vsgrasp binary for the whole-loop figures
   add_executable(bench_all bench_all.cpp bench_figure.cpp machine_info.cpp physics_figures.cpp
                            render_figures.cpp compute_figures.cpp episode_figures.cpp episode_runs.cpp
                            eye_in_hand_view.cpp scene_triangles.cpp kalman_floor.cpp jobs_figures.cpp
                            look_figures.cpp)
-  target_link_libraries(bench_all PRIVATE vsgrasp_bench_physics vsgrasp_bench_rtrl vsgrasp_bench_gl vsgrasp_runs vsgrasp_common
+  target_link_libraries(bench_all PRIVATE vsgrasp_bench_physics vsgrasp_bench_rtrl vsgrasp_bench_gl vsgrasp_episode vsgrasp_common
                                           CLI11::CLI11)
   target_compile_definitions(bench_all PRIVATE VSGRASP_CLI="$<TARGET_FILE:vsgrasp>")
   add_dependencies(bench_all vsgrasp)
@@ -34,7 +34,7 @@ if(TARGET vsgrasp_runs AND TARGET vsgrasp)
   # corner_accuracy: the table (corner error against the ground-truth projection per look, noise, blur)
   add_library(vsgrasp_bench_accuracy STATIC corner_accuracy.cpp)
   target_include_directories(vsgrasp_bench_accuracy PUBLIC ${CMAKE_SOURCE_DIR})
-  target_link_libraries(vsgrasp_bench_accuracy PUBLIC vsgrasp_runs)
+  target_link_libraries(vsgrasp_bench_accuracy PUBLIC vsgrasp_episode)
   add_executable(corner_accuracy corner_accuracy_main.cpp)
   target_link_libraries(corner_accuracy PRIVATE vsgrasp_bench_accuracy CLI11::CLI11)
 

@@ -1,13 +1,13 @@
-// Corner accuracy against the ground-truth projection (docs/perception.md's table): random eye-in-hand views of the
-// real scene as the servo sees them (hand top-down above the cube, slightly tilted), rendered in a scenario's
-// look (scene.*), passed through its sensor model (camera.*) with a chosen blur, detected with its
+// Corner accuracy against the ground-truth projection (docs/perception.md's table): random eye-in-hand views
+// of the real scene as the servo sees them (hand top-down above the cube, slightly tilted), rendered in a
+// scenario's look (scene.*), passed through its sensor model (camera.*) with a chosen blur, detected with its
 // perception.method, and compared with sim::true_corner_pixels.
 #pragma once
 
 #include <cstdint>
 #include <string>
 
-#include "runs/scenario.h"
+#include "runs/scenario/scenario.h"
 #include "sim/render/renderer.h"
 
 namespace vsgrasp::bench {

@@ -3,8 +3,8 @@
 #include <numbers>
 #include <stdexcept>
 
-#include "runs/camera_rig.h"
-#include "runs/scenario.h"
+#include "runs/episode/camera_rig.h"
+#include "runs/scenario/scenario.h"
 #include "sim/world.h"
 
 namespace vsgrasp::bench {

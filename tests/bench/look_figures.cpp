@@ -1,11 +1,12 @@
-// bench_all's "look" figures (the cost of the realistic look): at 640×480 on the real eye-in-hand frame, the lit renderer
-// without and with shadows against the flat renderer, realistic.yaml's sensor model (no floor: the goal
-// is absolute, ≤ 0.5 ms), and the colour-free corner detectors (shading, model) against the top-colour one.
+// bench_all's "look" figures (the cost of the realistic look): at 640×480 on the real eye-in-hand frame, the
+// lit renderer without and with shadows against the flat renderer, realistic.yaml's sensor model (no floor:
+// the goal is absolute, ≤ 0.5 ms), and the colour-free corner detectors (shading, model) against the
+// top-colour one.
 #include <string>
 
 #include "perception/corner_detector.h"
-#include "runs/camera_rig.h"
-#include "runs/scenario.h"
+#include "runs/episode/camera_rig.h"
+#include "runs/scenario/scenario.h"
 #include "sim/render/renderer.h"
 #include "sim/sensor/camera_sensor.h"
 #include "tests/bench/bench_sections.h"
@@ -115,10 +116,9 @@ std::vector<Figure> look_figures(const BenchSettings& s) {
   out.push_back(make_figure(
       {"render_lit_shadows_640x480", "eye-in-hand render, lit + shadows", "ms", frames, flat_floor},
       shadow_ms, flat_ms));
-  out.push_back(
-      make_figure({"sensor_noise_640x480", "sensor: shot + read noise, quantisation", "ms", frames,
-                   "no floor: goal <= 0.5 ms; realistic.yaml's noise, a frame copy subtracted"},
-                  sensor_noise_ms));
+  out.push_back(make_figure({"sensor_noise_640x480", "sensor: shot + read noise, quantisation", "ms", frames,
+                             "no floor: goal <= 0.5 ms; realistic.yaml's noise, a frame copy subtracted"},
+                            sensor_noise_ms));
   out.push_back(make_figure({"sensor_blur_noise_640x480", "sensor: 2 px blur + noise + quantisation", "ms",
                              frames, "no floor: goal <= 0.5 ms; realistic.yaml's sensor model"},
                             sensor_blur_ms));

@@ -12,8 +12,8 @@
 #include <random>
 
 #include "perception/corner_detector.h"
-#include "runs/camera_rig.h"
-#include "runs/scenario.h"
+#include "runs/episode/camera_rig.h"
+#include "runs/scenario/scenario.h"
 #include "sim/ground_truth.h"
 #include "sim/render/egl_context.h"
 #include "sim/render/renderer.h"

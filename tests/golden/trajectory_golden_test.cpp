@@ -11,7 +11,7 @@
 #include <cstdlib>
 #include <fstream>
 
-#include "runs/provenance.h"
+#include "common/provenance.h"
 #include "tests/golden/golden_table.h"
 #include "tests/support/cli_runner.h"
 
@@ -66,7 +66,8 @@ TEST_P(Golden, TrajectoryMatchesGoldenCopy) {
 
   const char* regen = std::getenv("VSGRASP_REGENERATE_GOLDEN");
   if (regen && std::string(regen) == "1") {
-    now.table.provenance["commit"] = runs::source_commit("tests/golden");  // the goldens themselves excluded
+    now.table.provenance["commit"] =
+        vsgrasp::source_commit("tests/golden");  // the goldens themselves excluded
     now.table.provenance["gl_renderer"] = renderer;
     now.table.provenance["gl_version"] = gl_version_from_log(now.result.err);
     now.table.provenance["compiler"] = VSGRASP_GOLDEN_COMPILER;

@@ -13,7 +13,7 @@
 #include <sstream>
 
 #include "learning/fuzzy_critic.h"
-#include "runs/scenario.h"
+#include "runs/scenario/scenario.h"
 #include "sim/urdf_model.h"
 #include "tests/support/cli_runner.h"
 

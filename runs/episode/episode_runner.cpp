@@ -1,0 +1,399 @@
+#include "runs/episode/episode_runner.h"
+
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <numbers>
+#include <optional>
+
+#include "control/arm_kinematics.h"
+#include "runs/controllers/controller_registry.h"
+#include "runs/episode/camera_rig.h"
+#include "runs/episode/fig7.h"
+#include "runs/episode/frame_export.h"
+#include "runs/episode/judge.h"
+#include "runs/report/csv_writer.h"
+#include "runs/report/trajectory_schema.h"
+#include "runs/report/video_writer.h"
+#include "runs/scenario/episode_setup.h"
+#include "runs/scenario/scenario_error.h"
+#include "sim/world.h"
+
+namespace vsgrasp::runs {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+sim::WorldConfig world_config(const Scenario& scenario, const EpisodeSetup& setup,
+                              const std::string& urdf_path) {
+  sim::WorldConfig c;
+  c.urdf_path = urdf_path;
+  // a table large enough for every path the workspace bands allow
+  c.table.centre_xy_m = Eigen::Vector2d(0.42, 0.0);
+  c.table.size_xy_m = Eigen::Vector2d(0.54, 1.2);
+  c.tray.motion = tray_motion(setup, scenario.motion.type);
+  c.cube.size_m = Eigen::Vector3d(scenario.cube.size_m[0], scenario.cube.size_m[1], scenario.cube.size_m[2]);
+  c.cube.mass_kg = scenario.cube.mass_kg;
+  c.cube.friction = scenario.cube.friction;
+  c.cube.yaw_rad = setup.cube_yaw_rad;
+  c.gripper.force_n = scenario.grasp.close_force_n;
+  apply_scene_colours(scenario.scene, c);
+  return c;
+}
+
+bool is_arm_link(const sim::World& world, const std::string& body) {
+  return body != world.finger_link_name(sim::Finger::kLeft) &&
+         body != world.finger_link_name(sim::Finger::kRight) && body != "cube" && body != "tray" &&
+         body != "table" && body != "ground";
+}
+
+/// An arm link (not a finger) touching the table, tray, cube or ground: a collision.
+std::optional<std::string> arm_collision(const sim::World& world) {
+  for (const auto& c : world.contacts()) {
+    if (c.distance_m > 0.0) continue;
+    const bool a_arm = is_arm_link(world, c.body_a), b_arm = is_arm_link(world, c.body_b);
+    if (a_arm != b_arm) return (a_arm ? c.body_a : c.body_b) + " hit " + (a_arm ? c.body_b : c.body_a);
+  }
+  return std::nullopt;
+}
+
+std::string face_status_name(const perception::CornerDetection& d) {
+  if (d.complete) return "found";
+  std::string s(d.reason.empty() ? "not_found" : d.reason);
+  for (auto& ch : s) {
+    if (ch == ',' || ch == ' ') ch = '_';
+  }
+  return s;
+}
+
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+/// Wall time per part of one episode outside the camera rig (which times render and perception itself).
+struct EpisodeTiming {
+  double physics_s = 0, capture_s = 0, control_s = 0, logging_s = 0, export_s = 0;
+  std::int64_t steps = 0;
+};
+
+/// Wall time per part of one episode (timing.json; not reproducible).
+nlohmann::ordered_json timing_json(const EpisodeResult& result, const EpisodeTiming& timing,
+                                   const CaptureTiming& rig) {
+  nlohmann::ordered_json t;
+  t["wall_s"] = result.wall_s;
+  t["sim_time_s"] = result.sim_time_s;
+  t["real_time_factor"] = result.wall_s > 0 ? result.sim_time_s / result.wall_s : 0.0;
+  t["physics_s"] = timing.physics_s;
+  t["render_s"] = rig.render_s;
+  t["sensor_s"] = rig.sensor_s;  // part of render_s
+  t["perception_s"] = rig.perception_s;
+  t["control_s"] = timing.control_s;
+  t["logging_s"] = timing.logging_s;
+  t["export_s"] = timing.export_s;
+  t["ground_truth_s"] = rig.truth_s;
+  t["other_s"] = result.wall_s - timing.physics_s - timing.capture_s - timing.control_s - timing.logging_s -
+                 timing.export_s;
+  t["physics_steps"] = timing.steps;
+  t["camera_frames"] = rig.frames;
+  return t;
+}
+
+/// The ground truth of one physics step that logging, the judge and the oracle read.
+struct StepTruth {
+  sim::ContactSummary left, right;  // finger-cube contacts
+  Eigen::Isometry3d cube_pose, tcp_pose;
+};
+
+/// One trajectory.csv row, in the order of trajectory::trajectory_columns() (runs/trajectory_schema.h).
+void write_trajectory_row(CsvWriter& log, const sim::World& world, const std::string& phase,
+                          const CameraFrame& shot, const ControlCommand& cmd, const StepTruth& truth) {
+  const Eigen::VectorXd q = world.joint_positions(), qd = world.joint_velocities();
+  const Eigen::Quaterniond rot(truth.cube_pose.linear());
+  log.add(world.time_s()).add(phase);
+  for (int j = 0; j < control::kNumArmJoints; ++j) log.add(q(j));
+  for (int j = 0; j < control::kNumArmJoints; ++j) log.add(qd(j));
+  for (int j = 0; j < control::kNumArmJoints; ++j) log.add(cmd.value(j));
+  log.add(world.gripper_opening_m());
+  for (int k = 0; k < 3; ++k) log.add(truth.cube_pose.translation()(k));
+  log.add(rot.w()).add(rot.x()).add(rot.y()).add(rot.z());
+  for (int k = 0; k < 3; ++k) log.add(truth.tcp_pose.translation()(k));
+  log.add(truth.left.normal_force_n).add(truth.right.normal_force_n).add(face_status_name(shot.detection));
+  for (int i = 0; i < 4; ++i) {
+    const bool ok = shot.detection.complete;
+    log.add(ok ? shot.detection.px[i].x() : kNaN).add(ok ? shot.detection.px[i].y() : kNaN);
+  }
+  for (int i = 0; i < 4; ++i) {
+    const auto& t = shot.true_px[i];
+    log.add(t ? t->x() : kNaN).add(t ? t->y() : kNaN);
+  }
+  for (const auto* pts : {&cmd.predicted_px, &cmd.reference_px}) {
+    for (int i = 0; i < 4; ++i) {
+      log.add(cmd.has_features ? (*pts)[i].x() : kNaN).add(cmd.has_features ? (*pts)[i].y() : kNaN);
+    }
+  }
+  log.add(detection_error_px(shot).value_or(kNaN)).add(cmd.image_error_px);
+}
+
+/// What the judge sees of one physics step (ground truth: judging only).
+JudgeSample judge_sample(const sim::World& world, const StepTruth& truth, double lift_start_cube_z) {
+  JudgeSample s;
+  s.time_s = world.time_s();
+  s.left_force_n = truth.left.normal_force_n;
+  s.right_force_n = truth.right.normal_force_n;
+  s.left_normal = truth.left.normal_on_b;
+  s.right_normal = truth.right.normal_on_b;
+  s.cube_touches_support = sim::summarize(world.cube_support_contacts()).points > 0;
+  s.cube_rise_m = truth.cube_pose.translation().z() - lift_start_cube_z;
+  s.cube_in_tcp_m = truth.tcp_pose.inverse() * truth.cube_pose.translation();
+  return s;
+}
+
+/// The ground-truth baseline's observation (the only controller kind that gets one).
+GroundTruthObservation ground_truth_observation(const sim::World& world, const StepTruth& truth,
+                                                double cube_height_m) {
+  GroundTruthObservation obs;
+  obs.time_s = world.time_s();
+  obs.cube_pose = truth.cube_pose;
+  obs.cube_velocity_mps = world.cube_linear_velocity();
+  obs.cube_height_m = cube_height_m;
+  obs.q_rad = world.joint_positions();
+  obs.left_force_n = truth.left.normal_force_n;
+  obs.right_force_n = truth.right.normal_force_n;
+  return obs;
+}
+
+/// One episode from set-up to outcome, split by what happens when: the set-up (draw, world, camera,
+/// controller, writers), a camera frame (capture, control, exports), the checks that end it after each
+/// physics step (judge, collision, divergence, timeout), and the result.
+class EpisodeLoop {
+ public:
+  EpisodeLoop(const Scenario& scenario, const RunOptions& options, const EpisodeResources& resources,
+              int episode, std::uint64_t seed, const std::filesystem::path& episode_dir)
+      : scenario_(scenario),
+        options_(options),
+        episode_dir_(episode_dir),
+        wall_start_(Clock::now()),
+        setup_(draw_episode_setup(scenario, seed)),
+        world_(world_config(scenario, setup_, resources.urdf_path)),
+        arm_(resources.urdf_path.empty() ? control::ArmKinematics::rvm2()
+                                         : control::ArmKinematics::from_urdf_file(resources.urdf_path)),
+        camera_(*resources.renderer, scenario, setup_.light, seed, arm_),
+        steps_per_frame_(camera_steps_per_frame(scenario.camera)),
+        frame_dt_(steps_per_frame_ * world_.dt_s()) {
+    result_.episode = episode;
+    result_.seed = seed;
+    record_setup();
+    const ControllerKind& kind = controller_kind(options.controller);
+    const ControllerContext context{
+        scenario, options, arm_, camera_.intrinsics(), seed, resources.controller_batch};
+    if (resources.controller_override)
+      closed_loop_ = resources.controller_override();
+    else if (kind.make_ground_truth)
+      ground_truth_ = kind.make_ground_truth(context);
+    else
+      closed_loop_ = kind.make(context);
+    if (options.frames_every > 0) std::filesystem::create_directories(episode_dir / "frames");
+    if (options.video) {  // --video: every camera frame
+      const FrameRate rate{static_cast<int>(kPhysicsRateHz), steps_per_frame_};
+      eye_video_.emplace(episode_dir / "eye.mp4", rate);
+      overview_video_.emplace(episode_dir / "overview.mp4", rate);
+    }
+    if (options.write_trajectory)
+      log_.emplace(episode_dir / "trajectory.csv", trajectory::trajectory_columns());
+  }
+
+  EpisodeResult run() {
+    for (std::int64_t step = 0;; ++step) {
+      const bool frame = step % steps_per_frame_ == 0;
+      const StepTruth truth{sim::summarize(world_.cube_finger_contacts(sim::Finger::kLeft)),
+                            sim::summarize(world_.cube_finger_contacts(sim::Finger::kRight)),
+                            world_.cube_pose(), world_.frame_pose("tcp")};
+      if (frame) {
+        if (auto end = camera_frame(truth)) return *end;
+      }
+      if (log_ && (frame || options_.log_steps)) {
+        const auto tl = Clock::now();
+        write_trajectory_row(*log_, world_, to_string(phase()), camera_.last(), cmd_, truth);
+        log_->end_row();
+        timing_.logging_s += seconds_since(tl);
+      }
+      if (auto end = after_step(truth)) return *end;
+      const auto tp = Clock::now();
+      world_.step();
+      timing_.physics_s += seconds_since(tp);
+      ++timing_.steps;
+    }
+  }
+
+ private:
+  GraspPhase phase() const { return ground_truth_ ? ground_truth_->phase() : closed_loop_->phase(); }
+
+  void record_setup() {
+    result_.extra["cube_start_xy_m"] = {setup_.cube_start_xy.x(), setup_.cube_start_xy.y()};
+    result_.extra["cube_yaw_rad"] = setup_.cube_yaw_rad;
+    result_.extra["heading_rad"] = setup_.heading_rad;
+    result_.extra["draws"] = setup_.draws;
+    if (setup_.shuttle) result_.extra["shuttle_stroke_m"] = {setup_.shuttle_back_m, setup_.shuttle_forward_m};
+    result_.extra["speed_mps"] = setup_.speed_mps;
+    if (scenario_.scene.lighting == "lit") {
+      constexpr double kToDeg = 180.0 / std::numbers::pi;
+      result_.extra["light_elevation_deg"] = setup_.light.elevation_rad * kToDeg;
+      result_.extra["light_azimuth_deg"] = setup_.light.azimuth_rad * kToDeg;
+      result_.extra["light_intensity"] = setup_.light.intensity;
+    }
+  }
+
+  // camera frame: render, perceive, control, then the frame's records and exports
+  std::optional<EpisodeResult> camera_frame(const StepTruth& truth) {
+    const CameraFrame* shot = nullptr;
+    auto t0 = Clock::now();
+    try {
+      shot = &camera_.capture(world_);
+    } catch (const std::exception& e) {
+      return finish(EpisodeOutcome::kRenderFailed, e.what());
+    }
+    timing_.capture_s += seconds_since(t0);
+    t0 = Clock::now();
+    const GraspPhase before = phase();
+    if (ground_truth_) {
+      cmd_ =
+          ground_truth_->update(ground_truth_observation(world_, truth, scenario_.cube.size_m[2]), frame_dt_);
+    } else {
+      control::ControllerInput input;  // perception output and joint readings only
+      input.corners = shot->measurement;
+      input.joints.time_s = world_.time_s();
+      input.joints.q_rad = world_.joint_positions();
+      input.joints.qdot_radps = world_.joint_velocities();
+      cmd_ = closed_loop_->update(input);
+    }
+    if (cmd_.failure) return finish(*cmd_.failure, cmd_.failure_reason);
+    if (cmd_.mode == ControlCommand::Mode::kPosition) {
+      world_.set_position_targets(cmd_.value);
+    } else {
+      world_.set_velocity_targets(cmd_.value);
+    }
+    if (cmd_.close_gripper) world_.close_gripper();
+    timing_.control_s += seconds_since(t0);
+    if (before != GraspPhase::kLift && phase() == GraspPhase::kLift)
+      lift_start_cube_z_ = truth.cube_pose.translation().z();
+    if (phase() == GraspPhase::kHold && !judge_)
+      judge_.emplace(scenario_.judge, scenario_.grasp.lift_m, scenario_.grasp.hold_s);
+    record_frame(*shot);
+    ++frame_index_;
+    return std::nullopt;
+  }
+
+  void record_frame(const CameraFrame& shot) {
+    if (options_.fig7) fig7_.observe(shot, cmd_);
+    if (shot.detection.complete) ++detected_frames_;
+    if (const auto err = detection_error_px(shot)) {
+      det_err_sum_ += *err;
+      ++det_err_count_;
+    }
+    const bool png = options_.frames_every > 0 && frame_index_ % options_.frames_every == 0;
+    if (!png && !eye_video_) return;
+    // the same overlaid images for the PNGs and the videos
+    const auto te = Clock::now();
+    const cv::Mat eye = eye_frame_image(shot, to_string(phase()), closed_loop_ ? &cmd_ : nullptr);
+    const cv::Mat overview = overview_frame_image(camera_.overview(world_), to_string(phase()));
+    if (png) {
+      write_frame_png(episode_dir_ / "frames", "eye", frame_index_, eye);
+      write_frame_png(episode_dir_ / "frames", "overview", frame_index_, overview);
+    }
+    if (eye_video_) {
+      eye_video_->add(eye);
+      overview_video_->add(overview);
+    }
+    timing_.export_s += seconds_since(te);
+  }
+
+  // what ends the episode after a physics step. The judge watches every step from the start of the hold;
+  // only it declares success, after watching the whole hold (the controller may reach Done first)
+  std::optional<EpisodeResult> after_step(const StepTruth& truth) {
+    const bool holding = phase() == GraspPhase::kHold || phase() == GraspPhase::kDone;
+    if (judge_ && holding) {
+      const JudgeSample s = judge_sample(world_, truth, lift_start_cube_z_);
+      if (auto f = judge_->observe(s)) return finish(f->outcome, f->reason);
+      if (judge_->succeeded()) return finish(EpisodeOutcome::kSuccess, "");
+    }
+    if (phase() == GraspPhase::kDone && !judge_)
+      return finish(EpisodeOutcome::kMissed,
+                    "the controller ended the episode without a hold for the judge to watch");
+    if (phase() == GraspPhase::kApproach || phase() == GraspPhase::kDescend) {
+      if (auto hit = arm_collision(world_)) return finish(EpisodeOutcome::kCollision, *hit);
+    }
+    if (world_.diverged()) return finish(EpisodeOutcome::kPhysicsDiverged, "non-finite or exploding state");
+    if (world_.time_s() >= scenario_.episode_timeout_s)
+      return finish(EpisodeOutcome::kTimeout, "phase " + to_string(phase()) + " at the timeout");
+    return std::nullopt;
+  }
+
+  EpisodeResult finish(EpisodeOutcome outcome, const std::string& reason) {
+    result_.outcome = outcome;
+    result_.reason = reason;
+    result_.sim_time_s = world_.time_s();
+    result_.time_to_grasp_s = ground_truth_ ? ground_truth_->grasp_time_s() : closed_loop_->grasp_time_s();
+    result_.max_slip_m = judge_ ? judge_->max_slip_m() : 0.0;
+    result_.extra["camera_frames"] = frame_index_;
+    result_.extra["frames_with_face"] = detected_frames_;
+    result_.extra["mean_detection_error_px"] = det_err_count_ ? det_err_sum_ / det_err_count_ : kNaN;
+    if (eye_video_) {  // ffmpeg's failures throw (the run stops), they are no outcome
+      const auto te = Clock::now();
+      eye_video_->finish();
+      overview_video_->finish();
+      timing_.export_s += seconds_since(te);
+    }
+    if (options_.fig7 && fig7_.ready()) {
+      const auto te = Clock::now();
+      fig7_.write(episode_dir_ / "fig7.png", scenario_.name + ", " + options_.controller + ", episode " +
+                                                 std::to_string(result_.episode));
+      timing_.export_s += seconds_since(te);
+    }
+    if (closed_loop_) {
+      const nlohmann::ordered_json metrics = closed_loop_->metrics();  // keep alive through the loop
+      for (const auto& [key, value] : metrics.items()) result_.extra[key] = value;
+    }
+    result_.wall_s = std::chrono::duration<double>(Clock::now() - wall_start_).count();
+    result_.timing = timing_json(result_, timing_, camera_.timing());  // not reproducible: timing.json only
+    return result_;
+  }
+
+  const Scenario& scenario_;
+  const RunOptions& options_;
+  const std::filesystem::path episode_dir_;
+  const Clock::time_point wall_start_;
+  EpisodeTiming timing_;
+  EpisodeResult result_;
+  const EpisodeSetup setup_;
+  sim::World world_;
+  const control::ArmKinematics arm_;
+  CameraRig camera_;
+  std::unique_ptr<GroundTruthController> ground_truth_;
+  std::unique_ptr<EpisodeController> closed_loop_;
+  const int steps_per_frame_;
+  const double frame_dt_;
+  std::optional<VideoWriter> eye_video_, overview_video_;
+  std::optional<CsvWriter> log_;
+  Fig7Recorder fig7_;
+  std::optional<HoldJudge> judge_;
+  double lift_start_cube_z_ = 0;
+  ControlCommand cmd_;
+  int frame_index_ = 0;
+  int detected_frames_ = 0;
+  double det_err_sum_ = 0;
+  int det_err_count_ = 0;
+};
+
+}  // namespace
+
+EpisodeResult run_episode(const Scenario& scenario, const RunOptions& options,
+                          const EpisodeResources& resources, int episode, std::uint64_t seed,
+                          const std::filesystem::path& episode_dir) {
+  return EpisodeLoop(scenario, options, resources, episode, seed, episode_dir).run();
+}
+
+}  // namespace vsgrasp::runs

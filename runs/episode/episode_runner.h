@@ -1,0 +1,39 @@
+// Runs one episode end to end: builds a fresh world from the scenario and the episode's draws, renders
+// the eye-in-hand camera at the camera rate, runs perception and the chosen controller through the grasp
+// phases, judges the hold, and writes the episode's logs (and frames).
+#pragma once
+
+#include <any>
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "runs/controllers/episode_controller.h"
+#include "runs/episode/episode_result.h"
+#include "runs/scenario/run_options.h"
+#include "runs/scenario/scenario.h"
+#include "sim/render/renderer.h"
+
+namespace vsgrasp::runs {
+
+/// What episodes of one run share: the renderer (one EGL context per run) and the robot description.
+struct EpisodeResources {
+  render::Renderer* renderer = nullptr;
+  std::string urdf_path;  // empty: assets/rvm2/rvm2.urdf
+  /// What the controller kind's prepare_batch() made for the run (firl: the weights its episodes start
+  /// from; train: the learner that persists across episodes); empty for kinds without one.
+  std::any controller_batch;
+  /// Tests only: builds the closed-loop controller instead of the factory (e.g. a fake that misbehaves).
+  std::function<std::unique_ptr<EpisodeController>()> controller_override;
+};
+
+/// Runs episode `episode` with `seed`; writes trajectory.csv (and frames/) into `episode_dir`.
+/// In-episode failures are outcomes (physics diverged, render failed, ...), not exceptions.
+EpisodeResult run_episode(const Scenario& scenario, const RunOptions& options,
+                          const EpisodeResources& resources, int episode, std::uint64_t seed,
+                          const std::filesystem::path& episode_dir);
+
+}  // namespace vsgrasp::runs

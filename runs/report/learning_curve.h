@@ -1,0 +1,38 @@
+// The learner's record of a training: learning_curve.csv (one row per learning step) and fig6.png, the
+// paper's Fig. 6 (image error e of eq. 14 versus learning step, with a moving median so the trend reads).
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "learning/learning_sample.h"
+
+namespace vsgrasp::runs {
+
+using learning::LearningSample;
+
+struct CurveRow {
+  int episode = 0;
+  LearningSample sample;
+};
+
+/// The CSV header line (with newline): step,episode,time_s,e_px,de_px,r,sigma,max_abs_w.
+std::string learning_curve_header();
+/// The rows as CSV text (shortest round-trip numbers, so equal values give equal bytes).
+std::string learning_curve_rows(const std::vector<CurveRow>& rows);
+/// Reads a learning_curve.csv back (resume); throws std::runtime_error naming the file and line.
+std::vector<CurveRow> read_learning_curve(const std::filesystem::path& path);
+
+/// First-10 % / last-10 % figures of a curve (the ratio of the late to the early learning error).
+struct CurveFigures {
+  long long steps = 0;
+  double first_mean_err_px = 0, last_mean_err_px = 0, ratio = 0;
+};
+CurveFigures curve_figures(const std::vector<CurveRow>& rows);
+
+/// Draws e per learning step (light) and its moving median over `window` steps (dark) to `png`.
+void write_fig6(const std::vector<CurveRow>& rows, const std::filesystem::path& png, const std::string& title,
+                int window = 501);
+
+}  // namespace vsgrasp::runs
