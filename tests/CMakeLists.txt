@@ -49,7 +49,8 @@ if(TARGET vsgrasp_cli AND TARGET vsgrasp)
     cli/run_input_errors_test.cpp
     cli/firl_test.cpp
     cli/video_test.cpp
-    cli/config_test.cpp)
+    cli/config_test.cpp
+    cli/still_test.cpp)
   add_dependencies(cli_tests vsgrasp)
 
   vsgrasp_add_unit_tests(golden_tests LIBS vsgrasp_cli_test_support vsgrasp_scenario SOURCES
