@@ -50,12 +50,22 @@ add_compile_definitions(VSGRASP_ASSETS_DIR="${VSGRASP_ASSETS_DIR}" VSGRASP_SOURC
 enable_testing()
 include(GoogleTest)
 
-# vsgrasp_add_unit_tests(NAME LIBS... SOURCES...) — one gtest executable per folder.
+# vsgrasp_add_unit_tests(NAME LIBS... SOURCES... [SLOW gtest-filter]) — one gtest executable per folder. Its
+# tests are labelled `fast` (`bash scripts/test.sh --fast`, the edit–build–test loop) except those the SLOW
+# filter names (`Suite.Test:Suite.*`), labelled `slow`; `bash scripts/test.sh` runs every label (CI).
 function(vsgrasp_add_unit_tests name)
-  cmake_parse_arguments(ARG "" "" "LIBS;SOURCES" ${ARGN})
+  cmake_parse_arguments(ARG "" "SLOW" "LIBS;SOURCES" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
-  gtest_discover_tests(${name} WORKING_DIRECTORY ${CMAKE_BINARY_DIR} DISCOVERY_TIMEOUT 60)
+  if(ARG_SLOW)
+    gtest_discover_tests(${name} WORKING_DIRECTORY ${CMAKE_BINARY_DIR} DISCOVERY_TIMEOUT 60
+                         TEST_FILTER "-${ARG_SLOW}" PROPERTIES LABELS fast)
+    gtest_discover_tests(${name} WORKING_DIRECTORY ${CMAKE_BINARY_DIR} DISCOVERY_TIMEOUT 60
+                         TEST_FILTER "${ARG_SLOW}" PROPERTIES LABELS slow)
+  else()
+    gtest_discover_tests(${name} WORKING_DIRECTORY ${CMAKE_BINARY_DIR} DISCOVERY_TIMEOUT 60
+                         PROPERTIES LABELS fast)
+  endif()
 endfunction()
 
 # The include rules (docs/architecture.md): vsgrasp_include_rule(FOLDER ALLOWED <folders> FORBID <system

@@ -9,17 +9,18 @@ add_test(NAME Architecture.IncludesFollowTheRoomsAndModules COMMAND ${VSGRASP_IN
 set(bad_tree ${CMAKE_CURRENT_SOURCE_DIR}/architecture/bad_tree)
 add_test(NAME Architecture.IncludeCheckRefusesAnUpwardInclude
          COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${bad_tree} -DRULES=${bad_tree}/rules.txt -P ${VSGRASP_INCLUDE_CHECK_SCRIPT})
-set_tests_properties(Architecture.IncludeCheckRefusesAnUpwardInclude PROPERTIES PASS_REGULAR_EXPRESSION
+set_tests_properties(Architecture.IncludesFollowTheRoomsAndModules PROPERTIES LABELS fast)
+set_tests_properties(Architecture.IncludeCheckRefusesAnUpwardInclude PROPERTIES LABELS fast PASS_REGULAR_EXPRESSION
   "runs/low/low.h: includes \"runs/high/high.h\" of runs/high, but runs/low may include only runs/low, common")
 add_test(NAME Architecture.IncludeCheckRefusesAForbiddenSystemHeader
          COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${bad_tree} -DRULES=${bad_tree}/rules.txt -P ${VSGRASP_INCLUDE_CHECK_SCRIPT})
-set_tests_properties(Architecture.IncludeCheckRefusesAForbiddenSystemHeader PROPERTIES PASS_REGULAR_EXPRESSION
+set_tests_properties(Architecture.IncludeCheckRefusesAForbiddenSystemHeader PROPERTIES LABELS fast PASS_REGULAR_EXPRESSION
   "common/maths.h: includes <btBulletDynamicsCommon.h>, which common must not include")
 
 # urdfdom's own checker accepts the robot description (liburdfdom-tools, installed by scripts/setup.sh)
 find_program(CHECK_URDF check_urdf REQUIRED)
 add_test(NAME Urdf.CheckUrdfAcceptsRvm2 COMMAND ${CHECK_URDF} ${CMAKE_SOURCE_DIR}/assets/rvm2/rvm2.urdf)
-set_tests_properties(Urdf.CheckUrdfAcceptsRvm2 PROPERTIES PASS_REGULAR_EXPRESSION "Successfully Parsed XML")
+set_tests_properties(Urdf.CheckUrdfAcceptsRvm2 PROPERTIES PASS_REGULAR_EXPRESSION "Successfully Parsed XML" LABELS fast)
 
 # Test names start with their group, so `ctest -R '^Cross'`, `-R '^Cli'` and `-R '^Golden'` run one group.
 if(TARGET vsgrasp_cli AND TARGET vsgrasp)
@@ -39,7 +40,15 @@ if(TARGET vsgrasp_cli AND TARGET vsgrasp)
   target_include_directories(vsgrasp_cli_test_support PUBLIC ${CMAKE_SOURCE_DIR})
   target_compile_definitions(vsgrasp_cli_test_support PRIVATE VSGRASP_CLI="$<TARGET_FILE:vsgrasp>")
 
-  vsgrasp_add_unit_tests(cli_tests LIBS vsgrasp_cli_test_support nlohmann_json::nlohmann_json SOURCES
+  # slow: the tests over 8 s here (whole batches, trainings, kills and resumes, the 100-case bad-input table)
+  set(slow_cli_tests
+      "CliFirl.TrainIsReproducibleAndResumesAfterKillToTheSameWeights:CliFirl.TrainResumeStartsANewTrainingAndLeavesAFinishedOneAlone"
+      ":CliRunBadInput.EachCaseExitsTwoNamingTheProblemAndChangesNothing:CliDeterminism.*:CliOracle.*"
+      ":*CliClosedLoopDeterminism.*:CliParallelRuns.ShardsMergedEqualTheUnshardedRun"
+      ":CliParallelRuns.TwoJobsWriteTheBytesOfOneJob:CliSweep.*:CliRunOutputLock.AFolderAnotherProcessWritesIsLeftAlone"
+      ":CliIbvs.DefaultLookLitWithShadowsAndTheModelDetectorGrasps")
+  string(REPLACE ";" "" slow_cli_tests "${slow_cli_tests}")
+  vsgrasp_add_unit_tests(cli_tests SLOW "${slow_cli_tests}" LIBS vsgrasp_cli_test_support nlohmann_json::nlohmann_json SOURCES
     cli/determinism_test.cpp
     cli/input_errors_test.cpp
     cli/critic_test.cpp
