@@ -232,7 +232,9 @@ void add_run_flags(CLI::App* cmd, RunRequest* args) {
 void add_run_command(CLI::App& app) {
   auto args = std::make_shared<RunRequest>();
   CLI::App* cmd = app.add_subcommand("run", "run a batch of grasping episodes");
-  cmd->add_option("--controller", args->options.controller, "controller")
+  std::string kinds = "controller:";
+  for (const auto& k : controller_kinds()) kinds += "\n  " + k.name + ": " + k.description;
+  cmd->add_option("--controller", args->options.controller, kinds)
       ->check(CLI::IsMember(controller_names()))
       ->capture_default_str();
   cmd->add_option("--set", args->sets,
