@@ -1,7 +1,7 @@
 <?xml version="1.0"?>
 <!--
   Mitsubishi RV-M2 (Movemaster EX) with a parallel-jaw hand, for vsgrasp.
-  Dimensions: DESIGN.md section 4 (d1 = 0.400 m, a1 = 0.120 m, a2 = 0.250 m, a3 = 0.200 m, wrist -> flange
+  Dimensions: docs/design.md §4 (d1 = 0.400 m, a1 = 0.120 m, a2 = 0.250 m, a3 = 0.200 m, wrist -> flange
   0.070 m, flange -> fingertips 0.180 m). Link masses are the published estimate (28 kg in all); inertias are
   those of the collision primitives. Collision shapes are boxes and cylinders only.
 
@@ -218,7 +218,7 @@
     <origin xyz="0.17 0 0" rpy="0 0 0"/>
   </joint>
   <link name="tcp"/>
-  <!-- eye-in-hand camera, optical frame (x right = the jaw direction, y down, z forward; DESIGN.md section 3).
+  <!-- eye-in-hand camera, optical frame (x right = the jaw direction, y down, z forward; docs/design.md §3).
        Mounted beside the gripper housing, 0.100 m from the flange along the approach axis and 0.070 m off it
        along hand z, its optical axis tilted 35 deg toward the approach axis (optical z = cos35 x_hand -
        sin35 z_hand), so that the cube's top face stays in view, clear of the housing and the jaws, from the

@@ -2,8 +2,9 @@
 //
 // Plant (per camera frame, Ts = 0.02 s): position p [px]; the network's output a = y_0 commands the speed
 // v = v_max · clamp(a, −1, 1) (v_max = 100 px/s, 2 px per frame); the target g drifts at 20 px/s and turns
-// around every 3 s. The network sees x = (g − p)/20 px (the error itself, scaled, DESIGN §8), the critic sees
-// e = |g − p| and Δe = e(t) − e(t−1). Episodes of 10 s start 40 px away; weights are kept across episodes.
+// around every 3 s. The network sees x = (g − p)/20 px (the error itself, scaled, docs/design.md §8), the
+// critic sees e = |g − p| and Δe = e(t) − e(t−1). Episodes of 10 s start 40 px away; weights are kept across
+// episodes.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -76,7 +77,7 @@ FirlConfig paper_config() {
 
 FirlConfig srv_config() {
   FirlConfig c = paper_config();
-  c.rule = LearningRule::kSrv;  // DESIGN §8 recipe
+  c.rule = LearningRule::kSrv;  // docs/design.md §8 recipe
   c.sigma_from_eq8 = false;
   c.constant_sigma = 0.15;
   c.noise_on_outputs_only = true;
