@@ -8,7 +8,7 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-Eigen::Vector3d ray_in_base(const Eigen::Isometry3d& base_T_camera, const render::Intrinsics& k,
+Eigen::Vector3d ray_in_base(const Eigen::Isometry3d& base_T_camera, const PinholeIntrinsics& k,
                             const Eigen::Vector2d& px) {
   const Eigen::Vector2d xy = normalised(k, px);
   return base_T_camera.linear() * Eigen::Vector3d(xy.x(), xy.y(), 1.0);
@@ -16,7 +16,7 @@ Eigen::Vector3d ray_in_base(const Eigen::Isometry3d& base_T_camera, const render
 
 }  // namespace
 
-FaceEstimate estimate_horizontal_face(const Eigen::Isometry3d& base_T_camera, const render::Intrinsics& k,
+FaceEstimate estimate_horizontal_face(const Eigen::Isometry3d& base_T_camera, const PinholeIntrinsics& k,
                                       const Corners2d& px, const CubeModel& cube) {
   FaceEstimate f;
   std::array<Eigen::Vector3d, kNumCorners> w;
@@ -46,7 +46,7 @@ FaceEstimate estimate_horizontal_face(const Eigen::Isometry3d& base_T_camera, co
   return f;
 }
 
-double depth_on_plane(const Eigen::Isometry3d& base_T_camera, const render::Intrinsics& k,
+double depth_on_plane(const Eigen::Isometry3d& base_T_camera, const PinholeIntrinsics& k,
                       const Eigen::Vector2d& px, double plane_z_m) {
   const Eigen::Vector3d r = ray_in_base(base_T_camera, k, px);
   const double h = base_T_camera.translation().z() - plane_z_m;
@@ -54,7 +54,7 @@ double depth_on_plane(const Eigen::Isometry3d& base_T_camera, const render::Intr
   return h / -r.z();
 }
 
-Eigen::Vector3d point_on_plane(const Eigen::Isometry3d& base_T_camera, const render::Intrinsics& k,
+Eigen::Vector3d point_on_plane(const Eigen::Isometry3d& base_T_camera, const PinholeIntrinsics& k,
                                const Eigen::Vector2d& px, double plane_z_m) {
   const double z = depth_on_plane(base_T_camera, k, px, plane_z_m);
   if (!std::isfinite(z)) return Eigen::Vector3d::Constant(kNaN);

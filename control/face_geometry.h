@@ -32,16 +32,16 @@ struct FaceEstimate {
 
 /// Full estimate from four corners (any index order; the perimeter uses their clockwise order on screen).
 /// Invalid (valid = false) when a ray does not point down or the corners are degenerate.
-FaceEstimate estimate_horizontal_face(const Eigen::Isometry3d& base_T_camera, const render::Intrinsics& k,
+FaceEstimate estimate_horizontal_face(const Eigen::Isometry3d& base_T_camera, const PinholeIntrinsics& k,
                                       const Corners2d& px, const CubeModel& cube);
 
 /// Depth Z along the optical axis of the point seen at px on the horizontal plane z = plane_z_m (base
 /// frame); std::nullopt-like NaN when the ray does not hit the plane in front of the camera.
-double depth_on_plane(const Eigen::Isometry3d& base_T_camera, const render::Intrinsics& k,
+double depth_on_plane(const Eigen::Isometry3d& base_T_camera, const PinholeIntrinsics& k,
                       const Eigen::Vector2d& px, double plane_z_m);
 
 /// The base-frame point seen at px on the plane z = plane_z_m (NaN vector when the ray misses it).
-Eigen::Vector3d point_on_plane(const Eigen::Isometry3d& base_T_camera, const render::Intrinsics& k,
+Eigen::Vector3d point_on_plane(const Eigen::Isometry3d& base_T_camera, const PinholeIntrinsics& k,
                                const Eigen::Vector2d& px, double plane_z_m);
 
 }  // namespace vsgrasp::control

@@ -120,7 +120,7 @@ GraspPhase GraspStage::phase_of(GraspStageStep s) {
   return GraspPhase::kApproach;
 }
 
-GraspStage::GraspStage(const ArmKinematics& arm, const render::Intrinsics& intrinsics, const CubeModel& cube,
+GraspStage::GraspStage(const ArmKinematics& arm, const PinholeIntrinsics& intrinsics, const CubeModel& cube,
                        const GraspStageConfig& config, const IbvsConfig& ibvs)
     : arm_(arm),
       ik_(arm_),

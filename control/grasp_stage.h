@@ -128,7 +128,7 @@ struct GraspStageOutput {
 class GraspStage {
  public:
   /// reference_features must be valid at cfg.approach_height_m (throws std::invalid_argument otherwise).
-  GraspStage(const ArmKinematics& arm, const render::Intrinsics& intrinsics, const CubeModel& cube,
+  GraspStage(const ArmKinematics& arm, const PinholeIntrinsics& intrinsics, const CubeModel& cube,
              const GraspStageConfig& config, const IbvsConfig& ibvs);
 
   /// Replaces the IBVS command in track and visual descent by `law` (not owned; nullptr: IBVS).
@@ -191,7 +191,7 @@ class GraspStage {
   ServoLaw* servo_law_ = nullptr;
   ArmKinematics arm_;
   TopDownIk ik_;
-  render::Intrinsics k_;
+  PinholeIntrinsics k_;
   CubeModel cube_;
   GraspStageConfig cfg_;
   ReferenceFeatures ref_approach_;

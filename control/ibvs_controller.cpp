@@ -22,7 +22,7 @@ std::string to_string(IbvsVariant v) {
 
 std::string to_string(ControlStatus s) { return s == ControlStatus::kOk ? "ok" : "target_lost"; }
 
-IbvsController::IbvsController(const ArmKinematics& arm, const render::Intrinsics& intrinsics,
+IbvsController::IbvsController(const ArmKinematics& arm, const PinholeIntrinsics& intrinsics,
                                const CubeModel& cube, const ReferenceFeatures& reference,
                                const IbvsConfig& config)
     : arm_(arm), intrinsics_(intrinsics), cube_(cube), reference_(reference), config_(config) {
@@ -58,7 +58,7 @@ void IbvsController::reset() {
 }
 
 Eigen::Matrix<double, 2 * kNumCorners, kNumArmJoints> IbvsController::image_jacobian(
-    const ArmKinematics& arm, const render::Intrinsics& k, const Corners2d& px, double z, const Vector5d& q) {
+    const ArmKinematics& arm, const PinholeIntrinsics& k, const Corners2d& px, double z, const Vector5d& q) {
   // cJc = cVe eJe: the camera twist in the camera frame per joint rate
   const Jacobian6x5 cjc = arm.camera_jacobian_in_camera(q);
   Eigen::Matrix<double, 2 * kNumCorners, kNumArmJoints> j;
@@ -67,7 +67,7 @@ Eigen::Matrix<double, 2 * kNumCorners, kNumArmJoints> IbvsController::image_jaco
 }
 
 Eigen::Matrix<double, 2 * kNumCorners, kNumArmJoints> IbvsController::image_jacobian(
-    const ArmKinematics& arm, const render::Intrinsics& k, const Corners2d& px,
+    const ArmKinematics& arm, const PinholeIntrinsics& k, const Corners2d& px,
     const std::array<double, kNumCorners>& z, const Vector5d& q) {
   const Jacobian6x5 cjc = arm.camera_jacobian_in_camera(q);
   Eigen::Matrix<double, 2 * kNumCorners, kNumArmJoints> j;

@@ -97,7 +97,7 @@ class IbvsController {
  public:
   /// Throws std::invalid_argument on a bad config or intrinsics (perception::KalmanError on a bad Kalman
   /// config). reference: from reference_features() for the same arm, intrinsics and cube.
-  IbvsController(const ArmKinematics& arm, const render::Intrinsics& intrinsics, const CubeModel& cube,
+  IbvsController(const ArmKinematics& arm, const PinholeIntrinsics& intrinsics, const CubeModel& cube,
                  const ReferenceFeatures& reference, const IbvsConfig& config);
 
   /// One camera frame. Uses only `input` and the controller's own state. Throws std::invalid_argument on
@@ -122,19 +122,19 @@ class IbvsController {
 
   /// Image Jacobian (8x5, px/rad) rows for corners px at depth z_m: J = L_px(px, Z) cVe eJe(q).
   static Eigen::Matrix<double, 2 * kNumCorners, kNumArmJoints> image_jacobian(const ArmKinematics& arm,
-                                                                              const render::Intrinsics& k,
+                                                                              const PinholeIntrinsics& k,
                                                                               const Corners2d& px, double z_m,
                                                                               const Vector5d& q_rad);
   /// The same with one depth per corner.
   static Eigen::Matrix<double, 2 * kNumCorners, kNumArmJoints> image_jacobian(
-      const ArmKinematics& arm, const render::Intrinsics& k, const Corners2d& px,
+      const ArmKinematics& arm, const PinholeIntrinsics& k, const Corners2d& px,
       const std::array<double, kNumCorners>& z_m, const Vector5d& q_rad);
   /// Plane height (base z) of the top face from the last full view; NaN before one.
   double plane_z_m() const { return plane_z_m_; }
 
  private:
   ArmKinematics arm_;
-  render::Intrinsics intrinsics_;
+  PinholeIntrinsics intrinsics_;
   CubeModel cube_;
   ReferenceFeatures reference_;
   Corners2d reference_velocity_ = zero_corners();  // ds*/dt, reference order

@@ -12,7 +12,7 @@
 
 namespace vsgrasp::control {
 
-Eigen::Vector2d project_px(const render::Intrinsics& k, const Eigen::Vector3d& p) {
+Eigen::Vector2d project_px(const PinholeIntrinsics& k, const Eigen::Vector3d& p) {
   const auto uv = project_optical(k, p);
   if (!uv)
     throw std::invalid_argument(
@@ -29,7 +29,7 @@ PointInteraction point_interaction(double x, double y, double z) {
   return l;
 }
 
-PointInteraction point_interaction_px(const render::Intrinsics& k, const Eigen::Vector2d& px, double z) {
+PointInteraction point_interaction_px(const PinholeIntrinsics& k, const Eigen::Vector2d& px, double z) {
   const Eigen::Vector2d n = normalised(k, px);
   PointInteraction l = point_interaction(n.x(), n.y(), z);
   l.row(0) *= k.fx;
@@ -54,7 +54,7 @@ std::array<int, kNumCorners> clockwise_order(const Corners2d& px) {
   return perception::geometry::clockwise_order(px);
 }
 
-double depth_from_apparent_size(const render::Intrinsics& k, const Corners2d& px, double edge_m) {
+double depth_from_apparent_size(const PinholeIntrinsics& k, const Corners2d& px, double edge_m) {
   const std::array<int, kNumCorners> o = clockwise_order(px);
   double sum = 0.0;
   for (int i = 0; i < kNumCorners; ++i) sum += (px[o[i]] - px[o[(i + 1) % kNumCorners]]).norm();

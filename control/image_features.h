@@ -5,8 +5,8 @@
 #include <Eigen/Core>
 #include <array>
 
+#include "common/pinhole_camera.h"
 #include "perception/corner_measurement.h"
-#include "sim/render/scene.h"  // render::Intrinsics (plain data, no simulator code)
 
 namespace vsgrasp::control {
 
@@ -27,7 +27,7 @@ using PointInteraction = Eigen::Matrix<double, 2, 6>;
 
 /// project_optical of p_c (optical frame, z forward, m) for points that must be in front of the camera:
 /// throws std::invalid_argument when p_c.z() <= 0.
-Eigen::Vector2d project_px(const render::Intrinsics& k, const Eigen::Vector3d& p_c);
+Eigen::Vector2d project_px(const PinholeIntrinsics& k, const Eigen::Vector3d& p_c);
 
 /// Point interaction matrix in normalised coordinates (docs/design.md §9), x' = L [v; w] for the camera
 /// twist (v, w) expressed in the camera frame:
@@ -35,7 +35,7 @@ Eigen::Vector2d project_px(const render::Intrinsics& k, const Eigen::Vector3d& p
 PointInteraction point_interaction(double x, double y, double z_m);
 
 /// The same in pixels: diag(fx, fy) L(x, y, Z) with (x, y) = normalised(px). Rows are d(u, v)/dt (px/s).
-PointInteraction point_interaction_px(const render::Intrinsics& k, const Eigen::Vector2d& px, double z_m);
+PointInteraction point_interaction_px(const PinholeIntrinsics& k, const Eigen::Vector2d& px, double z_m);
 
 /// Eq. (14), the one implementation (ibvs, the FIRL adapter, the logs): e = (1/N) sum_i |s_i - s*_i| over
 /// the N corners with use[i] (px); NaN when N = 0 (undefined).
@@ -51,6 +51,6 @@ std::array<int, kNumCorners> clockwise_order(const Corners2d& px);
 /// Depth of a fronto-parallel square of edge edge_m from its apparent size: Z = sqrt(fx fy) edge_m / mean
 /// edge length in px (the four edges of the corners in clockwise order). Exact for a top face parallel to
 /// the image plane; throws std::invalid_argument when the corners are degenerate.
-double depth_from_apparent_size(const render::Intrinsics& k, const Corners2d& px, double edge_m);
+double depth_from_apparent_size(const PinholeIntrinsics& k, const Corners2d& px, double edge_m);
 
 }  // namespace vsgrasp::control

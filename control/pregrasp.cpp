@@ -25,7 +25,7 @@ Eigen::Isometry3d pregrasp_top_T_tcp(double h) {
   return t;
 }
 
-ReferenceFeatures reference_features(const ArmKinematics& arm, const render::Intrinsics& k,
+ReferenceFeatures reference_features(const ArmKinematics& arm, const PinholeIntrinsics& k,
                                      const CubeModel& cube, double h) {
   check_intrinsics(k);
   if (!(cube.size_m.minCoeff() > 0.0)) throw std::invalid_argument("cube size must be > 0 in x, y and z");

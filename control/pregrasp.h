@@ -36,7 +36,7 @@ struct ReferenceFeatures {
 
 /// s*: projection of the top-face corners seen from top_T_camera = pregrasp_top_T_tcp * tcp_T_camera.
 /// Throws std::invalid_argument if a corner is behind the camera or outside the image (raise the height).
-ReferenceFeatures reference_features(const ArmKinematics& arm, const render::Intrinsics& k,
+ReferenceFeatures reference_features(const ArmKinematics& arm, const PinholeIntrinsics& k,
                                      const CubeModel& cube, double tcp_above_top_m);
 
 /// Joint angles of the pre-grasp for a cube whose top-face centre is at top_center_m (base frame) with yaw
