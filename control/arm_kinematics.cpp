@@ -6,17 +6,10 @@
 #include <fstream>
 #include <sstream>
 
+#include "common/urdf_pose.h"
+
 namespace vsgrasp::control {
 namespace {
-
-Eigen::Isometry3d to_eigen(const urdf::Pose& p) {
-  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
-  t.linear() = Eigen::Quaterniond(p.rotation.w, p.rotation.x, p.rotation.y, p.rotation.z)
-                   .normalized()
-                   .toRotationMatrix();
-  t.translation() = Eigen::Vector3d(p.position.x, p.position.y, p.position.z);
-  return t;
-}
 
 // ancestor_T_descendant along fixed joints only; throws if the path has a movable joint or does not exist.
 Eigen::Isometry3d fixed_path(const urdf::ModelInterface& model, const std::string& ancestor,
@@ -34,7 +27,7 @@ Eigen::Isometry3d fixed_path(const urdf::ModelInterface& model, const std::strin
     if (joint->type != urdf::Joint::FIXED)
       throw KinematicsError(source + ": " + what + " '" + descendant + "' must be rigidly fixed to '" +
                             ancestor + "', but joint '" + joint->name + "' between them is movable");
-    t = to_eigen(joint->parent_to_joint_origin_transform) * t;
+    t = urdf_pose_to_isometry(joint->parent_to_joint_origin_transform) * t;
     name = joint->parent_link_name;
   }
   return t;
@@ -108,7 +101,7 @@ ArmKinematics ArmKinematics::from_urdf_string(const std::string& xml, const std:
         fixed_path(*model, parent, j->parent_link_name, source, "parent link of " + name);
     ArmJoint& a = k.joints_[i];
     a.name = name;
-    a.parent_T_joint = pre * to_eigen(j->parent_to_joint_origin_transform);
+    a.parent_T_joint = pre * urdf_pose_to_isometry(j->parent_to_joint_origin_transform);
     a.axis = axis.normalized();
     a.lower_rad = j->limits->lower;
     a.upper_rad = j->limits->upper;

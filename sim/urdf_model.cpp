@@ -12,6 +12,8 @@
 #include <set>
 #include <sstream>
 
+#include "common/urdf_pose.h"
+
 namespace vsgrasp::sim {
 namespace {
 
@@ -157,15 +159,6 @@ Structure check_structure(const std::string& xml, const std::string& source) {
   return st;
 }
 
-Eigen::Isometry3d to_iso(const urdf::Pose& p) {
-  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
-  t.linear() = Eigen::Quaterniond(p.rotation.w, p.rotation.x, p.rotation.y, p.rotation.z)
-                   .normalized()
-                   .toRotationMatrix();
-  t.translation() = Eigen::Vector3d(p.position.x, p.position.y, p.position.z);
-  return t;
-}
-
 Geometry to_geometry(const urdf::Geometry& g) {
   Geometry out;
   switch (g.type) {
@@ -289,7 +282,7 @@ RobotModel parse_urdf_string(const std::string& xml, const std::string& source) 
           js.type = JointType::kFixed;
           break;
       }
-      js.parent_T_joint = to_iso(uj.parent_to_joint_origin_transform);
+      js.parent_T_joint = urdf_pose_to_isometry(uj.parent_to_joint_origin_transform);
       const Eigen::Vector3d axis(uj.axis.x, uj.axis.y, uj.axis.z);
       if (js.type != JointType::kFixed) {
         if (axis.norm() < 1e-9) fail(source, 0, "joint '" + js.name + "' has a zero <axis>");
@@ -313,17 +306,17 @@ RobotModel parse_urdf_string(const std::string& xml, const std::string& source) 
     if (ul->inertial) {
       Inertial in;
       in.mass_kg = ul->inertial->mass;
-      in.link_T_com = to_iso(ul->inertial->origin);
+      in.link_T_com = urdf_pose_to_isometry(ul->inertial->origin);
       const auto& i = *ul->inertial;
       in.inertia_kgm2 << i.ixx, i.ixy, i.ixz, i.ixy, i.iyy, i.iyz, i.ixz, i.iyz, i.izz;
       if (!(in.mass_kg > 0)) fail(source, 0, "link '" + ls.name + "': <mass> must be > 0");
       ls.inertial = in;
     }
     for (const auto& c : ul->collision_array) {
-      ls.collisions.push_back({to_geometry(*c->geometry), to_iso(c->origin)});
+      ls.collisions.push_back({to_geometry(*c->geometry), urdf_pose_to_isometry(c->origin)});
     }
     for (const auto& v : ul->visual_array) {
-      VisualShape vs{to_geometry(*v->geometry), to_iso(v->origin), {0.5f, 0.5f, 0.5f, 1.0f}};
+      VisualShape vs{to_geometry(*v->geometry), urdf_pose_to_isometry(v->origin), {0.5f, 0.5f, 0.5f, 1.0f}};
       if (v->material) {
         const auto& col = v->material->color;
         vs.rgba = Eigen::Vector4f(col.r, col.g, col.b, col.a);
