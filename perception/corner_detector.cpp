@@ -7,6 +7,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "perception/blob_ranking.h"
 #include "perception/face_geometry.h"
 #include "perception/whitened_chromaticity.h"
 
@@ -121,23 +122,13 @@ CornerDetection CornerDetector::detect(const RgbImageView& image) {
 
   // 2. blobs in the region of interest; the largest outer contour is the face
   const cv::Rect roi(u_min, v_min, u_max - u_min + 1, v_max - v_min + 1);
-  std::vector<std::vector<cv::Point>> contours;
+  Contours contours;
   std::vector<cv::Vec4i> hierarchy;
   cv::findContours(mask_(roi), contours, hierarchy, cv::RETR_CCOMP, cv::CHAIN_APPROX_SIMPLE,
                    cv::Point(u_min, v_min));
-  int best = -1;
-  double best_area = -1, second_area = 0;
-  for (int i = 0; i < static_cast<int>(contours.size()); ++i) {
-    if (hierarchy[i][3] >= 0) continue;  // a hole
-    const double a = cv::contourArea(contours[i]) + 0.5 * cv::arcLength(contours[i], true);
-    if (a > best_area) {
-      second_area = std::max(second_area, best_area);
-      best_area = a;
-      best = i;
-    } else {
-      second_area = std::max(second_area, a);
-    }
-  }
+  const BlobRanking blobs = rank_outer_contours(contours, hierarchy);
+  const int best = blobs.largest;
+  const double best_area = blobs.largest_area;
   det.reason = "largest face-coloured blob below min_area_px";
   if (best < 0 || best_area < options_.min_area_px) return det;  // kNotFound
   det.area_px = static_cast<int>(std::lround(best_area));
@@ -160,12 +151,9 @@ CornerDetection CornerDetector::detect(const RgbImageView& image) {
   det.status = FaceStatus::kOccluded;
   det.reason = "hole in the face blob";
   const double hole_limit = std::max<double>(options_.min_hole_px, options_.min_hole_fraction * best_area);
-  for (int c = hierarchy[best][2]; c >= 0; c = hierarchy[c][0]) {
-    const double hole = cv::contourArea(contours[c]) + 0.5 * cv::arcLength(contours[c], true);  // pixels
-    if (hole > hole_limit) return det;
-  }
+  if (has_hole_over(contours, hierarchy, best, hole_limit)) return det;
   det.reason = "face split into several blobs";
-  if (second_area > options_.second_blob_fraction * best_area && second_area >= 4) return det;
+  if (blobs.split(options_.second_blob_fraction, 4)) return det;
 
   // 5. initial quadrilateral from the hull
   det.status = FaceStatus::kNotAQuad;

@@ -1,5 +1,6 @@
 # Corner extraction and ordering (included by perception/CMakeLists.txt).
 list(APPEND PERCEPTION_SOURCES
+  ${CMAKE_CURRENT_LIST_DIR}/blob_ranking.cpp
   ${CMAKE_CURRENT_LIST_DIR}/corner_detector.cpp
   ${CMAKE_CURRENT_LIST_DIR}/face_geometry.cpp
   ${CMAKE_CURRENT_LIST_DIR}/shaded_face_segmenter.cpp

@@ -8,6 +8,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "perception/blob_ranking.h"
+
 namespace vsgrasp::perception {
 namespace {
 
@@ -25,10 +27,6 @@ double gaussian_noise_gain(double sigma) {
     w_sq += w * w;
   }
   return w_sq / (w_sum * w_sum);
-}
-
-double blob_area(const std::vector<cv::Point>& c) {
-  return cv::contourArea(c) + 0.5 * cv::arcLength(c, true);
 }
 
 }  // namespace
@@ -124,24 +122,15 @@ void ShadedFaceSegmenter::coarse_region(const RgbImageView& image) {
     }
   }
   const int n = cv::connectedComponentsWithStats(coarse_mask_, labels_, stats_, centroids_, 8, CV_32S);
-  int best = -1, best_area = 0, second_area = 0;
-  for (int i = 1; i < n; ++i) {
-    const int a = stats_.at<int>(i, cv::CC_STAT_AREA);
-    if (a > best_area) {
-      second_area = best_area;
-      best_area = a;
-      best = i;
-    } else {
-      second_area = std::max(second_area, a);
-    }
-  }
+  const BlobRanking blobs = rank_components(stats_, n);
   seg_.reason = "no pixel of the object colour";
-  if (best < 0) return;
+  if (blobs.largest < 0) return;
   seg_.reason = "largest object-coloured blob below min_area_px";
-  if (best_area * f * f < min_area_px_ / 2) return;
+  if (blobs.largest_area * f * f < min_area_px_ / 2) return;
   seg_.status = FaceStatus::kOccluded;
   seg_.reason = "face split into several blobs";
-  if (second_area > second_blob_fraction_ * best_area && second_area >= 4) return;
+  if (blobs.split(second_blob_fraction_, 4)) return;
+  const int best = blobs.largest;
   const int pad = f + static_cast<int>(std::ceil(3 * opt_.smoothing_sigma_px)) + opt_.search_half_width_px +
                   4 + static_cast<int>(std::ceil(opt_.occluder_probe_px)) + 6;
   const int x0 = std::max(0, stats_.at<int>(best, cv::CC_STAT_LEFT) * f - pad);
@@ -173,34 +162,21 @@ bool ShadedFaceSegmenter::silhouette_blob() {
       m[u] = is_object(c[0], c[1], c[2]) ? 255 : 0;
     }
   }
-  std::vector<std::vector<cv::Point>> contours;
+  Contours contours;
   std::vector<cv::Vec4i> hierarchy;
   cv::findContours(raw_mask, contours, hierarchy, cv::RETR_CCOMP, cv::CHAIN_APPROX_SIMPLE);
-  int best = -1;
-  double best_area = -1, second_area = 0;
-  for (int i = 0; i < static_cast<int>(contours.size()); ++i) {
-    if (hierarchy[i][3] >= 0) continue;  // a hole
-    const double a = blob_area(contours[i]);
-    if (a > best_area) {
-      second_area = std::max(second_area, best_area);
-      best_area = a;
-      best = i;
-    } else {
-      second_area = std::max(second_area, a);
-    }
-  }
+  const BlobRanking blobs = rank_outer_contours(contours, hierarchy);
   seg_.status = FaceStatus::kNotFound;
   seg_.reason = "largest object-coloured blob below min_area_px";
-  if (best < 0 || best_area < min_area_px_) return false;
+  if (blobs.largest < 0 || blobs.largest_area < min_area_px_) return false;
   seg_.status = FaceStatus::kOccluded;
   seg_.reason = "hole in the face blob";
-  const double hole_limit = std::max<double>(min_hole_px_, min_hole_fraction_ * best_area);
-  for (int c = hierarchy[best][2]; c >= 0; c = hierarchy[c][0])
-    if (blob_area(contours[c]) > hole_limit) return false;
+  const double hole_limit = std::max<double>(min_hole_px_, min_hole_fraction_ * blobs.largest_area);
+  if (has_hole_over(contours, hierarchy, blobs.largest, hole_limit)) return false;
   seg_.reason = "face split into several blobs";
-  if (second_area > second_blob_fraction_ * best_area && second_area >= 4) return false;
+  if (blobs.split(second_blob_fraction_, 4)) return false;
   seg_.silhouette = cv::Mat::zeros(roi.height, roi.width, CV_8U);
-  cv::drawContours(seg_.silhouette, contours, best, cv::Scalar(255), cv::FILLED);
+  cv::drawContours(seg_.silhouette, contours, blobs.largest, cv::Scalar(255), cv::FILLED);
   seg_.status = FaceStatus::kFound;
   seg_.reason = {};
   return true;
@@ -281,33 +257,22 @@ bool ShadedFaceSegmenter::split_top(const RgbImageView& image) {
   }
   top_raw &= seg_.silhouette;
   cv::morphologyEx(top_raw, top_raw, cv::MORPH_OPEN, cv::Mat());
-  std::vector<std::vector<cv::Point>> contours;
+  Contours contours;
   cv::findContours(top_raw, contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_SIMPLE, roi.tl());
-  int best = -1;
-  double best_area = -1, second_area = 0;
-  for (int i = 0; i < static_cast<int>(contours.size()); ++i) {
-    const double a = blob_area(contours[i]);
-    if (a > best_area) {
-      second_area = std::max(second_area, best_area);
-      best_area = a;
-      best = i;
-    } else {
-      second_area = std::max(second_area, a);
-    }
-  }
+  const BlobRanking blobs = rank_contours(contours);
   seg_.status = FaceStatus::kNotFound;
   seg_.reason = "top face blob below min_area_px";
-  if (best < 0 || best_area < min_area_px_) return false;
+  if (blobs.largest < 0 || blobs.largest_area < min_area_px_) return false;
   seg_.status = FaceStatus::kOccluded;
   seg_.reason = "top face split into several blobs";
-  if (second_area > second_blob_fraction_ * best_area && second_area >= 9) return false;
+  if (blobs.split(second_blob_fraction_, 9)) return false;
   seg_.top = cv::Mat::zeros(roi.height, roi.width, CV_8U);
-  cv::drawContours(seg_.top, contours, best, cv::Scalar(255), cv::FILLED, cv::LINE_8, cv::noArray(), INT_MAX,
-                   -roi.tl());
+  cv::drawContours(seg_.top, contours, blobs.largest, cv::Scalar(255), cv::FILLED, cv::LINE_8, cv::noArray(),
+                   INT_MAX, -roi.tl());
   cv::subtract(seg_.silhouette, seg_.top, seg_.side_core);
   cv::erode(seg_.side_core, seg_.side_core, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(7, 7)));
-  seg_.top_contour = std::move(contours[best]);
-  seg_.top_area_px = best_area;
+  seg_.top_contour = std::move(contours[blobs.largest]);
+  seg_.top_area_px = blobs.largest_area;
   seg_.status = FaceStatus::kFound;
   seg_.reason = {};
   return true;
