@@ -50,6 +50,9 @@ class CornerDetector {
   const CornerDetectorOptions& options() const { return options_; }
 
  private:
+  /// kTopColour: segmentation → largest blob → hull → quadrilateral → sub-pixel edge lines → corners.
+  CornerDetection detect_top_colour(const RgbImageView& image);
+
   CornerDetectorOptions options_;
   std::vector<std::uint8_t> lut_;  // 32×32×32 colour classes, 255 = face
   cv::Mat mask_;

@@ -2,23 +2,32 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <numbers>
 #include <opencv2/imgproc.hpp>
 #include <sstream>
 #include <stdexcept>
 
+#include "perception/blob_ranking.h"
+#include "perception/detector_steps.h"
 #include "perception/face_geometry.h"
 
 namespace vsgrasp::perception {
 namespace {
 
 using geometry::Vec2;
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kContourSigmaPx = 0.7;  // a binary contour pixel's error (it lies ½ px inside the edge)
 constexpr int kMaxCoarsePoints = 60;     // contour points used by the yaw starts
 constexpr int kMaxContourPoints = 300;   // ... and by the fit that follows
 constexpr int kSubPixelPasses = 2;
+
+// kModel's input check: an image of the intrinsics' size (throws std::invalid_argument).
+void check_image_size(const RgbImageView& image, const PinholeIntrinsics& k) {
+  if (image.width == k.width && image.height == k.height) return;
+  std::ostringstream msg;
+  msg << "CornerDetector (kModel): image " << image.width << "x" << image.height << " but intrinsics for "
+      << k.width << "x" << k.height;
+  throw std::invalid_argument(msg.str());
+}
 
 }  // namespace
 
@@ -74,79 +83,48 @@ CuboidFit ModelCornerDetector::initial_fit(const CuboidView& view, double area_p
   return fit_cuboid_pose(view, coarse_, sigma_, best.pose);
 }
 
-CornerDetection ModelCornerDetector::detect(const RgbImageView& image, const Eigen::Vector3d& up_in_camera) {
+// The fitted cube's top corners in the image, clockwise on screen; false when the pose projects behind
+// the camera.
+bool ModelCornerDetector::fitted_top(const CuboidView& view, std::vector<Vec2>& top) const {
+  std::array<Vec2, 8> px;
+  if (!view.project(fit_.pose, px)) return false;
+  top.assign(px.begin(), px.begin() + 4);
+  if (geometry::signed_area(top) < 0) std::reverse(top.begin(), top.end());
+  return true;
+}
+
+// The pose from the binary contour, then from the sub-pixel boundary (kSubPixelPasses: profiles across
+// the newest outline); false, fit_ at the last good pose, when no pose fits.
+bool ModelCornerDetector::fit_pose(const CuboidView& view, const ShadedSegmentation& seg,
+                                   const std::vector<cv::Point>& contour, double area_px) {
   const ModelOptions& opt = options_.model;
-  const int w = image.width, h = image.height;
-  if (w != opt.intrinsics.width || h != opt.intrinsics.height) {
-    std::ostringstream msg;
-    msg << "CornerDetector (kModel): image " << w << "x" << h << " but intrinsics for "
-        << opt.intrinsics.width << "x" << opt.intrinsics.height;
-    throw std::invalid_argument(msg.str());
-  }
-  const CuboidView view(opt.intrinsics, opt.cube_size_m, up_in_camera);
-  CornerDetection det;
-  for (auto& p : det.px) p = Vec2(kNaN, kNaN);
-  fit_ = CuboidFit{};
-  mask_.create(h, w, CV_8U);
-  mask_.setTo(0);
-
-  // 1. silhouette (refusals: nothing found, holes, split)
-  const ShadedSegmentation& seg = segmenter_.segment_silhouette(image);
-  det.status = seg.status;
-  det.reason = seg.reason;
-  if (seg.status != FaceStatus::kFound) return det;
-  seg.silhouette.copyTo(mask_(seg.roi));
-  std::vector<std::vector<cv::Point>> contours;
-  cv::findContours(seg.silhouette, contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE, seg.roi.tl());
-  const auto largest = std::max_element(contours.begin(), contours.end(), [](const auto& a, const auto& b) {
-    return cv::contourArea(a) < cv::contourArea(b);
-  });
-  det.status = FaceStatus::kNotFound;
-  det.reason = "no silhouette contour";
-  if (largest == contours.end()) return det;
-  std::vector<cv::Point> hull_i;
-  cv::convexHull(*largest, hull_i);
-  det.outline.clear();
-  for (const cv::Point& p : hull_i) det.outline.emplace_back(p.x, p.y);
-  if (geometry::signed_area(det.outline) < 0) std::reverse(det.outline.begin(), det.outline.end());
-  const double area = cv::contourArea(*largest) + 0.5 * cv::arcLength(*largest, true);
-  det.area_px = static_cast<int>(std::lround(area));
-
-  // 2. the border: a silhouette touching it may continue outside
-  const cv::Rect box = cv::boundingRect(*largest);
-  const int margin = options_.border_margin_px + 1;
-  if (box.x < margin || box.y < margin || box.x + box.width > w - margin || box.y + box.height > h - margin) {
-    det.status = FaceStatus::kCutByBorder;
-    det.reason = "blob touches the image border";
-    return det;
-  }
-
-  // 3. the pose from the binary contour, then from the sub-pixel boundary (twice: profiles across the
-  //    newest outline)
   contour_.clear();
-  for (const cv::Point& p : *largest) contour_.emplace_back(p.x, p.y);
-  const cv::Moments mo = cv::moments(*largest);
+  for (const cv::Point& p : contour) contour_.emplace_back(p.x, p.y);
+  const cv::Moments mo = cv::moments(contour);
   const Vec2 centroid = mo.m00 > 0 ? Vec2(mo.m10 / mo.m00, mo.m01 / mo.m00) : contour_.front();
-  det.status = FaceStatus::kNotAQuad;
-  det.reason = "no cube pose fits the silhouette";
-  fit_ = initial_fit(view, area, centroid);
-  if (!fit_.ok) return det;
+  fit_ = initial_fit(view, area_px, centroid);
+  if (!fit_.ok) return false;
   const SilhouetteSamplerSettings sampler{opt.profile_half_width_px, opt.vertex_exclusion_px,
                                           opt.min_contrast};
   for (int pass = 0; pass < kSubPixelPasses; ++pass) {
-    if (!view.silhouette(fit_.pose, hull_)) return det;
+    if (!view.silhouette(fit_.pose, hull_)) return false;
     sample_silhouette_edges(seg, hull_, sampler, points_);
     sigma_.resize(points_.px.size());
     for (std::size_t i = 0; i < sigma_.size(); ++i)
       sigma_[i] = std::hypot(points_.sigma_px[i], opt.model_error_px);
     const CuboidFit f = fit_cuboid_pose(view, points_.px, sigma_, fit_.pose);
-    if (!f.ok) return det;
+    if (!f.ok) return false;
     fit_ = f;
   }
+  return true;
+}
 
-  // 4. does the cube alone explain the silhouette? Every profile of the last pass needs a boundary point
-  //    that fits the final outline; a finger or the hand in front notches it, another red thing bulges it
-  if (!view.silhouette(fit_.pose, hull_)) return det;
+// How well the fitted pose's outline explains the last pass's boundary points: a profile is supported
+// when its point lies within max(min_outlier_px, outlier_sigma σ) of the outline (σ: the last pass's noise
+// and model error); chi over the supported points. False when the pose has no outline.
+bool ModelCornerDetector::outline_support(const CuboidView& view, OutlineSupport& out) {
+  const ModelOptions& opt = options_.model;
+  if (!view.silhouette(fit_.pose, hull_)) return false;
   outline_residuals(hull_, points_.px, residual_);
   std::vector<int> supported(points_.profiles.size(), 0);
   double chi_sq = 0;
@@ -158,45 +136,66 @@ CornerDetection ModelCornerDetector::detect(const RgbImageView& image, const Eig
     chi_sq += (residual_[i] / s) * (residual_[i] / s);
     ++inliers;
   }
-  int profiles = 0, unsupported = 0;
-  det.status = FaceStatus::kOccluded;
-  det.reason = "silhouette unlike the cube's outline";
   for (std::size_t e = 0; e < points_.profiles.size(); ++e) {
     const int missing = points_.profiles[e] - supported[e];
-    profiles += points_.profiles[e];
-    unsupported += missing;
+    out.profiles += points_.profiles[e];
+    out.unsupported += missing;
     if (points_.profiles[e] >= 12 && missing > opt.max_edge_unsupported_fraction * points_.profiles[e])
-      return det;
+      out.edge_unsupported = true;
   }
-  if (profiles == 0 || unsupported > opt.max_unsupported_fraction * profiles) return det;
-  const double chi = inliers ? std::sqrt(chi_sq / inliers) : 0.0;
-  det.status = FaceStatus::kNotAQuad;
-  det.reason = "silhouette residual";
-  if (chi > opt.max_chi) return det;
+  out.chi = inliers ? std::sqrt(chi_sq / inliers) : 0.0;
+  return true;
+}
+
+CornerDetection ModelCornerDetector::detect(const RgbImageView& image, const Eigen::Vector3d& up_in_camera) {
+  const ModelOptions& opt = options_.model;
+  check_image_size(image, opt.intrinsics);
+  const CuboidView view(opt.intrinsics, opt.cube_size_m, up_in_camera);
+  CornerDetection det = start_detection(image, mask_);
+  fit_ = CuboidFit{};
+
+  // 1. silhouette (refusals: nothing found, holes, split) and its largest outer contour
+  const ShadedSegmentation& seg = segmenter_.segment_silhouette(image);
+  if (!take_segmentation(seg, seg.silhouette, mask_, det)) return det;
+  Contours contours;
+  cv::findContours(seg.silhouette, contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE, seg.roi.tl());
+  const auto largest = std::max_element(contours.begin(), contours.end(), [](const auto& a, const auto& b) {
+    return cv::contourArea(a) < cv::contourArea(b);
+  });
+  if (largest == contours.end())
+    return refused(std::move(det), FaceStatus::kNotFound, "no silhouette contour");
+  det.outline = clockwise_hull(*largest);
+  const double area = blob_area(*largest);
+  det.area_px = static_cast<int>(std::lround(area));
+
+  // 2. the border: a silhouette touching it may continue outside
+  if (refuse_cut_by_border(*largest, image, options_.border_margin_px + 1, det)) return det;
+  // 3. the cube's pose fitted to the silhouette's outline
+  if (!fit_pose(view, seg, *largest, area))
+    return refused(std::move(det), FaceStatus::kNotAQuad, "no cube pose fits the silhouette");
+
+  // 4. does the cube alone explain the silhouette? Every profile of the last pass needs a boundary point
+  //    that fits the final outline; a finger or the hand in front notches it, another red thing bulges it
+  OutlineSupport support;
+  if (!outline_support(view, support))
+    return refused(std::move(det), FaceStatus::kNotAQuad, "no cube pose fits the silhouette");
+  if (support.edge_unsupported || support.profiles == 0 ||
+      support.unsupported > opt.max_unsupported_fraction * support.profiles)
+    return refused(std::move(det), FaceStatus::kOccluded, "silhouette unlike the cube's outline");
+  if (support.chi > opt.max_chi) return refused(std::move(det), FaceStatus::kNotAQuad, "silhouette residual");
 
   // 5. the fitted top face: in the image, clockwise from the top-left sector's corner (the canonical order)
-  std::array<Vec2, 8> px;
-  if (!view.project(fit_.pose, px)) return det;
-  std::vector<Vec2> top(px.begin(), px.begin() + 4);
-  if (geometry::signed_area(top) < 0) std::reverse(top.begin(), top.end());
-  for (const Vec2& p : top)
-    if (!in_image(opt.intrinsics, p)) {
-      det.status = FaceStatus::kCutByBorder;
-      det.reason = "a corner lies outside the image";
-      return det;
-    }
-  const int first = geometry::first_corner(top.data());
-  const double confidence = std::clamp(1.0 - static_cast<double>(unsupported) / profiles, 0.0, 1.0) /
-                            (1.0 + std::max(0.0, chi - 1.0) * std::max(0.0, chi - 1.0));
-  for (int k = 0; k < 4; ++k) {
-    det.px[k] = top[static_cast<std::size_t>((first + k) % 4)];
-    det.visible[k] = true;
-    det.confidence[k] = confidence;
-    det.edge_rms_px[k] = fit_.rms_px;
-  }
-  det.complete = true;
-  det.status = FaceStatus::kFound;
-  det.reason = {};
+  std::vector<Vec2> top;
+  if (!fitted_top(view, top)) return refused(std::move(det), FaceStatus::kNotAQuad, "silhouette residual");
+  if (refuse_corner_outside(top, image, det)) return det;
+  const double chi = support.chi;
+  const double confidence =
+      std::clamp(1.0 - static_cast<double>(support.unsupported) / support.profiles, 0.0, 1.0) /
+      (1.0 + std::max(0.0, chi - 1.0) * std::max(0.0, chi - 1.0));
+  std::array<double, 4> quality, rms;
+  quality.fill(confidence);
+  rms.fill(fit_.rms_px);
+  report_corners(top, quality, rms, det);
   return det;
 }
 

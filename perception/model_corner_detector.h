@@ -36,8 +36,19 @@ class ModelCornerDetector {
   const cv::Mat& silhouette_mask() const { return mask_; }
 
  private:
+  /// How well the fitted outline explains the last pass's boundary points (outline_support).
+  struct OutlineSupport {
+    int profiles = 0, unsupported = 0;  // profiles taken, those without a point on the fitted outline
+    bool edge_unsupported = false;      // an edge of ≥ 12 profiles with too many unsupported
+    double chi = 0;                     // RMS of the supported points' residuals / their σ
+  };
+
   void subsample_contour(std::size_t count);
   CuboidFit initial_fit(const CuboidView& view, double area_px, const geometry::Vec2& centroid);
+  bool fit_pose(const CuboidView& view, const ShadedSegmentation& seg, const std::vector<cv::Point>& contour,
+                double area_px);
+  bool outline_support(const CuboidView& view, OutlineSupport& out);
+  bool fitted_top(const CuboidView& view, std::vector<geometry::Vec2>& top) const;
 
   CornerDetectorOptions options_;
   ShadedFaceSegmenter segmenter_;
