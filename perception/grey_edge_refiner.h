@@ -10,6 +10,7 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <optional>
 #include <span>
 #include <string_view>
 #include <vector>
@@ -55,6 +56,7 @@ class GreyEdgeRefiner {
     geometry::Vec2 d, n;
     bool horizontal = true;
     double a_major = 0, d_major = 1, a_minor = 0, d_minor = 0, t_lo = 0, t_hi = 0, noise = 0;
+    double n_minor = 1;  // distance across the edge per profile step
     int s = 1, hw = 6, i0 = 0, i1 = -1;
   };
   struct Profile {
@@ -76,13 +78,39 @@ class GreyEdgeRefiner {
     bool usable = false;
   };
 
+  struct BandCentre;  // a band's centre across the edge: its deficit, lean and position
+  struct ChunkSum;    // kChunk profiles aligned on the current line and summed
+  struct ThinSide;    // what the chunks along an edge showed of a thin side face
+  struct MeanRise;    // a profile's rise averaged with its neighbours'
+
+  /// One edge a → b: its frame, its profiles, a side face beyond it, its points and its line.
+  bool refine_edge(const ShadedSegmentation& seg, const geometry::Vec2& a, const geometry::Vec2& b,
+                   int half_width, RefinedEdge& out);
+  Frame edge_frame(const ShadedSegmentation& seg, const geometry::Vec2& a, const geometry::Vec2& b,
+                   int half_width) const;
   void gather_profiles(const ShadedSegmentation& seg, const Frame& f);
   void smooth_references(std::span<Profile> profiles, double noise);
   void unmix(Profile& p, int hw) const;
-  /// The side face's brightness relative to the top's beyond the edge (0: none), and each profile's side_k.
+
+  /// The side face's brightness relative to the top's beyond the edge (0: none): a wide side's from its
+  /// core pixels, else a thin side's from the profiles.
   double side_brightness(const ShadedSegmentation& seg, const Frame& f, const geometry::Vec2& a);
-  bool refine_edge(const ShadedSegmentation& seg, const geometry::Vec2& a, const geometry::Vec2& b,
-                   int half_width, RefinedEdge& out);
+  std::optional<double> wide_side_k(const ShadedSegmentation& seg, const Frame& f,
+                                    const geometry::Vec2& a) const;
+  double thin_side_k(const Frame& f) const;
+  void sum_chunk(std::span<const Profile> chunk, int hw, ChunkSum& sum, ThinSide& side) const;
+  static BandCentre chunk_centre(ChunkSum& sum, int hw);
+  void chunk_ks(std::span<const Profile> chunk, int hw, const ChunkSum& sum, const BandCentre& centre,
+                std::vector<double>& ks) const;
+  template <class Deficit, class Lean>
+  static BandCentre band_centre(const Deficit& deficit, const Lean& lean, int lo, int hi);
+
+  void top_fractions(std::span<Profile> profiles, const Frame& f, double k) const;
+  int edge_points(std::span<const Profile> profiles, const Frame& f);
+  bool mask_edge_point(const Profile& p, const Frame& f);
+  bool grey_edge_point(std::span<const Profile> profiles, std::size_t j, const Frame& f);
+  static MeanRise mean_rise(std::span<const Profile> profiles, std::size_t j, const Frame& f);
+  bool fit_edge_line(const Frame& f, int missing, RefinedEdge& out);
 
   ShadingOptions opt_;
   std::vector<Profile> storage_;  // profiles [0, count_) of the current edge; reused
