@@ -52,19 +52,8 @@ void check_geometry(const std::string& source, const TiXmlElement* owner, const 
   }
 }
 
-// Checks what urdfdom reports only through console_bridge (or not at all): XML syntax, joint limits,
-// tree structure, unsupported geometry. Returns the joint order of the file.
-Structure check_structure(const std::string& xml, const std::string& source) {
-  TiXmlDocument doc;
-  doc.Parse(xml.c_str());
-  if (doc.Error()) {
-    fail(source, doc.ErrorRow(), std::string("malformed XML: ") + doc.ErrorDesc() + " (fix the XML syntax)");
-  }
-  const TiXmlElement* robot = doc.RootElement();
-  if (!robot || std::string(robot->Value()) != "robot") {
-    fail(source, robot ? robot->Row() : 0, "the root element must be <robot>");
-  }
-
+// Every <link>: named, once, with supported geometry. Returns each link's line.
+std::map<std::string, int> check_links(const TiXmlElement* robot, const std::string& source) {
   std::map<std::string, int> link_line;
   for (const TiXmlElement* l = robot->FirstChildElement("link"); l; l = l->NextSiblingElement("link")) {
     const std::string name = attr(l, "name");
@@ -77,34 +66,51 @@ Structure check_structure(const std::string& xml, const std::string& source) {
     check_geometry(source, l, name, "collision");
   }
   if (link_line.empty()) fail(source, robot->Row(), "no <link> in <robot>");
+  return link_line;
+}
 
-  Structure st;
-  std::map<std::string, std::string> parent_joint;  // child link -> joint name
+// One <joint>'s own checks: a supported type, a <limit> with velocity and effort where the type needs one.
+void check_joint_type(const TiXmlElement* j, const std::string& name, const std::string& type,
+                      const std::string& source) {
+  const int line = j->Row();
+  if (type != "revolute" && type != "continuous" && type != "prismatic" && type != "fixed") {
+    fail(source, line,
+         "joint '" + name + "' has type '" + type +
+             "': only revolute, continuous, prismatic and fixed joints are supported");
+  }
+  if (type == "revolute" || type == "prismatic") {
+    const TiXmlElement* lim = j->FirstChildElement("limit");
+    if (!lim) {
+      fail(
+          source, line,
+          type + " joint '" + name + "' has no <limit>: add <limit lower=.. upper=.. effort=.. velocity=..>");
+    }
+    if (!lim->Attribute("velocity") || !lim->Attribute("effort")) {
+      fail(source, lim->Row(),
+           "joint '" + name + "': <limit> needs velocity and effort (the simulator enforces both)");
+    }
+  }
+}
+
+// The links' tree as the joints make it: child link -> its parent joint, parent link -> child links.
+struct JointTree {
+  std::map<std::string, std::string> parent_joint;
+  std::map<std::string, std::vector<std::string>> children;
+};
+
+// Every <joint>: its own checks, known parent and child links, one parent joint per link. Returns the
+// tree and, in st, the joints' file order.
+JointTree check_joints(const TiXmlElement* robot, const std::map<std::string, int>& link_line,
+                       const std::string& source, Structure& st) {
+  JointTree tree;
   std::map<std::string, int> joint_line;
-  std::map<std::string, std::vector<std::string>> children;  // parent link -> child links
   for (const TiXmlElement* j = robot->FirstChildElement("joint"); j; j = j->NextSiblingElement("joint")) {
     const std::string name = attr(j, "name");
     const std::string type = attr(j, "type");
     const int line = j->Row();
     if (name.empty()) fail(source, line, "<joint> without a name");
     if (!joint_line.emplace(name, line).second) fail(source, line, "joint '" + name + "' is defined twice");
-    if (type != "revolute" && type != "continuous" && type != "prismatic" && type != "fixed") {
-      fail(source, line,
-           "joint '" + name + "' has type '" + type +
-               "': only revolute, continuous, prismatic and fixed joints are supported");
-    }
-    if (type == "revolute" || type == "prismatic") {
-      const TiXmlElement* lim = j->FirstChildElement("limit");
-      if (!lim) {
-        fail(source, line,
-             type + " joint '" + name +
-                 "' has no <limit>: add <limit lower=.. upper=.. effort=.. velocity=..>");
-      }
-      if (!lim->Attribute("velocity") || !lim->Attribute("effort")) {
-        fail(source, lim->Row(),
-             "joint '" + name + "': <limit> needs velocity and effort (the simulator enforces both)");
-      }
-    }
+    check_joint_type(j, name, type, source);
     const TiXmlElement* p = j->FirstChildElement("parent");
     const TiXmlElement* c = j->FirstChildElement("child");
     const std::string pl = p ? attr(p, "link") : std::string();
@@ -116,19 +122,23 @@ Structure check_structure(const std::string& xml, const std::string& source) {
       fail(source, line, "joint '" + name + "' names unknown parent link '" + pl + "'");
     if (!link_line.count(cl))
       fail(source, line, "joint '" + name + "' names unknown child link '" + cl + "'");
-    auto [it, fresh] = parent_joint.emplace(cl, name);
+    auto [it, fresh] = tree.parent_joint.emplace(cl, name);
     if (!fresh) {
       fail(source, line,
            "not a tree: link '" + cl + "' has two parent joints, '" + it->second + "' (line " +
                std::to_string(joint_line[it->second]) + ") and '" + name + "'");
     }
-    children[pl].push_back(cl);
+    tree.children[pl].push_back(cl);
     st.joint_order.push_back(name);
   }
+  return tree;
+}
 
+// One root, and every link reachable from it (a cycle elsewhere leaves some unreachable).
+void check_tree(const std::map<std::string, int>& link_line, JointTree& tree, const std::string& source) {
   std::vector<std::string> roots;
   for (const auto& [name, line] : link_line) {
-    if (!parent_joint.count(name)) roots.push_back(name);
+    if (!tree.parent_joint.count(name)) roots.push_back(name);
   }
   if (roots.empty()) {
     fail(source, 0, "not a tree: every link has a parent joint, so the joints form a cycle");
@@ -138,14 +148,13 @@ Structure check_structure(const std::string& xml, const std::string& source) {
     for (const auto& r : roots) names += (names.empty() ? "'" : ", '") + r + "'";
     fail(source, 0, "not a tree: several root links (" + names + "); connect them with joints");
   }
-  // every link must be reachable from the root (a cycle elsewhere leaves some unreachable)
   std::set<std::string> seen;
   std::vector<std::string> stack{roots.front()};
   while (!stack.empty()) {
     const std::string l = stack.back();
     stack.pop_back();
     if (!seen.insert(l).second) continue;
-    for (const auto& c : children[l]) stack.push_back(c);
+    for (const auto& c : tree.children[l]) stack.push_back(c);
   }
   if (seen.size() != link_line.size()) {
     std::string names;
@@ -156,6 +165,24 @@ Structure check_structure(const std::string& xml, const std::string& source) {
          "not a tree: links " + names + " are not reachable from root '" + roots.front() +
              "' (the joints between them form a cycle)");
   }
+}
+
+// Checks what urdfdom reports only through console_bridge (or not at all): XML syntax, joint limits,
+// tree structure, unsupported geometry. Returns the joint order of the file.
+Structure check_structure(const std::string& xml, const std::string& source) {
+  TiXmlDocument doc;
+  doc.Parse(xml.c_str());
+  if (doc.Error()) {
+    fail(source, doc.ErrorRow(), std::string("malformed XML: ") + doc.ErrorDesc() + " (fix the XML syntax)");
+  }
+  const TiXmlElement* robot = doc.RootElement();
+  if (!robot || std::string(robot->Value()) != "robot") {
+    fail(source, robot ? robot->Row() : 0, "the root element must be <robot>");
+  }
+  const std::map<std::string, int> link_line = check_links(robot, source);
+  Structure st;
+  JointTree tree = check_joints(robot, link_line, source, st);
+  check_tree(link_line, tree, source);
   return st;
 }
 
@@ -184,6 +211,120 @@ Geometry to_geometry(const urdf::Geometry& g) {
       break;  // rejected in check_structure
   }
   return out;
+}
+
+// urdfdom's model; it logs (and drops) what it cannot parse: each such message is an error here.
+urdf::ModelInterfaceSharedPtr parse_with_urdfdom(const std::string& xml, const std::string& source) {
+  urdf::ModelInterfaceSharedPtr model;
+  {
+    UrdfdomErrorCapture capture;
+    model = urdf::parseURDF(xml);
+    if (!capture.errors().empty()) {
+      std::string all;
+      for (const auto& e : capture.errors()) all += (all.empty() ? "" : "; ") + e;
+      fail(source, 0, "urdfdom could not parse part of it (it would drop that element and go on): " + all);
+    }
+  }
+  if (!model) {
+    fail(source, 0, "urdfdom rejected the file");
+  }
+  return model;
+}
+
+JointType joint_type(const urdf::Joint& uj) {
+  switch (uj.type) {
+    case urdf::Joint::REVOLUTE:
+      return JointType::kRevolute;
+    case urdf::Joint::CONTINUOUS:
+      return JointType::kContinuous;
+    case urdf::Joint::PRISMATIC:
+      return JointType::kPrismatic;
+    default:
+      return JointType::kFixed;
+  }
+}
+
+// A link's parent joint: type, origin, unit axis (moving joints), limits and dynamics as the URDF gives
+// them; throws for a zero axis or lower > upper.
+JointSpec joint_spec(const urdf::Joint& uj, const std::string& source) {
+  JointSpec js;
+  js.name = uj.name;
+  js.type = joint_type(uj);
+  js.parent_T_joint = urdf_pose_to_isometry(uj.parent_to_joint_origin_transform);
+  const Eigen::Vector3d axis(uj.axis.x, uj.axis.y, uj.axis.z);
+  if (js.type != JointType::kFixed) {
+    if (axis.norm() < 1e-9) fail(source, 0, "joint '" + js.name + "' has a zero <axis>");
+    js.axis = axis.normalized();
+  }
+  if (uj.limits) {
+    js.lower = uj.limits->lower;
+    js.upper = uj.limits->upper;
+    js.velocity = uj.limits->velocity;
+    js.effort = uj.limits->effort;
+    if ((js.type == JointType::kRevolute || js.type == JointType::kPrismatic) && !(js.lower <= js.upper)) {
+      fail(source, 0, "joint '" + js.name + "': <limit> lower > upper");
+    }
+  }
+  if (uj.dynamics) {
+    js.damping = uj.dynamics->damping;
+    js.friction = uj.dynamics->friction;
+  }
+  return js;
+}
+
+// A link's <inertial>: mass (> 0, or it throws), COM frame and inertia.
+Inertial inertial(const urdf::Inertial& ui, const std::string& link, const std::string& source) {
+  Inertial in;
+  in.mass_kg = ui.mass;
+  in.link_T_com = urdf_pose_to_isometry(ui.origin);
+  in.inertia_kgm2 << ui.ixx, ui.ixy, ui.ixz, ui.ixy, ui.iyy, ui.iyz, ui.ixz, ui.iyz, ui.izz;
+  if (!(in.mass_kg > 0)) fail(source, 0, "link '" + link + "': <mass> must be > 0");
+  return in;
+}
+
+// The depth-first walk's next link: its name, its parent's index in RobotModel::links, its parent joint.
+struct TreeItem {
+  std::string link;
+  int parent;
+  urdf::JointConstSharedPtr joint;
+};
+
+// One link: its parent joint, inertial, collision and visual shapes (grey where no material).
+LinkSpec link_spec(const urdf::Link& ul, const TreeItem& it, const std::string& source) {
+  LinkSpec ls;
+  ls.name = ul.name;
+  ls.parent = it.parent;
+  if (it.joint) ls.joint = joint_spec(*it.joint, source);
+  if (ul.inertial) ls.inertial = inertial(*ul.inertial, ls.name, source);
+  for (const auto& c : ul.collision_array) {
+    ls.collisions.push_back({to_geometry(*c->geometry), urdf_pose_to_isometry(c->origin)});
+  }
+  for (const auto& v : ul.visual_array) {
+    VisualShape vs{to_geometry(*v->geometry), urdf_pose_to_isometry(v->origin), {0.5f, 0.5f, 0.5f, 1.0f}};
+    if (v->material) {
+      const auto& col = v->material->color;
+      vs.rgba = Eigen::Vector4f(col.r, col.g, col.b, col.a);
+    }
+    ls.visuals.push_back(vs);
+  }
+  return ls;
+}
+
+// Frames (links without <inertial>) hang by a fixed joint from a frame or a body and have only frame
+// children: a body may not hang from a frame (except a massless root, which is the fixed base).
+void check_frame_rules(const LinkSpec& ls, const TreeItem& it, const RobotModel& out,
+                       const std::string& source) {
+  if (ls.is_frame() && it.joint && it.joint->type != urdf::Joint::FIXED) {
+    fail(source, 0,
+         "link '" + ls.name + "' has no <inertial> but moves with joint '" + it.joint->name +
+             "': give it an <inertial> (links without one are treated as fixed frames)");
+  }
+  if (!ls.is_frame() && it.parent > 0 && out.links[static_cast<size_t>(it.parent)].is_frame()) {
+    fail(source, 0,
+         "link '" + ls.name + "' has an <inertial> but hangs from frame '" +
+             out.links[static_cast<size_t>(it.parent)].name +
+             "' (a link without <inertial>): give that link an <inertial>");
+  }
 }
 
 }  // namespace
@@ -225,117 +366,23 @@ Eigen::Isometry3d RobotModel::parent_T_link(int link, double q) const {
 
 RobotModel parse_urdf_string(const std::string& xml, const std::string& source) {
   const Structure st = check_structure(xml, source);
-  urdf::ModelInterfaceSharedPtr model;
-  {
-    UrdfdomErrorCapture capture;  // urdfdom logs (and drops) what it cannot parse: each is an error here
-    model = urdf::parseURDF(xml);
-    if (!capture.errors().empty()) {
-      std::string all;
-      for (const auto& e : capture.errors()) all += (all.empty() ? "" : "; ") + e;
-      fail(source, 0, "urdfdom could not parse part of it (it would drop that element and go on): " + all);
-    }
-  }
-  if (!model) {
-    fail(source, 0, "urdfdom rejected the file");
-  }
-
+  const urdf::ModelInterfaceSharedPtr model = parse_with_urdfdom(xml, source);
   RobotModel out;
   out.name = model->getName();
   out.source = source;
-
   // children of each link, in the file order of their joints (urdfdom's order is alphabetical)
   std::map<std::string, std::vector<urdf::JointConstSharedPtr>> child_joints;
   for (const auto& jn : st.joint_order) {
     const urdf::JointConstSharedPtr j = model->getJoint(jn);
     child_joints[j->parent_link_name].push_back(j);
   }
-
   // depth-first from the root; the stack holds (link name, parent index, parent joint)
-  struct Item {
-    std::string link;
-    int parent;
-    urdf::JointConstSharedPtr joint;
-  };
-  std::vector<Item> stack{{model->getRoot()->name, -1, nullptr}};
+  std::vector<TreeItem> stack{{model->getRoot()->name, -1, nullptr}};
   while (!stack.empty()) {
-    Item it = std::move(stack.back());
+    TreeItem it = std::move(stack.back());
     stack.pop_back();
-    const urdf::LinkConstSharedPtr ul = model->getLink(it.link);
-    LinkSpec ls;
-    ls.name = ul->name;
-    ls.parent = it.parent;
-    if (it.joint) {
-      const urdf::Joint& uj = *it.joint;
-      JointSpec& js = ls.joint;
-      js.name = uj.name;
-      switch (uj.type) {
-        case urdf::Joint::REVOLUTE:
-          js.type = JointType::kRevolute;
-          break;
-        case urdf::Joint::CONTINUOUS:
-          js.type = JointType::kContinuous;
-          break;
-        case urdf::Joint::PRISMATIC:
-          js.type = JointType::kPrismatic;
-          break;
-        default:
-          js.type = JointType::kFixed;
-          break;
-      }
-      js.parent_T_joint = urdf_pose_to_isometry(uj.parent_to_joint_origin_transform);
-      const Eigen::Vector3d axis(uj.axis.x, uj.axis.y, uj.axis.z);
-      if (js.type != JointType::kFixed) {
-        if (axis.norm() < 1e-9) fail(source, 0, "joint '" + js.name + "' has a zero <axis>");
-        js.axis = axis.normalized();
-      }
-      if (uj.limits) {
-        js.lower = uj.limits->lower;
-        js.upper = uj.limits->upper;
-        js.velocity = uj.limits->velocity;
-        js.effort = uj.limits->effort;
-        if ((js.type == JointType::kRevolute || js.type == JointType::kPrismatic) &&
-            !(js.lower <= js.upper)) {
-          fail(source, 0, "joint '" + js.name + "': <limit> lower > upper");
-        }
-      }
-      if (uj.dynamics) {
-        js.damping = uj.dynamics->damping;
-        js.friction = uj.dynamics->friction;
-      }
-    }
-    if (ul->inertial) {
-      Inertial in;
-      in.mass_kg = ul->inertial->mass;
-      in.link_T_com = urdf_pose_to_isometry(ul->inertial->origin);
-      const auto& i = *ul->inertial;
-      in.inertia_kgm2 << i.ixx, i.ixy, i.ixz, i.ixy, i.iyy, i.iyz, i.ixz, i.iyz, i.izz;
-      if (!(in.mass_kg > 0)) fail(source, 0, "link '" + ls.name + "': <mass> must be > 0");
-      ls.inertial = in;
-    }
-    for (const auto& c : ul->collision_array) {
-      ls.collisions.push_back({to_geometry(*c->geometry), urdf_pose_to_isometry(c->origin)});
-    }
-    for (const auto& v : ul->visual_array) {
-      VisualShape vs{to_geometry(*v->geometry), urdf_pose_to_isometry(v->origin), {0.5f, 0.5f, 0.5f, 1.0f}};
-      if (v->material) {
-        const auto& col = v->material->color;
-        vs.rgba = Eigen::Vector4f(col.r, col.g, col.b, col.a);
-      }
-      ls.visuals.push_back(vs);
-    }
-    // frames: no inertial, hung by a fixed joint from a frame or a body, only frame children
-    if (ls.is_frame() && it.joint && it.joint->type != urdf::Joint::FIXED) {
-      fail(source, 0,
-           "link '" + ls.name + "' has no <inertial> but moves with joint '" + it.joint->name +
-               "': give it an <inertial> (links without one are treated as fixed frames)");
-    }
-    // a body may not hang from a frame (except a massless root, which is the fixed base)
-    if (!ls.is_frame() && it.parent > 0 && out.links[static_cast<size_t>(it.parent)].is_frame()) {
-      fail(source, 0,
-           "link '" + ls.name + "' has an <inertial> but hangs from frame '" +
-               out.links[static_cast<size_t>(it.parent)].name +
-               "' (a link without <inertial>): give that link an <inertial>");
-    }
+    LinkSpec ls = link_spec(*model->getLink(it.link), it, source);
+    check_frame_rules(ls, it, out, source);
     const int index = static_cast<int>(out.links.size());
     out.links.push_back(std::move(ls));
     // push children in reverse so the first joint in the file is visited first
