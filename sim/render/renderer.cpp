@@ -112,7 +112,7 @@ Renderer::Renderer(const RendererOptions& options)
     std::cerr << line << "\n";
 
   // flat shader (the lit and depth programs are built at their first use)
-  program_ = link(shaders::kFlatVertex, shaders::kFlatFragment, "flat");
+  program_ = link(shaders::flat_vertex().c_str(), shaders::flat_fragment().c_str(), "flat");
   u_mvp_ = glGetUniformLocation(program_, "u_mvp");
   u_rot_ = glGetUniformLocation(program_, "u_rot");
   u_rgb_ = glGetUniformLocation(program_, "u_rgb");
@@ -277,7 +277,7 @@ void Renderer::flat_pass(const Scene& scene, const Eigen::Matrix4d& proj_view) {
 void Renderer::shadow_pass(const Scene& scene) {
   const Lighting& lighting = scene.lighting;
   if (!depth_program_) {
-    depth_program_ = link(shaders::kDepthVertex, shaders::kDepthFragment, "shadow depth");
+    depth_program_ = link(shaders::depth_vertex().c_str(), shaders::depth_fragment().c_str(), "shadow depth");
     u_depth_mvp_ = glGetUniformLocation(depth_program_, "u_mvp");
   }
   resize_shadow_map(lighting.shadow_map_size);

@@ -1,11 +1,14 @@
 #include "sim/render/shaders.h"
 
 namespace vsgrasp::render::shaders {
+namespace {
+
+// Every program's first line: GLSL core 3.30.
+const char* const kVersion = "#version 330 core\n";
 
 // Lighting per vertex and a flat colour per triangle: every face of a box is one exact colour, and the
 // fragment stage (the cost on software rasterisers) only writes it.
-const char* const kFlatVertex = R"(#version 330 core
-layout(location = 0) in vec3 a_pos;
+const char* const kFlatVertex = R"(layout(location = 0) in vec3 a_pos;
 layout(location = 1) in vec3 a_normal;
 layout(location = 2) in float a_top;
 uniform mat4 u_mvp;
@@ -25,23 +28,16 @@ void main() {
 }
 )";
 
-const char* const kFlatFragment = R"(#version 330 core
-flat in vec3 v_color;
+const char* const kFlatFragment = R"(flat in vec3 v_color;
 out vec4 frag;
 void main() { frag = vec4(v_color, 1.0); }
 )";
 
-namespace {
-
-const char* const kHeader = "#version 330 core\n";
-
 // Variants by #define: SHADOWS (shadow-map lookup), SPECULAR (Blinn-Phong term), POINT_LIGHT (light
 // direction per fragment), SMOOTH_NORMALS (interpolated normals, for cylinders; a box face's normal is
-// one flat value); the world position is interpolated only where SPECULAR or POINT_LIGHT needs it.
-// u_model: world_T_mesh (scale included); u_rot: its rotation (normals: the unit meshes' normals are
-// axis-aligned or radial, which the per-axis scales of boxes and cylinders keep); u_shadow_T_mesh:
-// (u, v, window depth, 1)·w of the light's shadow map.
-const char* const kLitVertex = R"(
+// one flat value). The lit programs' preamble, after those: the world position is interpolated only where
+// SPECULAR or POINT_LIGHT needs it; NORMAL qualifies the interpolated normal.
+const char* const kLitPreamble = R"(
 #if defined(SPECULAR) || defined(POINT_LIGHT)
 #define WORLD_POSITION 1
 #endif
@@ -50,7 +46,12 @@ const char* const kLitVertex = R"(
 #else
 #define NORMAL flat
 #endif
-layout(location = 0) in vec3 a_pos;
+)";
+
+// u_model: world_T_mesh (scale included); u_rot: its rotation (normals: the unit meshes' normals are
+// axis-aligned or radial, which the per-axis scales of boxes and cylinders keep); u_shadow_T_mesh:
+// (u, v, window depth, 1)·w of the light's shadow map.
+const char* const kLitVertex = R"(layout(location = 0) in vec3 a_pos;
 layout(location = 1) in vec3 a_normal;
 layout(location = 2) in float a_top;
 uniform mat4 u_mvp;
@@ -86,16 +87,7 @@ void main() {
 // intensity·diffuse, intensity·specular·Primitive::specular, shininess. Shadow: lit fraction from a 2×2
 // bilinear depth compare; u_bias / w² is the constant bias in window depth (w = 1 for the orthographic
 // map, the distance along the light's axis for the perspective one); outside the map = lit.
-const char* const kLitFragment = R"(
-#if defined(SPECULAR) || defined(POINT_LIGHT)
-#define WORLD_POSITION 1
-#endif
-#ifdef SMOOTH_NORMALS
-#define NORMAL
-#else
-#define NORMAL flat
-#endif
-NORMAL in vec3 v_normal;
+const char* const kLitFragment = R"(NORMAL in vec3 v_normal;
 flat in vec3 v_base;
 #ifdef WORLD_POSITION
 in vec3 v_world;
@@ -133,29 +125,34 @@ void main() {
 }
 )";
 
+const char* const kDepthVertex = R"(layout(location = 0) in vec3 a_pos;
+uniform mat4 u_mvp;
+void main() { gl_Position = u_mvp * vec4(a_pos, 1.0); }
+)";
+
+const char* const kDepthFragment = R"(void main() {}
+)";
+
+std::string with_version(const char* body) { return std::string(kVersion) + body; }
+
 std::string with_defines(const char* body, const LitVariant& variant) {
-  std::string s = kHeader;
+  std::string s = kVersion;
   if (variant.shadows) s += "#define SHADOWS 1\n";
   if (variant.specular) s += "#define SPECULAR 1\n";
   if (variant.point_light) s += "#define POINT_LIGHT 1\n";
   if (variant.smooth_normals) s += "#define SMOOTH_NORMALS 1\n";
+  s += kLitPreamble;
   s += body;
   return s;
 }
 
 }  // namespace
 
+std::string flat_vertex() { return with_version(kFlatVertex); }
+std::string flat_fragment() { return with_version(kFlatFragment); }
 std::string lit_vertex(const LitVariant& variant) { return with_defines(kLitVertex, variant); }
 std::string lit_fragment(const LitVariant& variant) { return with_defines(kLitFragment, variant); }
-
-const char* const kDepthVertex = R"(#version 330 core
-layout(location = 0) in vec3 a_pos;
-uniform mat4 u_mvp;
-void main() { gl_Position = u_mvp * vec4(a_pos, 1.0); }
-)";
-
-const char* const kDepthFragment = R"(#version 330 core
-void main() {}
-)";
+std::string depth_vertex() { return with_version(kDepthVertex); }
+std::string depth_fragment() { return with_version(kDepthFragment); }
 
 }  // namespace vsgrasp::render::shaders

@@ -7,8 +7,8 @@
 namespace vsgrasp::render::shaders {
 
 /// Flat mode: lighting per vertex, one flat colour per triangle.
-extern const char* const kFlatVertex;
-extern const char* const kFlatFragment;
+std::string flat_vertex();
+std::string flat_fragment();
 
 /// Which terms a lit program computes; each leaves out what a scene does not need.
 struct LitVariant {
@@ -26,7 +26,7 @@ std::string lit_vertex(const LitVariant& variant);
 std::string lit_fragment(const LitVariant& variant);
 
 /// Shadow pass: positions only, an empty fragment stage (depth is written by the fixed function).
-extern const char* const kDepthVertex;
-extern const char* const kDepthFragment;
+std::string depth_vertex();
+std::string depth_fragment();
 
 }  // namespace vsgrasp::render::shaders
