@@ -30,6 +30,15 @@ void check_gl(const char* where) {
                    " (the GL driver behind EGL misbehaves). " + egl_remedy());
 }
 
+// The bound framebuffer must be complete: EglError naming it (`what` width×height) otherwise.
+void check_framebuffer(const char* what, int width, int height) {
+  const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
+  if (status != GL_FRAMEBUFFER_COMPLETE)
+    throw EglError(std::string("EGL/GL: ") + what + " " + std::to_string(width) + "x" +
+                   std::to_string(height) + " incomplete (glCheckFramebufferStatus " + hex(status) + "). " +
+                   egl_remedy());
+}
+
 GLuint compile(GLenum type, const char* source) {
   const GLuint s = glCreateShader(type);
   glShaderSource(s, 1, &source, nullptr);
@@ -86,6 +95,45 @@ GLuint link(const char* vertex, const char* fragment, const char* what) {
     throw EglError(std::string("EGL/GL: the ") + what + " shader program failed to link on this GL driver");
   }
   return program;
+}
+
+// Every primitive's size must be positive (box: edge lengths; cylinder: radius in x, length in z).
+void check_primitives(const Scene& scene) {
+  for (const Primitive& p : scene.primitives) {
+    const bool bad =
+        p.shape == Shape::kBox ? !(p.size_m.minCoeff() > 0.0) : !(p.size_m.x() > 0.0 && p.size_m.z() > 0.0);
+    if (bad) {
+      std::ostringstream msg;
+      msg << "Renderer::render: primitive '" << p.name << "' has a non-positive size " << p.size_m.transpose()
+          << " (box: edge lengths; cylinder: radius in x, length in z)";
+      throw std::invalid_argument(msg.str());
+    }
+  }
+}
+
+// Window depths d of n pixels into optical depths z [m] in place, the background (d = 1) to 0.
+// depth_from_window() rewritten without cancellation, z = 2fn / ((f + n) − (2d − 1)(f − n))
+// = fn / (n + (1 − d)(f − n)): 1 − d is exact in float for d ≥ 0.5 and every term is positive, so
+// float is accurate to a few ulp (≈1e-7 relative), and the branch-free loop vectorises.
+void window_to_optical_depth(const Intrinsics& k, float* depth, std::size_t n) {
+  const float fn = static_cast<float>(k.far_m * k.near_m), n_m = static_cast<float>(k.near_m),
+              f_minus_n = static_cast<float>(k.far_m - k.near_m);
+  // (background d = 1 → 0 by masking the bits: a select or a product by a bool is not vectorised by
+  // GCC under its default -ftrapping-math; z is finite there, = far)
+  for (std::size_t i = 0; i < n; ++i) {
+    const float d = depth[i];
+    const float z = fn / (n_m + (1.0f - d) * f_minus_n);
+    std::uint32_t bits;
+    std::memcpy(&bits, &z, 4);
+    bits &= 0u - static_cast<std::uint32_t>(d < 1.0f);
+    std::memcpy(&depth[i], &bits, 4);
+  }
+}
+
+bool all_black(const std::vector<std::uint8_t>& rgb) {
+  bool any_lit = false;
+  for (std::size_t i = 0; i < rgb.size() && !any_lit; ++i) any_lit = rgb[i] != 0;
+  return !any_lit;
 }
 
 // world_T_mesh: the primitive's pose times the scale of its unit mesh
@@ -177,10 +225,7 @@ void Renderer::resize(int width, int height) {
   glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
   glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color_rb_);
   glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_rb_);
-  const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
-  if (status != GL_FRAMEBUFFER_COMPLETE)
-    throw EglError("EGL/GL: framebuffer " + std::to_string(width) + "x" + std::to_string(height) +
-                   " incomplete (glCheckFramebufferStatus " + hex(status) + "). " + egl_remedy());
+  check_framebuffer("framebuffer", width, height);
   check_gl("framebuffer resize");
   fbo_width_ = width;
   fbo_height_ = height;
@@ -213,10 +258,7 @@ void Renderer::resize_shadow_map(int size) {
   glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D, shadow_tex_, 0);
   glDrawBuffer(GL_NONE);
   glReadBuffer(GL_NONE);
-  const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
-  if (status != GL_FRAMEBUFFER_COMPLETE)
-    throw EglError("EGL/GL: shadow map framebuffer " + std::to_string(size) + "x" + std::to_string(size) +
-                   " incomplete (glCheckFramebufferStatus " + hex(status) + "). " + egl_remedy());
+  check_framebuffer("shadow map framebuffer", size, size);
   check_gl("shadow map resize");
   shadow_size_ = size;
 }
@@ -360,33 +402,11 @@ void Renderer::lit_pass(const Scene& scene, const Camera& camera, const Eigen::M
   }
 }
 
-void Renderer::render_into(const Scene& scene, const Camera& camera, RenderOutputs outputs,
-                           RenderResult& out) {
+// Front to back (by the optical depth of each primitive's centre), so early depth tests skip the shading
+// of what is hidden: the table and tray, drawn last, cost only their visible pixels (primitives wholly
+// outside the frustum are left out: they would only cost vertex work).
+void Renderer::sort_front_to_back(const Scene& scene, const Camera& camera) {
   const Intrinsics& k = camera.intrinsics;
-  // docs/design.md §3's projection, with the window's y flipped as well (row 0 of GL memory = image row
-  // v = 0), so that glReadPixels writes the image top row first and no CPU flip is needed; the flip
-  // mirrors the winding, hence glFrontFace(GL_CW) below.
-  Eigen::Matrix4d flip_y = Eigen::Matrix4d::Identity();
-  flip_y(1, 1) = -1.0;
-  const Eigen::Matrix4d proj_view = flip_y * gl_projection(k) * gl_view(camera.world_T_optical);  // checks k
-  for (const Primitive& p : scene.primitives) {
-    const bool bad =
-        p.shape == Shape::kBox ? !(p.size_m.minCoeff() > 0.0) : !(p.size_m.x() > 0.0 && p.size_m.z() > 0.0);
-    if (bad) {
-      std::ostringstream msg;
-      msg << "Renderer::render: primitive '" << p.name << "' has a non-positive size " << p.size_m.transpose()
-          << " (box: edge lengths; cylinder: radius in x, length in z)";
-      throw std::invalid_argument(msg.str());
-    }
-  }
-  check_lighting(scene);
-  const bool lit = scene.lighting.mode == LightingMode::kLit;
-  context_->make_current();
-  resize(k.width, k.height);
-
-  // front to back (by the optical depth of each primitive's centre), so early depth tests skip the
-  // shading of what is hidden: the table and tray, drawn last, cost only their visible pixels
-  // (primitives wholly outside the frustum are left out: they would only cost vertex work)
   const Eigen::Isometry3d optical_T_world = camera.world_T_optical.inverse();
   order_.clear();
   for (std::size_t i = 0; i < scene.primitives.size(); ++i) {
@@ -396,16 +416,21 @@ void Renderer::render_into(const Scene& scene, const Camera& camera, RenderOutpu
     order_.emplace_back(centre.z(), i);
   }
   std::sort(order_.begin(), order_.end());
+}
 
-  // shadow map (fitted independently of cull_outside_frustum, which thus never changes the image)
-  bool shadows = false;
-  if (lit && scene.lighting.shadows) {
-    shadow_ = fit_shadow_view(scene, camera, scene.lighting.shadow_map_size);
-    shadows = !shadow_.empty;
-    if (shadows) shadow_pass(scene);
-  }
+// The shadow map, fitted independently of cull_outside_frustum (which thus never changes the image);
+// false when nothing casts a shadow into the view.
+bool Renderer::shadow_map(const Scene& scene, const Camera& camera) {
+  shadow_ = fit_shadow_view(scene, camera, scene.lighting.shadow_map_size);
+  if (shadow_.empty) return false;
+  shadow_pass(scene);
+  return true;
+}
 
-  // draw
+// The colour and depth pass into the framebuffer, lit or flat.
+void Renderer::draw(const Scene& scene, const Camera& camera, const Eigen::Matrix4d& proj_view, bool lit,
+                    bool shadows) {
+  const Intrinsics& k = camera.intrinsics;
   glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
   glViewport(0, 0, k.width, k.height);
   glDisable(GL_MULTISAMPLE);
@@ -422,8 +447,11 @@ void Renderer::render_into(const Scene& scene, const Camera& camera, RenderOutpu
     lit_pass(scene, camera, proj_view, shadows);
   else
     flat_pass(scene, proj_view);
+}
 
-  // read back straight into the result (rows already top-first, see flip_y)
+// Reads back straight into the result (rows already top-first, see flip_y): RGB, and the optical depth
+// when asked for.
+void Renderer::read_back(const Intrinsics& k, RenderOutputs outputs, RenderResult& out) {
   const int w = k.width, h = k.height;
   const std::size_t n = static_cast<std::size_t>(w) * h;
   out.width = w;
@@ -440,29 +468,33 @@ void Renderer::render_into(const Scene& scene, const Camera& camera, RenderOutpu
   if (outputs == RenderOutputs::kRgbAndDepth) {
     out.depth_m.resize(n);
     glReadPixels(0, 0, w, h, GL_DEPTH_COMPONENT, GL_FLOAT, out.depth_m.data());
-    // depth_from_window() rewritten without cancellation, z = 2fn / ((f + n) − (2d − 1)(f − n))
-    // = fn / (n + (1 − d)(f − n)): 1 − d is exact in float for d ≥ 0.5 and every term is positive, so
-    // float is accurate to a few ulp (≈1e-7 relative), and the branch-free loop vectorises
-    const float fn = static_cast<float>(k.far_m * k.near_m), n_m = static_cast<float>(k.near_m),
-                f_minus_n = static_cast<float>(k.far_m - k.near_m);
-    // (background d = 1 → 0 by masking the bits: a select or a product by a bool is not vectorised by
-    // GCC under its default -ftrapping-math; z is finite there, = far)
-    float* depth = out.depth_m.data();
-    for (std::size_t i = 0; i < n; ++i) {
-      const float d = depth[i];
-      const float z = fn / (n_m + (1.0f - d) * f_minus_n);
-      std::uint32_t bits;
-      std::memcpy(&bits, &z, 4);
-      bits &= 0u - static_cast<std::uint32_t>(d < 1.0f);
-      std::memcpy(&depth[i], &bits, 4);
-    }
+    window_to_optical_depth(k, out.depth_m.data(), n);
   } else {
     out.depth_m.clear();
   }
-  bool any_lit = false;
-  for (std::size_t i = 0; i < out.rgb.size() && !any_lit; ++i) any_lit = out.rgb[i] != 0;
+}
+
+void Renderer::render_into(const Scene& scene, const Camera& camera, RenderOutputs outputs,
+                           RenderResult& out) {
+  const Intrinsics& k = camera.intrinsics;
+  // docs/design.md §3's projection, with the window's y flipped as well (row 0 of GL memory = image row
+  // v = 0), so that glReadPixels writes the image top row first and no CPU flip is needed; the flip
+  // mirrors the winding, hence glFrontFace(GL_CW) in draw().
+  Eigen::Matrix4d flip_y = Eigen::Matrix4d::Identity();
+  flip_y(1, 1) = -1.0;
+  const Eigen::Matrix4d proj_view = flip_y * gl_projection(k) * gl_view(camera.world_T_optical);  // checks k
+  check_primitives(scene);
+  check_lighting(scene);
+  const bool lit = scene.lighting.mode == LightingMode::kLit;
+  context_->make_current();
+  resize(k.width, k.height);
+  // draw order, shadow map, colour pass, readback
+  sort_front_to_back(scene, camera);
+  const bool shadows = lit && scene.lighting.shadows && shadow_map(scene, camera);
+  draw(scene, camera, proj_view, lit, shadows);
+  read_back(k, outputs, out);
   check_gl("render/readback");
-  if (options_.check_black_frames && !any_lit && bg.maxCoeff() > 1.0f / 255.0f)
+  if (options_.check_black_frames && all_black(out.rgb) && scene.background_rgb.maxCoeff() > 1.0f / 255.0f)
     throw EglError(
         "EGL/GL: the frame came back all black although the background is not (a broken EGL/GL "
         "driver; seen with mismatched vendor libraries). Renderer: " +

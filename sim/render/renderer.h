@@ -91,6 +91,11 @@ class Renderer {
   void flat_pass(const Scene& scene, const Eigen::Matrix4d& proj_view);
   void shadow_pass(const Scene& scene);
   void lit_pass(const Scene& scene, const Camera& camera, const Eigen::Matrix4d& proj_view, bool shadows);
+  void sort_front_to_back(const Scene& scene, const Camera& camera);
+  bool shadow_map(const Scene& scene, const Camera& camera);
+  void draw(const Scene& scene, const Camera& camera, const Eigen::Matrix4d& proj_view, bool lit,
+            bool shadows);
+  void read_back(const Intrinsics& k, RenderOutputs outputs, RenderResult& out);
 
   RendererOptions options_;
   std::unique_ptr<EglContext> context_;
