@@ -11,7 +11,3 @@ vsgrasp_add_unit_tests(render_tests LIBS vsgrasp_render
   SOURCES test/projection_test.cpp test/renderer_test.cpp test/no_egl_test.cpp test/lit_renderer_test.cpp)
 target_compile_definitions(render_tests PRIVATE VSGRASP_RENDER_PROBE="$<TARGET_FILE:render_probe>")
 add_dependencies(render_tests render_probe)
-
-# render_lit_bench: ms per frame of flat, lit and lit+shadow rendering (docs/render.md, "Lit rendering")
-add_executable(render_lit_bench lit_bench.cpp)
-target_link_libraries(render_lit_bench PRIVATE vsgrasp_render)

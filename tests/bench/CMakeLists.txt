@@ -19,6 +19,9 @@ add_executable(bench_physics bench_physics.cpp)
 target_link_libraries(bench_physics PRIVATE vsgrasp_bench_physics)
 add_executable(bench_render bench_render.cpp)
 target_link_libraries(bench_render PRIVATE vsgrasp_bench_gl vsgrasp_perception)
+# render_lit_bench: ms per frame of flat, lit and lit+shadow rendering (docs/render.md, "Lit rendering")
+add_executable(render_lit_bench lit_bench.cpp)
+target_link_libraries(render_lit_bench PRIVATE vsgrasp_render)
 
 if(TARGET vsgrasp_runs AND TARGET vsgrasp)
   # bench_all runs the real vsgrasp binary for the whole-loop figures
