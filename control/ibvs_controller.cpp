@@ -75,96 +75,99 @@ Eigen::Matrix<double, 2 * kNumCorners, kNumArmJoints> IbvsController::image_jaco
   return j;
 }
 
-IbvsOutput IbvsController::step(const ControllerInput& in) {
-  const Vector5d& q = in.joints.q_rad;
-  if (!q.allFinite()) throw std::invalid_argument("IbvsController::step: non-finite joint readings");
-  IbvsOutput out;
-  const perception::CornerMeasurement& m = in.corners;
-
-  // features s (detector order) and which corners are usable
+// The features s of one frame (detector order): which corners are usable, where, and (Kalman variants)
+// each one's own image velocity.
+struct IbvsController::Features {
   Corners2d s{};
   std::array<bool, kNumCorners> use{};
   Corners2d target_vel{};
+  int count() const {
+    int n = 0;
+    for (bool u : use) n += u ? 1 : 0;
+    return n;
+  }
+};
+
+// kPlain: the measured corners. Kalman variants: the predictor's, updated with the ego shift, the image
+// motion the camera's own motion caused since the last frame (first order).
+IbvsController::Features IbvsController::select_features(const perception::CornerMeasurement& m,
+                                                         const Vector5d& q) {
+  Features f;
   if (!predictor_) {
     for (int i = 0; i < kNumCorners; ++i) {
-      use[i] = m.visible[i] && m.px[i].allFinite();
-      s[i] = use[i] ? m.px[i] : Eigen::Vector2d::Zero();
+      f.use[i] = m.visible[i] && m.px[i].allFinite();
+      f.s[i] = f.use[i] ? m.px[i] : Eigen::Vector2d::Zero();
     }
-  } else {
-    // ego shift: the image motion the camera's own motion caused since the last frame (first order)
-    Eigen::Matrix<double, 2 * kNumCorners, 1> ego = Eigen::Matrix<double, 2 * kNumCorners, 1>::Zero();
-    if (has_prev_ && config_.kalman_ego_compensation) ego = j_prev_ * (q - q_prev_);
-    const perception::CornerPrediction& p = predictor_->update(m, ego);
-    for (int i = 0; i < kNumCorners; ++i) {
-      use[i] = p.tracked[i];
-      if (!use[i]) continue;
-      s[i] = config_.variant == IbvsVariant::kKalmanPrediction ? p.predicted_px[i]
-                                                               : p.position_px[i];  // eq. (6)
-      target_vel[i] = p.velocity_pxps[i];
-    }
+    return f;
   }
-  int n = 0;
-  for (bool u : use) n += u ? 1 : 0;
-  out.used = use;
-  out.features_px = s;
-  out.target_velocity_pxps = target_vel;
+  Eigen::Matrix<double, 2 * kNumCorners, 1> ego = Eigen::Matrix<double, 2 * kNumCorners, 1>::Zero();
+  if (has_prev_ && config_.kalman_ego_compensation) ego = j_prev_ * (q - q_prev_);
+  const perception::CornerPrediction& p = predictor_->update(m, ego);
+  for (int i = 0; i < kNumCorners; ++i) {
+    f.use[i] = p.tracked[i];
+    if (!f.use[i]) continue;
+    f.s[i] =
+        config_.variant == IbvsVariant::kKalmanPrediction ? p.predicted_px[i] : p.position_px[i];  // eq. (6)
+    f.target_vel[i] = p.velocity_pxps[i];
+  }
+  return f;
+}
 
-  // match corners to s* by image position when all four are there
+// Matches the corners to s* by image position when all four are there; the match is kept while some are
+// missing.
+void IbvsController::match_reference(const Features& f, int n, IbvsOutput& out) {
   if (n == kNumCorners) {
-    order_ = clockwise_order(s);
+    order_ = clockwise_order(f.s);
     order_valid_ = true;
   }
   if (order_valid_)
     for (int k = 0; k < kNumCorners; ++k) out.reference_px[order_[k]] = reference_.px[k];
   out.reference_order = order_;
   out.order_valid = order_valid_;
+}
 
-  // depth estimate per corner (reference depths of the matched corners as the fallback)
+// Z_i per corner by config_.depth_mode, the reference depths of the matched corners as the fallback
+// (kHorizontalPlane: the face estimate into out.face).
+std::array<double, kNumCorners> IbvsController::corner_depths(const Features& f, int n, const Vector5d& q,
+                                                              IbvsOutput& out) {
   std::array<double, kNumCorners> zs;
   zs.fill(reference_.depth_m);
   if (order_valid_)
     for (int k = 0; k < kNumCorners; ++k) zs[order_[k]] = reference_.corner_depth_m[k];
   if (config_.depth_mode == DepthMode::kApparentSize && n == kNumCorners) {
-    zs.fill(depth_from_apparent_size(intrinsics_, s, cube_.size_m.x()));
+    zs.fill(depth_from_apparent_size(intrinsics_, f.s, cube_.size_m.x()));
   } else if (config_.depth_mode == DepthMode::kHorizontalPlane) {
     const Eigen::Isometry3d base_T_camera = arm_.base_T_camera(q);
     if (n == kNumCorners) {
-      out.face = estimate_horizontal_face(base_T_camera, intrinsics_, s, cube_);
+      out.face = estimate_horizontal_face(base_T_camera, intrinsics_, f.s, cube_);
       if (out.face.valid) plane_z_m_ = out.face.top_z_m;
     }
     if (std::isfinite(plane_z_m_)) {
       for (int i = 0; i < kNumCorners; ++i) {
-        if (!use[i]) continue;
-        const double z = depth_on_plane(base_T_camera, intrinsics_, s[i], plane_z_m_);
+        if (!f.use[i]) continue;
+        const double z = depth_on_plane(base_T_camera, intrinsics_, f.s[i], plane_z_m_);
         if (std::isfinite(z) && z > 1e-3) zs[i] = z;
       }
     }
   }
-  out.corner_depth_m = zs;
-  out.depth_m = 0.25 * (zs[0] + zs[1] + zs[2] + zs[3]);
+  return zs;
+}
 
-  // image Jacobian of all corners with a position (zero rows for the others), kept for the next ego shift
-  Corners2d s_full = s;
+// The image Jacobian of all corners with a position, zero rows for the others.
+IbvsController::ImageJacobian8x5 IbvsController::usable_rows_jacobian(
+    const Features& f, const std::array<double, kNumCorners>& zs, const Vector5d& q) const {
+  Corners2d s_full = f.s;
   for (int i = 0; i < kNumCorners; ++i)
-    if (!use[i]) s_full[i] = Eigen::Vector2d(intrinsics_.cx, intrinsics_.cy);
-  Eigen::Matrix<double, 2 * kNumCorners, kNumArmJoints> j_full =
-      image_jacobian(arm_, intrinsics_, s_full, zs, q);
+    if (!f.use[i]) s_full[i] = Eigen::Vector2d(intrinsics_.cx, intrinsics_.cy);
+  ImageJacobian8x5 j_full = image_jacobian(arm_, intrinsics_, s_full, zs, q);
   for (int i = 0; i < kNumCorners; ++i)
-    if (!use[i]) j_full.middleRows<2>(2 * i).setZero();
-  j_prev_ = j_full;
-  q_prev_ = q;
-  has_prev_ = true;
+    if (!f.use[i]) j_full.middleRows<2>(2 * i).setZero();
+  return j_full;
+}
 
-  std::array<bool, kNumCorners> measured{};
-  for (int i = 0; i < kNumCorners; ++i) measured[i] = m.visible[i] && m.px[i].allFinite();
-  if (order_valid_) out.measured_err_px = mean_corner_error_px(m.px, out.reference_px, measured);  // eq. (14)
-
-  if (n < config_.min_corners || !order_valid_) {
-    out.status = ControlStatus::kTargetLost;
-    return out;
-  }
-  out.err_px = mean_corner_error_px(s, out.reference_px, use);  // eq. (14)
-
+// The law qdot = -J+ (lambda e + f - ds*/dt) over the n usable corners' rows, saturated as a whole vector.
+void IbvsController::servo_command(const Features& f, int n, const ImageJacobian8x5& j_full,
+                                   IbvsOutput& out) const {
   Corners2d ref_vel_matched = zero_corners();
   for (int k = 0; k < kNumCorners; ++k) ref_vel_matched[order_[k]] = reference_velocity_[k];
   out.reference_velocity_pxps = ref_vel_matched;
@@ -172,12 +175,12 @@ IbvsOutput IbvsController::step(const ControllerInput& in) {
   Eigen::MatrixXd j(2 * n, kNumArmJoints);
   Eigen::VectorXd rhs(2 * n);
   for (int i = 0, r = 0; i < kNumCorners; ++i) {
-    if (!use[i]) continue;
+    if (!f.use[i]) continue;
     j.middleRows(r, 2) = j_full.middleRows<2>(2 * i);
-    Eigen::Vector2d f = config_.gain_per_s * (s[i] - out.reference_px[i]);
-    if (config_.variant == IbvsVariant::kFeedForward) f += target_vel[i];
-    f -= ref_vel_matched[i];
-    rhs.segment<2>(r) = f;
+    Eigen::Vector2d rhs_i = config_.gain_per_s * (f.s[i] - out.reference_px[i]);
+    if (config_.variant == IbvsVariant::kFeedForward) rhs_i += f.target_vel[i];
+    rhs_i -= ref_vel_matched[i];
+    rhs.segment<2>(r) = rhs_i;
     r += 2;
   }
   const DampedPinv pinv = damped_pinv(j, config_.sigma_threshold_px, config_.max_damping_px);
@@ -187,6 +190,39 @@ IbvsOutput IbvsController::step(const ControllerInput& in) {
   out.qdot_unsaturated_radps = -pinv.pinv * rhs;
   out.qdot_radps = out.qdot_unsaturated_radps;
   out.saturation_scale = saturate_whole_vector(&out.qdot_radps, max_speed_);
+}
+
+IbvsOutput IbvsController::step(const ControllerInput& in) {
+  const Vector5d& q = in.joints.q_rad;
+  if (!q.allFinite()) throw std::invalid_argument("IbvsController::step: non-finite joint readings");
+  IbvsOutput out;
+  const perception::CornerMeasurement& m = in.corners;
+  // features s (detector order) and which corners are usable
+  const Features f = select_features(m, q);
+  const int n = f.count();
+  out.used = f.use;
+  out.features_px = f.s;
+  out.target_velocity_pxps = f.target_vel;
+  // s* matched to the corners, the depth estimate per corner
+  match_reference(f, n, out);
+  out.corner_depth_m = corner_depths(f, n, q, out);
+  const std::array<double, kNumCorners>& zs = out.corner_depth_m;
+  out.depth_m = 0.25 * (zs[0] + zs[1] + zs[2] + zs[3]);
+  // the image Jacobian, kept for the next ego shift
+  const ImageJacobian8x5 j_full = usable_rows_jacobian(f, zs, q);
+  j_prev_ = j_full;
+  q_prev_ = q;
+  has_prev_ = true;
+  // the error of the measured corners, then the command from the features used
+  std::array<bool, kNumCorners> measured{};
+  for (int i = 0; i < kNumCorners; ++i) measured[i] = m.visible[i] && m.px[i].allFinite();
+  if (order_valid_) out.measured_err_px = mean_corner_error_px(m.px, out.reference_px, measured);  // eq. (14)
+  if (n < config_.min_corners || !order_valid_) {
+    out.status = ControlStatus::kTargetLost;
+    return out;
+  }
+  out.err_px = mean_corner_error_px(f.s, out.reference_px, f.use);  // eq. (14)
+  servo_command(f, n, j_full, out);
   out.status = ControlStatus::kOk;
   return out;
 }

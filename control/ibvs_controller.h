@@ -133,6 +133,16 @@ class IbvsController {
   double plane_z_m() const { return plane_z_m_; }
 
  private:
+  using ImageJacobian8x5 = Eigen::Matrix<double, 2 * kNumCorners, kNumArmJoints>;
+  struct Features;  // one frame's features s, which corners are usable, their own image velocity
+
+  Features select_features(const perception::CornerMeasurement& m, const Vector5d& q);
+  void match_reference(const Features& f, int n, IbvsOutput& out);
+  std::array<double, kNumCorners> corner_depths(const Features& f, int n, const Vector5d& q, IbvsOutput& out);
+  ImageJacobian8x5 usable_rows_jacobian(const Features& f, const std::array<double, kNumCorners>& zs,
+                                        const Vector5d& q) const;
+  void servo_command(const Features& f, int n, const ImageJacobian8x5& j_full, IbvsOutput& out) const;
+
   ArmKinematics arm_;
   PinholeIntrinsics intrinsics_;
   CubeModel cube_;
