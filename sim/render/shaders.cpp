@@ -6,13 +6,17 @@ namespace {
 // Every program's first line: GLSL core 3.30.
 const char* const kVersion = "#version 330 core\n";
 
-// Lighting per vertex and a flat colour per triangle: every face of a box is one exact colour, and the
-// fragment stage (the cost on software rasterisers) only writes it.
-const char* const kFlatVertex = R"(layout(location = 0) in vec3 a_pos;
+// The flat and lit vertex stages' inputs: the unit meshes' attributes (MeshVertex) and the
+// model-view-projection.
+const char* const kMeshInputs = R"(layout(location = 0) in vec3 a_pos;
 layout(location = 1) in vec3 a_normal;
 layout(location = 2) in float a_top;
 uniform mat4 u_mvp;
-uniform mat3 u_rot;
+)";
+
+// Lighting per vertex and a flat colour per triangle: every face of a box is one exact colour, and the
+// fragment stage (the cost on software rasterisers) only writes it.
+const char* const kFlatVertex = R"(uniform mat3 u_rot;
 uniform vec3 u_rgb;
 uniform vec3 u_top_rgb;
 uniform float u_has_top;
@@ -51,11 +55,7 @@ const char* const kLitPreamble = R"(
 // u_model: world_T_mesh (scale included); u_rot: its rotation (normals: the unit meshes' normals are
 // axis-aligned or radial, which the per-axis scales of boxes and cylinders keep); u_shadow_T_mesh:
 // (u, v, window depth, 1)·w of the light's shadow map.
-const char* const kLitVertex = R"(layout(location = 0) in vec3 a_pos;
-layout(location = 1) in vec3 a_normal;
-layout(location = 2) in float a_top;
-uniform mat4 u_mvp;
-uniform mat4 u_model;
+const char* const kLitVertex = R"(uniform mat4 u_model;
 uniform mat3 u_rot;
 uniform vec3 u_rgb;
 uniform vec3 u_top_rgb;
@@ -133,26 +133,24 @@ void main() { gl_Position = u_mvp * vec4(a_pos, 1.0); }
 const char* const kDepthFragment = R"(void main() {}
 )";
 
-std::string with_version(const char* body) { return std::string(kVersion) + body; }
-
-std::string with_defines(const char* body, const LitVariant& variant) {
+// The lit programs' first lines: the version, the variant's #defines, the preamble.
+std::string lit_header(const LitVariant& variant) {
   std::string s = kVersion;
   if (variant.shadows) s += "#define SHADOWS 1\n";
   if (variant.specular) s += "#define SPECULAR 1\n";
   if (variant.point_light) s += "#define POINT_LIGHT 1\n";
   if (variant.smooth_normals) s += "#define SMOOTH_NORMALS 1\n";
   s += kLitPreamble;
-  s += body;
   return s;
 }
 
 }  // namespace
 
-std::string flat_vertex() { return with_version(kFlatVertex); }
-std::string flat_fragment() { return with_version(kFlatFragment); }
-std::string lit_vertex(const LitVariant& variant) { return with_defines(kLitVertex, variant); }
-std::string lit_fragment(const LitVariant& variant) { return with_defines(kLitFragment, variant); }
-std::string depth_vertex() { return with_version(kDepthVertex); }
-std::string depth_fragment() { return with_version(kDepthFragment); }
+std::string flat_vertex() { return std::string(kVersion) + kMeshInputs + kFlatVertex; }
+std::string flat_fragment() { return std::string(kVersion) + kFlatFragment; }
+std::string lit_vertex(const LitVariant& variant) { return lit_header(variant) + kMeshInputs + kLitVertex; }
+std::string lit_fragment(const LitVariant& variant) { return lit_header(variant) + kLitFragment; }
+std::string depth_vertex() { return std::string(kVersion) + kDepthVertex; }
+std::string depth_fragment() { return std::string(kVersion) + kDepthFragment; }
 
 }  // namespace vsgrasp::render::shaders
