@@ -17,6 +17,8 @@ struct BlobRanking {
   int largest = -1;  // index of the largest blob; -1 when there is none
   double largest_area = -1, second_area = 0;
 
+  /// No blob, or the largest below min_area_px: nothing face-sized.
+  bool too_small(double min_area_px) const { return largest < 0 || largest_area < min_area_px; }
   /// A second piece larger than `fraction` of the largest and at least min_second_area: the face split.
   bool split(double fraction, double min_second_area) const {
     return second_area > fraction * largest_area && second_area >= min_second_area;

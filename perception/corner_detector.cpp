@@ -272,7 +272,7 @@ CornerDetection CornerDetector::detect_top_colour(const RgbImageView& image) {
   std::vector<cv::Vec4i> hierarchy;
   cv::findContours(mask_(*roi), contours, hierarchy, cv::RETR_CCOMP, cv::CHAIN_APPROX_SIMPLE, roi->tl());
   const BlobRanking blobs = rank_outer_contours(contours, hierarchy);
-  if (blobs.largest < 0 || blobs.largest_area < options_.min_area_px)
+  if (blobs.too_small(options_.min_area_px))
     return refused(std::move(det), FaceStatus::kNotFound, "largest face-coloured blob below min_area_px");
   const std::vector<cv::Point>& face = contours[blobs.largest];
   det.area_px = static_cast<int>(std::lround(blobs.largest_area));

@@ -168,7 +168,7 @@ bool ShadedFaceSegmenter::silhouette_blob() {
   const BlobRanking blobs = rank_outer_contours(contours, hierarchy);
   seg_.status = FaceStatus::kNotFound;
   seg_.reason = "largest object-coloured blob below min_area_px";
-  if (blobs.largest < 0 || blobs.largest_area < min_area_px_) return false;
+  if (blobs.too_small(min_area_px_)) return false;
   seg_.status = FaceStatus::kOccluded;
   seg_.reason = "hole in the face blob";
   const double hole_limit = std::max<double>(min_hole_px_, min_hole_fraction_ * blobs.largest_area);
@@ -262,7 +262,7 @@ bool ShadedFaceSegmenter::split_top(const RgbImageView& image) {
   const BlobRanking blobs = rank_contours(contours);
   seg_.status = FaceStatus::kNotFound;
   seg_.reason = "top face blob below min_area_px";
-  if (blobs.largest < 0 || blobs.largest_area < min_area_px_) return false;
+  if (blobs.too_small(min_area_px_)) return false;
   seg_.status = FaceStatus::kOccluded;
   seg_.reason = "top face split into several blobs";
   if (blobs.split(second_blob_fraction_, 9)) return false;
