@@ -1,6 +1,7 @@
 # common: small pieces every module shares (the user-input error mark, atomic file writes and the fd write
 # loop, the pinhole camera model, normal quantiles, the reach band, summary statistics, provenance: the
-# command line, the source commit and file hashes). Depends on Eigen only.
+# command line, the source commit and file hashes; the URDF pose conversion). Depends on Eigen only
+# (urdf_pose.h is header-only: the modules that read URDFs bring urdfdom's headers).
 add_library(vsgrasp_common STATIC atomic_file.cpp normal_quantiles.cpp pinhole_camera.cpp provenance.cpp
                                   reach_band.cpp statistics.cpp)
 target_include_directories(vsgrasp_common PUBLIC ${CMAKE_SOURCE_DIR})
