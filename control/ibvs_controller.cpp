@@ -80,7 +80,7 @@ Eigen::Matrix<double, 2 * kNumCorners, kNumArmJoints> IbvsController::image_jaco
 struct IbvsController::Features {
   Corners2d s{};
   std::array<bool, kNumCorners> use{};
-  Corners2d target_vel{};
+  Corners2d target_vel = zero_corners();  // stays 0 without a Kalman estimate (plain)
   int count() const {
     int n = 0;
     for (bool u : use) n += u ? 1 : 0;

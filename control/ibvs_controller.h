@@ -82,8 +82,10 @@ struct IbvsOutput {
   double measured_err_px = 0.0;                        // eq. (14) between the measured visible corners and s*
   Corners2d features_px{};                             // s, detector order
   Corners2d reference_px{};                            // s* matched to the detector's indices
-  Corners2d target_velocity_pxps{};     // the Kalman estimate of each corner's own image velocity (0 plain)
-  Corners2d reference_velocity_pxps{};  // ds*/dt matched to the detector's indices (set with status kOk)
+  // the Kalman estimate of each corner's own image velocity (0 plain), and ds*/dt matched to the
+  // detector's indices (set with status kOk); zero, not Eigen's uninitialised default, until set
+  Corners2d target_velocity_pxps = zero_corners();
+  Corners2d reference_velocity_pxps = zero_corners();
   std::array<int, kNumCorners> reference_order{};  // detector index matched to s* corner k
   bool order_valid = false;                        // reference_px / reference_order are set
   std::array<bool, kNumCorners> used{};
