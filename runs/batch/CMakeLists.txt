@@ -1,7 +1,7 @@
 # batch: many episodes. The worker pool, shards, the run folder (staging, lock, resume), the manifest (what
 # ran, with which build, where), the results log, the summary and the progress lines.
 vsgrasp_room(batch
-  SOURCES episode_pool.cpp shard.cpp run_folder.cpp run_output.cpp output_folder.cpp run_manifest.cpp
+  SOURCES episode_pool.cpp shard.cpp run_folder.cpp run_output.cpp output_paths.cpp folder_lock.cpp run_manifest.cpp
           results_log.cpp run_summary.cpp run_progress.cpp
   ROOMS episode controllers report scenario
   LIBS nlohmann_json::nlohmann_json)

@@ -7,7 +7,8 @@
 #include <string>
 
 #include "common/atomic_file.h"
-#include "runs/batch/output_folder.h"
+#include "runs/batch/folder_lock.h"
+#include "runs/batch/output_paths.h"
 
 namespace vsgrasp::runs {
 

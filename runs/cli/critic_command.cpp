@@ -1,5 +1,5 @@
 #include "runs/cli/critic_command.h"
-#include "runs/batch/output_folder.h"
+#include "runs/batch/output_paths.h"
 #include "runs/cli/cli_checks.h"
 
 #include "common/atomic_file.h"

@@ -6,7 +6,7 @@
 #include <memory>
 #include <utility>
 
-#include "runs/batch/output_folder.h"
+#include "runs/batch/output_paths.h"
 #include "runs/cli/cli_checks.h"
 #include "runs/report/learning_curve.h"
 #include "runs/scenario/scenario_error.h"

@@ -8,7 +8,7 @@
 #include <map>
 #include <nlohmann/json.hpp>
 
-#include "runs/batch/output_folder.h"
+#include "runs/batch/output_paths.h"
 #include "runs/batch/run_manifest.h"
 #include "runs/batch/run_output.h"
 #include "runs/batch/run_summary.h"

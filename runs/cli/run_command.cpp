@@ -13,7 +13,7 @@
 #include <optional>
 
 #include "runs/batch/episode_pool.h"
-#include "runs/batch/output_folder.h"
+#include "runs/batch/output_paths.h"
 #include "runs/batch/results_log.h"
 #include "runs/batch/run_folder.h"
 #include "runs/batch/run_manifest.h"

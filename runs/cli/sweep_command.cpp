@@ -13,7 +13,7 @@
 #include <sstream>
 
 #include "common/provenance.h"
-#include "runs/batch/output_folder.h"
+#include "runs/batch/output_paths.h"
 #include "runs/batch/run_output.h"
 #include "runs/batch/shard.h"
 #include "runs/cli/run_command.h"

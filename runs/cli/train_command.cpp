@@ -10,7 +10,8 @@
 #include <optional>
 
 #include "common/provenance.h"
-#include "runs/batch/output_folder.h"
+#include "runs/batch/folder_lock.h"
+#include "runs/batch/output_paths.h"
 #include "runs/batch/run_manifest.h"
 #include "runs/batch/run_output.h"
 #include "runs/cli/cli_checks.h"

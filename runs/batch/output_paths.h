@@ -1,5 +1,5 @@
-// Output folders the CLI is told to create or replace: the --out text made a safe path, a check that a
-// folder about to be replaced is one of ours, and a lock so that two processes never write one folder.
+// The paths a command writes, checked before anything is written: the --out text made a safe folder path, a
+// folder about to be replaced is one of ours, no output replaces an input, an output file's folder exists.
 #pragma once
 
 #include <filesystem>
@@ -37,31 +37,5 @@ void check_not_the_input(const std::filesystem::path& out, const std::string& ou
 /// creates the missing parent folders and checks the parent is writable; throws ScenarioError naming the
 /// flag, the path and the reason. Writes nothing else.
 void prepare_output_file(const std::filesystem::path& path, const std::string& flag);
-
-/// An exclusive advisory lock (flock) on a folder, held while the object lives (the fd is close-on-exec);
-/// the kernel drops it when the process dies, so a killed run's folder is free again. Movable, not
-/// copyable.
-class FolderLock {
- public:
-  FolderLock() = default;
-  FolderLock(FolderLock&& other) noexcept;
-  FolderLock& operator=(FolderLock&& other) noexcept;
-  FolderLock(const FolderLock&) = delete;
-  FolderLock& operator=(const FolderLock&) = delete;
-  ~FolderLock();
-
-  /// Locks the existing folder `dir`; throws ScenarioError ("being written by another vsgrasp process")
-  /// when another process holds it.
-  static FolderLock lock_existing(const std::filesystem::path& dir);
-  /// Creates `dir` (its parents as needed) and locks it; throws ScenarioError when it cannot be created
-  /// or when it appeared meanwhile (another process is starting the same folder).
-  static FolderLock create(const std::filesystem::path& dir);
-
-  bool held() const { return fd_ >= 0; }
-
- private:
-  explicit FolderLock(int fd) : fd_(fd) {}
-  int fd_ = -1;
-};
 
 }  // namespace vsgrasp::runs
