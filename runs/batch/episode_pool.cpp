@@ -15,10 +15,11 @@
 #include <iostream>
 #include <stdexcept>
 
+#include "common/atomic_file.h"
 #include "common/fd_write.h"
 #include "common/user_input_error.h"
 #include "runs/batch/results_log.h"
-#include "runs/batch/run_output.h"
+#include "runs/batch/run_manifest.h"
 #include "runs/report/episode_plot.h"
 #include "runs/scenario/scenario_error.h"
 #include "runs/scenario/seeding.h"
@@ -92,12 +93,7 @@ EpisodeWorker::EpisodeWorker(const EpisodeJob& job) : job_(job), renderer_(quiet
 
 EpisodeWorker::~EpisodeWorker() = default;
 
-Json EpisodeWorker::gl_info() const {
-  const auto& i = renderer_->info();
-  return {{"display", i.display},     {"egl_vendor", i.egl_vendor},   {"egl_version", i.egl_version},
-          {"gl_vendor", i.gl_vendor}, {"gl_renderer", i.gl_renderer}, {"gl_version", i.gl_version},
-          {"software", i.software},   {"summary", i.summary()}};
-}
+Json EpisodeWorker::gl_info() const { return manifest_gl(renderer_->info()); }
 
 EpisodeReport EpisodeWorker::run(int episode) {
   const std::filesystem::path dir = job_.episode_dir(episode);

@@ -5,6 +5,7 @@
 
 #include <cerrno>
 #include <cstring>
+#include <set>
 #include <stdexcept>
 
 #include "common/fd_write.h"
@@ -67,6 +68,19 @@ std::vector<std::string> recover_results(const fs::path& path, const std::vector
     begin = kept = end + 1;
   }
   if (kept < text.size()) fs::resize_file(path, kept);
+  return lines;
+}
+
+std::vector<std::string> keep_finished_episodes(const fs::path& staging,
+                                                const std::vector<int>& episode_order) {
+  std::vector<std::string> lines = recover_results(staging / "results.jsonl", episode_order);
+  const std::set<int> kept(episode_order.begin(), episode_order.begin() + static_cast<long>(lines.size()));
+  for (const auto& e : fs::directory_iterator(staging)) {
+    const std::string name = e.path().filename().string();
+    const bool episode = name.rfind("episode_", 0) == 0 && e.is_directory();
+    if ((episode && !kept.count(std::stoi(name.substr(8)))) || e.path().extension() == ".tmp")
+      fs::remove_all(e.path());
+  }
   return lines;
 }
 

@@ -35,6 +35,12 @@ class ResultsLog {
 std::vector<std::string> recover_results(const std::filesystem::path& path,
                                          const std::vector<int>& episode_order);
 
+/// What an interrupted run's folder `staging` keeps on resume: the whole lines of its results.jsonl
+/// (recover_results) and their episode folders; the folders of episodes without a line and temporary
+/// files are removed, to be redone.
+std::vector<std::string> keep_finished_episodes(const std::filesystem::path& staging,
+                                                const std::vector<int>& episode_order);
+
 /// fsync of a file or folder (best effort for folders); throws std::runtime_error naming a file it cannot
 /// open.
 void sync_path(const std::filesystem::path& path);

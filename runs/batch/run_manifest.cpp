@@ -114,7 +114,7 @@ Json make_manifest(const ManifestInputs& in) {
   j["format"] = 1;
   j["identity"] = in.identity;
   j["shard"] = {{"index", in.shard.index}, {"count", in.shard.count}};
-  j["summary_header"] = in.summary_header;
+  if (!in.summary_header.is_null()) j["summary_header"] = in.summary_header;
   j["scenario"] = in.scenario->resolved;
   j["scenario_yaml"] = scenario_yaml(*in.scenario);
   j["command_line"] = remembered_command_line();
@@ -126,6 +126,12 @@ Json make_manifest(const ManifestInputs& in) {
   j["host"] = host;
   j["start_time"] = utc_now();
   return j;
+}
+
+Json manifest_gl(const render::EglInfo& i) {
+  return {{"display", i.display},     {"egl_vendor", i.egl_vendor},   {"egl_version", i.egl_version},
+          {"gl_vendor", i.gl_vendor}, {"gl_renderer", i.gl_renderer}, {"gl_version", i.gl_version},
+          {"software", i.software},   {"summary", i.summary()}};
 }
 
 Json read_manifest(const std::filesystem::path& dir) {

@@ -12,6 +12,7 @@
 #include "runs/batch/shard.h"
 #include "runs/scenario/run_options.h"
 #include "runs/scenario/scenario.h"
+#include "sim/render/egl_context.h"
 
 namespace vsgrasp::runs {
 
@@ -36,13 +37,16 @@ std::vector<std::string> scenario_differences(const nlohmann::ordered_json& a, c
 
 struct ManifestInputs {
   nlohmann::ordered_json identity;
-  nlohmann::ordered_json summary_header;  // runs/run_summary.h
+  nlohmann::ordered_json summary_header;  // runs/run_summary.h; null: none (a training)
   Shard shard;
   const Scenario* scenario = nullptr;
   int jobs = 1;
-  nlohmann::ordered_json gl;  // EpisodePool::gl_info()
+  nlohmann::ordered_json gl;  // EpisodePool::gl_info(), manifest_gl()
 };
 nlohmann::ordered_json make_manifest(const ManifestInputs& inputs);
+
+/// The GL renderer a manifest records: display, EGL and GL vendor, renderer and version, software or not.
+nlohmann::ordered_json manifest_gl(const render::EglInfo& info);
 
 /// Library versions (Bullet, urdfdom, OpenCV, Eigen, fuzzylite, yaml-cpp) and the compiler.
 nlohmann::ordered_json library_versions();

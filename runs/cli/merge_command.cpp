@@ -8,9 +8,10 @@
 #include <map>
 #include <nlohmann/json.hpp>
 
+#include "common/atomic_file.h"
 #include "runs/batch/output_paths.h"
+#include "runs/batch/run_folder.h"
 #include "runs/batch/run_manifest.h"
-#include "runs/batch/run_output.h"
 #include "runs/batch/run_summary.h"
 #include "runs/scenario/scenario_error.h"
 
@@ -145,8 +146,8 @@ void merge_shards(const std::string& out_text, const std::vector<std::string>& d
   }
   check_shards(shards);
   const std::vector<std::string> lines = merged_lines(shards);
-  RunOutput output(out, overwrite);
-  output.begin();
+  RunFolder output = RunFolder::fresh(out, overwrite);
+  output.create();
   Json manifest = shards.front().manifest;
   manifest["shard"] = {{"index", 0}, {"count", 1}};
   manifest.erase("resumes");

@@ -12,12 +12,12 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 
+#include "common/atomic_file.h"
 #include "runs/batch/episode_pool.h"
 #include "runs/batch/output_paths.h"
 #include "runs/batch/results_log.h"
 #include "runs/batch/run_folder.h"
 #include "runs/batch/run_manifest.h"
-#include "runs/batch/run_output.h"
 #include "runs/batch/run_progress.h"
 #include "runs/batch/run_summary.h"
 #include "runs/cli/cli_checks.h"
@@ -44,6 +44,8 @@ struct PreparedRun {
   std::vector<int> episodes;  // this shard's, in run order
   Json identity, header;
   std::string out;
+
+  FolderConfiguration configuration() const { return {identity, shard, scenario.resolved}; }
 };
 
 // `warn`: print the scenario's warnings (once per batch: not in sweep's pre-check of its points)
@@ -104,21 +106,23 @@ void print_timing(const Json& timing, const Json& parts) {
 std::string check_run_request(const RunRequest& args, bool check_folder) {
   const PreparedRun p = prepare(args, false);
   if (check_folder)
-    check_run_folder(p.out, args.overwrite, !args.resume_dir.empty(), p.identity, p.shard,
-                     p.scenario.resolved);
+    check_run_folder({p.out, args.overwrite, !args.resume_dir.empty()}, run_kind(), p.configuration());
   return p.identity["scenario_hash"].get<std::string>();
 }
 
 Json run_batch(const RunRequest& args) {
   PreparedRun p = prepare(args, true);
-  RunFolder folder = open_run_folder(p.out, args.overwrite, !args.resume_dir.empty(), p.identity, p.shard,
-                                     p.scenario.resolved, p.episodes);
-  if (folder.already_complete) {
+  RunFolder folder =
+      open_run_folder({p.out, args.overwrite, !args.resume_dir.empty()}, run_kind(), p.configuration());
+  if (folder.state() == RunFolder::State::kComplete) {
     std::cerr << "vsgrasp: " << p.out << " already holds this run, complete; nothing to do\n";
     std::ifstream in(fs::path(p.out) / "summary.json");
     return Json::parse(in);
   }
-  std::vector<int> remaining(p.episodes.begin() + static_cast<long>(folder.lines.size()), p.episodes.end());
+  std::vector<std::string> lines;  // results.jsonl, in the run's episode order
+  if (folder.state() == RunFolder::State::kResumed)
+    lines = keep_finished_episodes(folder.staging_dir(), p.episodes);
+  std::vector<int> remaining(p.episodes.begin() + static_cast<long>(lines.size()), p.episodes.end());
   const int jobs =
       std::min<int>(args.jobs == 0 ? usable_cores() : args.jobs, std::max<std::size_t>(1, remaining.size()));
 
@@ -128,14 +132,13 @@ Json run_batch(const RunRequest& args) {
   job.base_seed = args.seed;
   job.urdf_path = args.urdf_path;
   job.controller_batch = &p.controller_batch;
-  job.episode_dir = [&folder](int e) { return folder.output.episode_dir(e); };
+  job.episode_dir = [&folder](int e) { return folder.episode_dir(e); };
   // the EGL contexts (one per worker); throws render::EglError (what to install or set) if none works
   EpisodePool pool(job, jobs);
   if (!args.quiet) std::cerr << "[render] " << pool.gl_info().value("summary", std::string()) << "\n";
-  folder.write_manifest({p.identity, p.header, p.shard, &p.scenario, jobs, pool.gl_info()});
+  folder.write_manifest({p.identity, p.header, p.shard, &p.scenario, jobs, pool.gl_info()}, lines.size());
 
-  ResultsLog log(folder.output.staging_dir() / "results.jsonl");
-  std::vector<std::string> lines = folder.lines;
+  ResultsLog log(folder.staging_dir() / "results.jsonl");
   int successes = 0;
   for (const auto& l : lines) successes += Json::parse(l).value("success", false);
   RunProgress progress(static_cast<int>(p.episodes.size()), static_cast<int>(lines.size()), successes,
@@ -166,7 +169,7 @@ Json run_batch(const RunRequest& args) {
   std::vector<Json> results;
   for (const auto& l : lines) results.push_back(Json::parse(l));
   const Json summary = summarise(p.header, results);
-  write_file_atomically(folder.output.staging_dir() / "summary.json", summary.dump(2) + "\n");
+  write_file_atomically(folder.staging_dir() / "summary.json", summary.dump(2) + "\n");
   Json timing;
   timing["wall_s"] = wall_s;
   timing["episodes_run"] = static_cast<int>(remaining.size());
@@ -175,13 +178,13 @@ Json run_batch(const RunRequest& args) {
   parts.erase("real_time_factor");
   timing["episodes_total"] = parts;
   timing["camera"] = {{"width", p.scenario.camera.width}, {"height", p.scenario.camera.height}};
-  write_file_atomically(folder.output.staging_dir() / "timing.json", timing.dump(2) + "\n");
-  folder.output.commit();
+  write_file_atomically(folder.staging_dir() / "timing.json", timing.dump(2) + "\n");
+  folder.commit();
   if (!args.quiet) print_timing(timing, parts);
   std::cerr << "vsgrasp: " << summary["successes"] << "/" << summary["episodes"] << " grasped ("
             << p.scenario.name << ", " << args.options.controller
             << (p.shard.count > 1 ? ", shard " + to_string(p.shard) : "") << ") -> "
-            << folder.output.final_dir().string() << "\n";
+            << folder.final_dir().string() << "\n";
   return summary;
 }
 

@@ -12,9 +12,9 @@
 #include <set>
 #include <sstream>
 
+#include "common/atomic_file.h"
 #include "common/provenance.h"
 #include "runs/batch/output_paths.h"
-#include "runs/batch/run_output.h"
 #include "runs/batch/shard.h"
 #include "runs/cli/run_command.h"
 #include "runs/controllers/controller_registry.h"

@@ -1,0 +1,108 @@
+#include "runs/batch/training_checkpoint.h"
+
+#include <cstdio>
+#include <fstream>
+#include <stdexcept>
+#include <utility>
+
+#include "common/atomic_file.h"
+#include "runs/scenario/scenario_error.h"
+
+namespace vsgrasp::runs {
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr const char* kCurve = "learning_curve.csv";
+constexpr const char* kResults = "results.jsonl";
+
+void append_and_sync(const fs::path& path, const std::string& text) {
+  std::FILE* f = std::fopen(path.c_str(), "ab");
+  if (!f) throw std::runtime_error("cannot append to " + path.string());
+  const bool ok = std::fwrite(text.data(), 1, text.size(), f) == text.size() && std::fflush(f) == 0;
+  std::fclose(f);
+  if (!ok) throw std::runtime_error("cannot append to " + path.string());
+}
+
+}  // namespace
+
+TrainingCheckpoint::TrainingCheckpoint(fs::path dir, const FolderConfiguration& configuration)
+    : dir_(std::move(dir)), identity_(configuration.identity), scenario_(configuration.scenario) {}
+
+TrainingCheckpoint TrainingCheckpoint::start(RunFolder& folder, const FolderConfiguration& configuration,
+                                             const std::string& curve_header) {
+  folder.create();
+  TrainingCheckpoint c(folder.staging_dir(), configuration);
+  fs::create_directories(c.dir_ / "checkpoints");
+  append_and_sync(c.dir_ / kCurve, curve_header);
+  append_and_sync(c.dir_ / kResults, "");
+  c.write_state();
+  return c;
+}
+
+TrainingCheckpoint TrainingCheckpoint::resume(const RunFolder& folder,
+                                              const FolderConfiguration& configuration, int episodes) {
+  TrainingCheckpoint c(folder.staging_dir(), configuration);
+  const fs::path state_file = c.dir_ / training_kind().record;
+  const auto st = nlohmann::ordered_json::parse(std::ifstream(state_file));
+  c.next_episode_ = st.value("next_episode", -1);
+  if (c.next_episode_ < 0 || c.next_episode_ > episodes)
+    throw ScenarioError("--resume: " + state_file.string() + ": next_episode " +
+                        std::to_string(c.next_episode_) + " is outside 0.." + std::to_string(episodes) +
+                        " (a damaged checkpoint)");
+  c.wall_s_ = st["wall_s"].get<double>();
+  // the two files may hold a partly appended episode beyond the recorded lengths, never less
+  for (const auto& [file, key] : {std::pair{kCurve, "curve_bytes"}, std::pair{kResults, "results_bytes"}}) {
+    const std::uintmax_t recorded = st[key].get<std::uintmax_t>();
+    if (!fs::exists(c.dir_ / file) || fs::file_size(c.dir_ / file) < recorded)
+      throw ScenarioError("--resume: " + (c.dir_ / file).string() +
+                          " is shorter than the checkpoint recorded (" + std::to_string(recorded) +
+                          " bytes): the checkpoint is damaged; start afresh with --overwrite");
+  }
+  fs::resize_file(c.dir_ / kCurve, st["curve_bytes"].get<std::uintmax_t>());
+  fs::resize_file(c.dir_ / kResults, st["results_bytes"].get<std::uintmax_t>());
+  c.weights_file_ = st["weights_file"].get<std::string>();
+  return c;
+}
+
+fs::path TrainingCheckpoint::weights_path() const {
+  return weights_file_.empty() ? fs::path() : dir_ / weights_file_;
+}
+
+fs::path TrainingCheckpoint::curve_path() const { return dir_ / kCurve; }
+
+void TrainingCheckpoint::record_episode(int episode, const std::string& curve_rows,
+                                        const std::string& result_line,
+                                        const std::function<void(const fs::path&)>& save_weights,
+                                        double wall_s) {
+  append_and_sync(dir_ / kCurve, curve_rows);
+  append_and_sync(dir_ / kResults, result_line);
+  char name[64];
+  std::snprintf(name, sizeof name, "checkpoints/after_episode_%04d.weights", episode);
+  save_weights(dir_ / name);
+  const std::string previous = weights_file_;
+  next_episode_ = episode + 1;
+  weights_file_ = name;
+  wall_s_ = wall_s;
+  write_state();
+  if (!previous.empty() && previous != weights_file_) fs::remove(dir_ / previous);
+}
+
+void TrainingCheckpoint::finish() {
+  fs::remove(dir_ / training_kind().record);
+  fs::remove_all(dir_ / "checkpoints");
+}
+
+void TrainingCheckpoint::write_state() {
+  nlohmann::ordered_json st;
+  st["identity"] = identity_;
+  st["scenario_resolved"] = scenario_;  // names the keys of a different scenario_resolved_hash
+  st["next_episode"] = next_episode_;
+  st["curve_bytes"] = fs::file_size(dir_ / kCurve);
+  st["results_bytes"] = fs::file_size(dir_ / kResults);
+  st["weights_file"] = weights_file_;
+  st["wall_s"] = wall_s_;
+  write_file_atomically(dir_ / training_kind().record, st.dump(2) + "\n");
+}
+
+}  // namespace vsgrasp::runs
