@@ -9,7 +9,6 @@
 #include "runs/cli/cli_checks.h"
 #include "runs/controllers/arm_checks.h"
 #include "runs/scenario/scenario_overrides.h"
-#include "runs/scenario/scenario_warnings.h"
 #include "runs/scenario/scenario_yaml.h"
 
 namespace vsgrasp::runs {
@@ -33,9 +32,8 @@ void add_config_command(CLI::App& app) {
   cmd->callback([args] {
     std::vector<ScenarioOverride> overrides;
     for (const auto& s : args->sets) overrides.push_back(parse_override(s));
-    const Scenario scenario = load_scenario(args->file, overrides);
-    check_scenario_against_arm(scenario, args->urdf);  // what run refuses, config refuses
-    warn_about(scenario);
+    // what run refuses, config refuses
+    const Scenario scenario = load_checked_scenario(args->file, overrides, args->urdf, true);
     const TopDownReach reach =
         top_down_reach(scenario, args->urdf.empty() ? control::ArmKinematics::rvm2()
                                                     : control::ArmKinematics::from_urdf_file(args->urdf));

@@ -27,7 +27,6 @@
 #include "runs/report/video_writer.h"
 #include "runs/scenario/episode_setup.h"
 #include "runs/scenario/scenario_overrides.h"
-#include "runs/scenario/scenario_warnings.h"
 #include "runs/scenario/seeding.h"
 
 namespace vsgrasp::runs {
@@ -54,12 +53,9 @@ PreparedRun prepare(const RunRequest& args, bool warn) {
   std::vector<ScenarioOverride> overrides;
   for (const auto& s : args.sets) overrides.push_back(parse_override(s));
   if (args.speed_mps >= 0) overrides.push_back({"motion.speed_mps", Json(args.speed_mps).dump()});
-  p.scenario = load_scenario(args.scenario_file, overrides);
-  if (warn) warn_about(p.scenario);
+  p.scenario = load_checked_scenario(args.scenario_file, overrides, args.urdf_path, warn);
   const ControllerKind& kind = controller_kind(args.options.controller);
   if (args.options.video) find_video_encoder();  // now, not after the first episode (exit 1 if missing)
-  // a bad URDF throws UrdfError / KinematicsError naming the file and the problem
-  check_scenario_against_arm(p.scenario, args.urdf_path);
   check_learner_flags(kind, args.options);
   if (kind.prepare_batch) p.controller_batch = kind.prepare_batch(p.scenario, args.options, args.seed);
   const std::string resume =

@@ -25,7 +25,6 @@
 #include "runs/scenario/scenario.h"
 #include "runs/scenario/scenario_error.h"
 #include "runs/scenario/scenario_overrides.h"
-#include "runs/scenario/scenario_warnings.h"
 #include "runs/scenario/scenario_yaml.h"
 #include "runs/scenario/seeding.h"
 #include "sim/render/renderer.h"
@@ -94,10 +93,7 @@ Training prepare_training(const TrainArgs& args) {
   Training t;
   std::vector<ScenarioOverride> overrides;
   for (const auto& s : args.sets) overrides.push_back(parse_override(s));
-  t.scenario = load_scenario(args.scenario_file, overrides);
-  validate(t.scenario);
-  warn_about(t.scenario);
-  check_scenario_against_arm(t.scenario, "");
+  t.scenario = load_checked_scenario(args.scenario_file, overrides, "", true);
   t.options.controller = "firl";
   t.options.rule = args.rule;
   t.options.write_trajectory = false;

@@ -10,6 +10,7 @@
 #include "control/top_down_ik.h"
 #include "runs/controllers/ibvs_episode_controller.h"
 #include "runs/scenario/scenario_error.h"
+#include "runs/scenario/scenario_warnings.h"
 #include "sim/urdf_model.h"
 #include "sim/world_config.h"
 
@@ -219,6 +220,14 @@ void check_scenario_against_arm(const Scenario& scenario, const std::string& urd
   check_reach_band(scenario, arm, path);
   check_reference_view(scenario, arm);
   check_home_pose(scenario, arm, path);
+}
+
+Scenario load_checked_scenario(const std::string& file, const std::vector<ScenarioOverride>& overrides,
+                               const std::string& urdf_path, bool warn) {
+  Scenario scenario = load_scenario(file, overrides);
+  if (warn) warn_about(scenario);
+  check_scenario_against_arm(scenario, urdf_path);
+  return scenario;
 }
 
 }  // namespace vsgrasp::runs

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "control/arm_kinematics.h"
 #include "runs/scenario/scenario.h"
@@ -28,5 +29,12 @@ TopDownReach top_down_reach(const Scenario& scenario, const control::ArmKinemati
 /// - a camera that cannot see the whole top face from the pre-grasp or the lowest visual height (the
 ///   servo's reference s* would leave the image).
 void check_scenario_against_arm(const Scenario& scenario, const std::string& urdf_path);
+
+/// What `run`, `sweep`, `train` and `config` load: the scenario of `file` (empty: the built-in one) with
+/// `overrides` applied, validated, its warnings printed when `warn`, and checked against the arm of
+/// `urdf_path` (check_scenario_against_arm). Throws ScenarioError, or UrdfError / KinematicsError for a
+/// bad URDF, naming the file and the problem.
+Scenario load_checked_scenario(const std::string& file, const std::vector<ScenarioOverride>& overrides,
+                               const std::string& urdf_path, bool warn);
 
 }  // namespace vsgrasp::runs
