@@ -2,7 +2,6 @@
 
 #include <chrono>
 #include <cstdio>
-#include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <memory>
@@ -28,7 +27,6 @@
 #include "runs/scenario/scenario_yaml.h"
 #include "runs/scenario/seeding.h"
 #include "sim/render/renderer.h"
-#include "sim/urdf_model.h"
 
 namespace vsgrasp::runs {
 namespace {
