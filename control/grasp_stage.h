@@ -30,6 +30,7 @@
 #include "control/controller_input.h"
 #include "control/face_geometry.h"
 #include "control/grasp_phase.h"
+#include "control/grasp_settings.h"
 #include "control/ibvs_controller.h"
 #include "control/pregrasp.h"
 #include "control/servo_law.h"
@@ -54,26 +55,16 @@ std::string to_string(GraspStageStep s);
 enum class GraspFailure { kNone, kTargetLost, kUnreachable, kJointLimit, kLearnerDiverged };
 std::string to_string(GraspFailure f);
 
-struct GraspStageConfig {
-  // geometry of the grasp (scenario grasp.*)
-  double approach_height_m = 0.10;  // TCP above the top face at the pre-grasp (s* height)
-  double descend_speed_mps = 0.05;
-  double lift_m = 0.05;
+/// The grasp's motion (scenario grasp.*) and the thresholds (scenario controller.*) from
+/// control/grasp_settings.h, then the stage's own settings.
+struct GraspStageConfig : GraspMotion, StageThresholds {
+  // geometry of the grasp
   double lift_speed_mps = 0.05;
-  double hold_s = 2.0;
-  double close_time_s = 1.0;        // jaws closing before the lift
   double tip_clearance_m = 0.005;   // fingertips this far above the support at the grasp
   double tcp_above_tips_m = 0.010;  // assets/rvm2: TCP 0.170 m, fingertips 0.180 m from the flange
-  // thresholds (scenario controller.*)
-  double align_err_px = 3.0;          // track -> descend when eq. (14) stays below this ...
-  int align_frames = 10;              // ... for this many frames in a row
-  double coarse_to_track_px = 40.0;   // coarse -> track when eq. (14) falls below this
-  double visual_min_height_m = 0.02;  // IBVS descent down to this TCP height above the face
-  double target_lost_s = 1.0;         // no face this long before the descent: target_lost
-  double search_timeout_s = 15.0;     // no face found this long: target_lost
-  double unreachable_s = 0.5;         // no IK solution for the pre-grasp this long: unreachable/joint_limit
-  double velocity_window_s = 0.3;     // cube velocity from a line fit over this much of the face track
-  double lead_s = 0.06;               // position targets look this far ahead on the estimated motion
+  // thresholds
+  double unreachable_s = 0.5;      // no IK solution for the pre-grasp this long: unreachable/joint_limit
+  double velocity_window_s = 0.3;  // cube velocity from a line fit over this much of the face track
   // survey pose of the search: TCP radius and height, waist sweep centre, amplitude and rate (the sweep
   // covers centre +- amplitude; runs/ibvs_episode_controller.cpp sets them from the scenario's workspace)
   double search_radius_m = 0.50;

@@ -51,18 +51,8 @@ control::CubeModel cube_model(const Scenario& s) {
 
 control::GraspStageConfig grasp_stage_config(const Scenario& s) {
   control::GraspStageConfig g;
-  g.approach_height_m = s.grasp.approach_height_m;
-  g.descend_speed_mps = s.grasp.descend_speed_mps;
-  g.lift_m = s.grasp.lift_m;
-  g.hold_s = s.grasp.hold_s;
-  g.close_time_s = s.grasp.close_time_s;
-  g.align_err_px = s.controller.align_err_px;
-  g.align_frames = s.controller.align_frames;
-  g.coarse_to_track_px = s.controller.coarse_to_track_px;
-  g.visual_min_height_m = s.controller.visual_min_height_m;
-  g.target_lost_s = s.controller.target_lost_s;
-  g.search_timeout_s = s.controller.search_timeout_s;
-  g.lead_s = s.controller.lead_s;
+  static_cast<control::GraspMotion&>(g) = s.grasp;  // the motion part of grasp.* (not the squeeze)
+  static_cast<control::StageThresholds&>(g) = s.controller;
   // the face plane the search assumes before its first full estimate: the set-up's support (table top +
   // tray thickness, the defaults runs/episode_runner.cpp keeps) + the cube height - known set-up, no
   // measurement of this episode

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "common/reach_band.h"
+#include "control/grasp_settings.h"
 #include "runs/scenario/yaml_reader.h"
 #include "sim/render/scene.h"
 #include "sim/sensor/sensor_spec.h"
@@ -108,13 +109,10 @@ struct PerceptionSpec {
   std::string method = "model";
 };
 
-struct GraspSpec {
-  double approach_height_m = 0.10;  // TCP above the cube top before descending
-  double descend_speed_mps = 0.05;
-  double lift_m = 0.05;
-  double hold_s = 2.0;
+/// grasp.*: the grasp's motion (approach height, descent speed, lift, hold, close time;
+/// control/grasp_settings.h) and the jaws' squeeze.
+struct GraspSpec : control::GraspMotion {
   double close_force_n = 15.0;
-  double close_time_s = 1.0;  // time allowed for the jaws to close
 };
 
 struct JudgeSpec {
@@ -146,19 +144,13 @@ struct FirlSpec {
 };
 
 /// The closed-loop controllers' settings (`controller:`; IBVS and its grasp stage). The oracle ignores them.
-struct ControllerSpec {
+/// The grasp stage's thresholds (align_err_px, align_frames, coarse_to_track_px, visual_min_height_m,
+/// target_lost_s, search_timeout_s, lead_s; control/grasp_settings.h), then the rest.
+struct ControllerSpec : control::StageThresholds {
   std::string variant = "feedforward";  // plain | kalman | feedforward (IBVS law, docs/control.md)
   double gain_per_s = 5.0;              // lambda
   std::string depth_mode = "plane";     // plane | apparent_size | reference
   double speed_fraction = 1.0;          // saturation at this fraction of Table 1
-  // grasp stage
-  double align_err_px = 3.0;          // track -> descend when eq. (14) stays below this ...
-  int align_frames = 10;              // ... for this many frames in a row
-  double coarse_to_track_px = 40.0;   // position-based approach -> IBVS below this error
-  double visual_min_height_m = 0.02;  // IBVS descent down to this TCP height above the face
-  double target_lost_s = 1.0;         // face unseen this long before the descent: target_lost
-  double search_timeout_s = 15.0;     // no face found this long: target_lost
-  double lead_s = 0.06;               // look-ahead of the position targets on the estimated motion
   // Kalman filter (perception::KalmanConfig)
   double kalman_process_std_pxps2 = 2.0;
   double kalman_measurement_std_px = 0.5;
