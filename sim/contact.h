@@ -24,6 +24,13 @@ struct Contact {
   double distance_m = 0;
   Eigen::Vector3d point_on_a_m = Eigen::Vector3d::Zero();  // world
   Eigen::Vector3d point_on_b_m = Eigen::Vector3d::Zero();  // world
+  /// Friction force on A [N], world: the applied lateral impulses of the last solve / dt along the
+  /// solver's friction directions (one or two rows per point, docs/design.md §5).
+  Eigen::Vector3d friction_force_n = Eigen::Vector3d::Zero();
+  /// The solver's first friction direction (unit, world, orthogonal to the normal).
+  Eigen::Vector3d friction_dir1 = Eigen::Vector3d::UnitX();
+  /// Combined friction coefficient of the pair (Bullet: the product of the two bodies' coefficients).
+  double friction_coefficient = 0;
 };
 
 /// Aggregate of the contact points between two bodies that lie within max_distance_m.

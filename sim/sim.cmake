@@ -16,6 +16,10 @@ target_include_directories(vsgrasp_sim SYSTEM PRIVATE ${TINYXML_INCLUDE_DIR})
 target_link_libraries(vsgrasp_sim PUBLIC Eigen3::Eigen vsgrasp_render PRIVATE PkgConfig::BULLET PkgConfig::URDFDOM
                                                                 ${TINYXML_LIBRARY})
 
+# the grip rig (sim/test/grip_rig.h): shared by the grip tests and tests/bench/grip_slip
+add_library(vsgrasp_grip_rig STATIC ${CMAKE_CURRENT_LIST_DIR}/test/grip_rig.cpp)
+target_link_libraries(vsgrasp_grip_rig PUBLIC vsgrasp_sim)
+
 vsgrasp_add_unit_tests(sim_tests
   LIBS vsgrasp_sim
   SOURCES

@@ -101,6 +101,8 @@ struct World::Impl {
   std::vector<JointLimits> arm_limits;
   std::string finger_names[2];
   double tray_z = 0;
+  btVector3 cube_force{0, 0, 0};  // external force on the cube [N] (diagnostics)
+  btMultiBodyConstraint* gear = nullptr;
 
   Impl(const WorldConfig& c, const RobotModel& r) : cfg(c), robot(r) {}
   ~Impl();
@@ -307,6 +309,7 @@ void World::Impl::add_joints() {
   gear->setGearRatio(-1);
   gear->setErp(kGearErp);
   gear->setMaxAppliedImpulse(kGearMaxForceN * dt);
+  this->gear = gear.get();
   world->addMultiBodyConstraint(gear.get());
   constraints.push_back(std::move(gear));
 
@@ -317,7 +320,8 @@ void World::Impl::add_joints() {
     const GripperConfig& g = cfg.gripper;
     c->setFriction(g.pad_friction);
     c->setSpinningFriction(g.pad_spinning_friction);
-    c->setContactStiffnessAndDamping(g.pad_contact_stiffness, g.pad_contact_damping);
+    if (g.pad_contact_stiffness > 0)
+      c->setContactStiffnessAndDamping(g.pad_contact_stiffness, g.pad_contact_damping);
     c->setCollisionFlags(c->getCollisionFlags() | btCollisionObject::CF_HAS_FRICTION_ANCHOR);
   }
 
@@ -393,6 +397,7 @@ void World::step() {
     j.motor->setVelocityTarget(j.ref.qd_ref(), 1.0);
     if (j.damping > 0) mb.addJointTorque(j.k, -j.damping * mb.getJointVel(j.k));
   }
+  if (!w.cube_force.isZero()) w.cube->applyCentralForce(w.cube_force);
   w.world->stepSimulation(w.dt, 0, w.dt);
   w.t = static_cast<double>(++w.steps) * w.dt;
   w.check_divergence();
@@ -530,6 +535,11 @@ std::vector<Contact> World::contacts() const {
       c.distance_m = p.getDistance();
       c.point_on_a_m = to_eigen(p.getPositionWorldOnA());
       c.point_on_b_m = to_eigen(p.getPositionWorldOnB());
+      c.friction_force_n = to_eigen(p.m_lateralFrictionDir1 * p.m_appliedImpulseLateral1 +
+                                    p.m_lateralFrictionDir2 * p.m_appliedImpulseLateral2) *
+                           inv_dt;
+      c.friction_dir1 = to_eigen(p.m_lateralFrictionDir1);
+      c.friction_coefficient = p.m_combinedFriction;
       out.push_back(std::move(c));
     }
   }
@@ -545,6 +555,7 @@ std::vector<Contact> World::contacts_between(const std::string& a, const std::st
       std::swap(c.body_a, c.body_b);
       std::swap(c.point_on_a_m, c.point_on_b_m);
       c.normal_on_b = -c.normal_on_b;
+      c.friction_force_n = -c.friction_force_n;  // now the force on the new A
       out.push_back(std::move(c));
     }
   }
@@ -563,6 +574,56 @@ std::vector<Contact> World::cube_support_contacts() const {
   }
   return out;
 }
+
+SolverSettings World::solver_settings() const {
+  const btContactSolverInfo& i = impl_->world->getSolverInfo();
+  SolverSettings s;
+  s.iterations = i.m_numIterations;
+  s.erp = i.m_erp;
+  s.erp2 = i.m_erp2;
+  s.friction_erp = i.m_frictionERP;
+  s.global_cfm = i.m_globalCfm;
+  s.friction_cfm = i.m_frictionCFM;
+  s.split_impulse = i.m_splitImpulse != 0;
+  s.split_impulse_threshold_m = i.m_splitImpulsePenetrationThreshold;
+  s.warmstarting = (i.m_solverMode & SOLVER_USE_WARMSTARTING) != 0;
+  s.articulated_warmstarting = (i.m_solverMode & SOLVER_USE_ARTICULATED_WARMSTARTING) != 0;
+  s.warmstarting_factor = i.m_warmstartingFactor;
+  s.articulated_warmstarting_factor = i.m_articulatedWarmstartingFactor;
+  s.two_friction_directions = (i.m_solverMode & SOLVER_USE_2_FRICTION_DIRECTIONS) != 0;
+  s.cone_friction =
+      s.two_friction_directions && (i.m_solverMode & SOLVER_DISABLE_IMPLICIT_CONE_FRICTION) == 0;
+  s.solver_mode = i.m_solverMode;
+  return s;
+}
+
+GripperDrive World::gripper_drive() const {
+  const Impl& w = *impl_;
+  btMultiBody& mb = *w.arm.body;
+  const double inv_dt = 1.0 / w.dt;
+  GripperDrive d;
+  for (int f = 0; f < 2; ++f) {
+    const Joint& j = w.joints[static_cast<size_t>(5 + f)];
+    d.motor_force_n[f] = j.motor->getAppliedImpulse(0) * inv_dt;
+    d.damping_force_n[f] = -j.damping * mb.getJointVel(j.k);
+    const double q = mb.getJointPos(j.k);
+    for (const auto& lim : w.arm.limits) {
+      if (lim->getLinkA() != j.k) continue;
+      // row 0 pushes the joint up from its lower bound, row 1 down from its upper bound; a row is only
+      // solved while the joint is at or beyond that bound
+      if (q <= j.limits.lower) d.limit_force_n[f] += lim->getAppliedImpulse(0) * inv_dt;
+      if (q >= j.limits.upper) d.limit_force_n[f] -= lim->getAppliedImpulse(1) * inv_dt;
+    }
+  }
+  if (w.gear) {
+    const double g = w.gear->getAppliedImpulse(0) * inv_dt;  // row: qd_left - qd_right
+    d.gear_force_n[0] = g;
+    d.gear_force_n[1] = -g;
+  }
+  return d;
+}
+
+void World::set_cube_external_force(const Eigen::Vector3d& force_n) { impl_->cube_force = to_bt(force_n); }
 
 render::Scene World::visual_scene() const {
   const Impl& w = *impl_;

@@ -21,6 +21,32 @@ namespace vsgrasp::sim {
 
 enum class Finger { kLeft, kRight };
 
+/// The constraint solver's settings (Bullet's btContactSolverInfo), as the world steps with them.
+struct SolverSettings {
+  int iterations = 0;
+  double erp = 0, erp2 = 0;  // position correction of rigid and multibody contacts
+  double friction_erp = 0;   // position correction of friction anchors
+  double global_cfm = 0, friction_cfm = 0;
+  bool split_impulse = false;
+  double split_impulse_threshold_m = 0;
+  bool warmstarting = false, articulated_warmstarting = false;
+  double warmstarting_factor = 0, articulated_warmstarting_factor = 0;
+  /// Two friction rows per contact point; without it one row only (see docs/design.md §5).
+  bool two_friction_directions = false;
+  /// Multibody contacts with two rows: one coupled cone |f| <= mu N (true) or two separate boxes.
+  bool cone_friction = false;
+  int solver_mode = 0;  // the raw SOLVER_* bit mask
+};
+
+/// What drove the jaws in the last step [N]: the constraint impulses / dt along each finger's joint
+/// coordinate (positive = opening).
+struct GripperDrive {
+  double motor_force_n[2] = {0, 0};    // finger motors, left and right
+  double gear_force_n[2] = {0, 0};     // the gear constraint's share on each finger
+  double limit_force_n[2] = {0, 0};    // the joint-limit constraints (0 where the joint is inside its range)
+  double damping_force_n[2] = {0, 0};  // the explicit joint damping -b qd
+};
+
 /// One episode's physics world. Owns every Bullet object (RAII), is non-copyable, and is meant to be
 /// rebuilt per episode (docs/design.md §3): two fresh worlds given the same config and the same
 /// command sequence produce bit-identical states.
@@ -113,6 +139,12 @@ class World {
   std::vector<Contact> cube_finger_contacts(Finger f) const;
   /// The cube's contacts with its supports (tray, table, ground), oriented with body_a == "cube".
   std::vector<Contact> cube_support_contacts() const;
+
+  // --- diagnostics (tests, benches) --------------------------------------------------------------
+  SolverSettings solver_settings() const;
+  GripperDrive gripper_drive() const;
+  /// A constant force [N], world, on the cube's centre at every step until changed (0 = none).
+  void set_cube_external_force(const Eigen::Vector3d& force_n);
 
   // --- rendering, model ------------------------------------------------------------------------
   /// Every visual primitive with its world pose and colour: URDF <visual>s (box, cylinder; spheres

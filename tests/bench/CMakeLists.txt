@@ -17,6 +17,8 @@ add_executable(bench_rtrl bench_rtrl.cpp)
 target_link_libraries(bench_rtrl PRIVATE vsgrasp_bench_rtrl)
 add_executable(bench_physics bench_physics.cpp)
 target_link_libraries(bench_physics PRIVATE vsgrasp_bench_physics)
+add_executable(grip_slip grip_slip.cpp)
+target_link_libraries(grip_slip PRIVATE vsgrasp_grip_rig)
 add_executable(bench_render bench_render.cpp)
 target_link_libraries(bench_render PRIVATE vsgrasp_bench_gl vsgrasp_perception)
 
