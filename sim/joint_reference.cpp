@@ -9,11 +9,15 @@ void JointReference::reset(double q) {
   target_ = q;
   q_ref_ = q;
   qd_ref_ = 0;
+  interval_steps_ = 1;
+  steps_done_ = 0;
 }
 
-void JointReference::command_position(double q_target) {
+void JointReference::command_position(double q_target, int interval_steps) {
   mode_ = Mode::kPosition;
   target_ = q_target;
+  interval_steps_ = std::max(1, interval_steps);
+  steps_done_ = 0;
 }
 
 void JointReference::command_velocity(double qd) {
@@ -26,7 +30,10 @@ void JointReference::advance(const JointLimits& lim, double q, double dt, double
   double v = 0;
   if (mode_ == Mode::kPosition) {
     const double goal = lim.limited ? std::clamp(target_, lim.lower, lim.upper) : target_;
-    v = std::clamp((goal - q_ref_) / dt, -vmax, vmax);
+    // linear interpolation toward the target over what is left of its interval
+    const int left = std::max(1, interval_steps_ - steps_done_);
+    if (steps_done_ < interval_steps_) ++steps_done_;
+    v = std::clamp((goal - q_ref_) / (left * dt), -vmax, vmax);
   } else {
     v = std::clamp(target_, -vmax, vmax);
     if (lim.limited) {

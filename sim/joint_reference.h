@@ -17,15 +17,18 @@ class JointReference {
 
   /// Holds position q from now on (reference q, speed 0). Used at start and after a teleport.
   void reset(double q);
-  /// Move to q_target (clamped to the range) at no more than max_speed.
-  void command_position(double q_target);
+  /// Move to q_target (clamped to the range) at no more than max_speed, evenly over interval_steps
+  /// steps (the time until the next target is due): a stream of targets sent every few steps becomes
+  /// a continuous motion rather than one jump per target. 1 = reach it in one step where the speed allows.
+  void command_position(double q_target, int interval_steps = 1);
   /// Move at qd (clamped to +-max_speed, and tapered to 0 toward a limit in advance()).
   void command_velocity(double qd);
 
   /// One step of length dt [s] given the measured position q. Position mode: qd_ref = clamp((target -
-  /// q_ref)/dt, +-max_speed). Velocity mode: qd_ref = the clamped command, limited toward a limit to
-  /// taper_per_s * (distance of q_ref to it). Then q_ref += qd_ref dt, clamped to the range and to
-  /// q +- windup (so a blocked joint does not build up an error it would later release).
+  /// q_ref)/(n dt), +-max_speed), n = the steps left of the command's interval (at least 1). Velocity mode:
+  /// qd_ref = the clamped command, limited toward a limit to taper_per_s * (distance of q_ref to it). Then
+  /// q_ref += qd_ref dt, clamped to the range and to q +- windup (so a blocked joint does not build up an
+  /// error it would later release).
   void advance(const JointLimits& limits, double q, double dt, double taper_per_s, double windup);
 
   double q_ref() const { return q_ref_; }
@@ -37,6 +40,7 @@ class JointReference {
   Mode mode_ = Mode::kPosition;
   double target_ = 0;  // position target or velocity command
   double q_ref_ = 0, qd_ref_ = 0;
+  int interval_steps_ = 1, steps_done_ = 0;  // position mode: the current target's interval
 };
 
 }  // namespace vsgrasp::sim

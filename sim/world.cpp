@@ -32,6 +32,9 @@ constexpr int kIdGround = 0, kIdTable = 1, kIdTray = 2, kIdCube = 3, kRobotOffse
 constexpr double kGearMaxForceN = 200.0;
 constexpr double kGearErp = 0.2;
 
+// anti-windup: the reference stays within this many steps at the speed limit of the measured position
+constexpr double kWindupSteps = 10.0;
+
 void require(bool ok, const std::string& what) {
   if (!ok) throw std::invalid_argument("sim::World: " + what);
 }
@@ -103,6 +106,17 @@ struct World::Impl {
   double tray_z = 0;
   btVector3 cube_force{0, 0, 0};  // external force on the cube [N] (diagnostics)
   btMultiBodyConstraint* gear = nullptr;
+  // step of the last position target of the arm and of the gripper (-1: none since the start/teleport)
+  std::int64_t arm_command_step = -1, gripper_command_step = -1;
+  // steps over which a new position target is interpolated: those since the previous one, bounded
+  int interval_steps(std::int64_t& last) {
+    const double max_s = cfg.physics.max_interpolation_s;
+    const auto cap = static_cast<std::int64_t>(std::floor(max_s / dt + 1e-9));
+    const std::int64_t n =
+        last < 0 ? 1 : std::clamp<std::int64_t>(steps - last, 1, std::max<std::int64_t>(1, cap));
+    last = steps;
+    return static_cast<int>(n);
+  }
 
   Impl(const WorldConfig& c, const RobotModel& r) : cfg(c), robot(r) {}
   ~Impl();
@@ -174,6 +188,8 @@ void World::Impl::build() {
   require(ph.dt_s > 0 && ph.dt_s <= 0.05,
           "physics.dt_s must be in (0, 0.05] s, got " + std::to_string(ph.dt_s));
   require(ph.solver_iterations > 0, "physics.solver_iterations must be > 0");
+  require(ph.max_interpolation_s >= 0 && ph.max_interpolation_s <= 1,
+          "physics.max_interpolation_s must be in [0, 1] s, got " + std::to_string(ph.max_interpolation_s));
   require(ph.motor_position_gain > 0 && ph.motor_position_gain < 2,
           "physics.motor_position_gain must be in (0, 2), got " + std::to_string(ph.motor_position_gain));
   dt = ph.dt_s;
@@ -283,7 +299,12 @@ void World::Impl::add_joints() {
     // motor: v* = gain (q_ref - q)/dt + qd_ref, clamped to the speed limit; impulse <= force dt
     auto m = std::make_unique<btMultiBodyJointMotor>(mb, j.k, 0, 0.0, force * dt);
     m->setErp(1.0);
-    m->setRhsClamp(j.limits.max_speed);
+    // the motor asks for v* = gain (q_ref - q)/dt + qd_ref, bounded to the speed limit for the arm. A
+    // blocked finger's motor builds its squeeze within one step's solver iterations by about m_finger v*
+    // per iteration, so at v* = v_max (0.6 N per iteration) 50 iterations give 22 of 30 N; the fingers get
+    // the largest v* their reference can ask for instead, (1 + 10 gain) v_max (the anti-windup band of
+    // step()), which reaches 30 N in about 20. Free-moving jaws still follow the rate-limited reference.
+    m->setRhsClamp(i >= 5 ? (1.0 + kWindupSteps * gain) * j.limits.max_speed : j.limits.max_speed);
     m->setPositionTarget(0, gain);
     m->setVelocityTarget(0, 1.0);
     j.motor = m.get();
@@ -392,7 +413,7 @@ void World::step() {
   const double taper = w.cfg.physics.limit_taper_per_s;
   for (Joint& j : w.joints) {
     const double q = mb.getJointPos(j.k);
-    j.ref.advance(j.limits, q, w.dt, taper, 10.0 * j.limits.max_speed * w.dt);
+    j.ref.advance(j.limits, q, w.dt, taper, kWindupSteps * j.limits.max_speed * w.dt);
     j.motor->setPositionTarget(j.ref.q_ref(), gain);
     j.motor->setVelocityTarget(j.ref.qd_ref(), 1.0);
     if (j.damping > 0) mb.addJointTorque(j.k, -j.damping * mb.getJointVel(j.k));
@@ -437,11 +458,13 @@ Eigen::VectorXd World::joint_references() const {
 
 void World::set_position_targets(const Eigen::VectorXd& q) {
   check_size(q, "set_position_targets");
-  for (int i = 0; i < kNumArmJoints; ++i) impl_->joints[static_cast<size_t>(i)].ref.command_position(q[i]);
+  const int n = impl_->interval_steps(impl_->arm_command_step);
+  for (int i = 0; i < kNumArmJoints; ++i) impl_->joints[static_cast<size_t>(i)].ref.command_position(q[i], n);
 }
 
 void World::set_velocity_targets(const Eigen::VectorXd& qd) {
   check_size(qd, "set_velocity_targets");
+  impl_->arm_command_step = impl_->steps;  // the command period, should a position target follow
   for (int i = 0; i < kNumArmJoints; ++i) impl_->joints[static_cast<size_t>(i)].ref.command_velocity(qd[i]);
 }
 
@@ -455,11 +478,13 @@ void World::set_joint_positions(const Eigen::VectorXd& q) {
     mb.setJointVel(j.k, 0);
     j.ref.reset(qi);
   }
+  impl_->arm_command_step = -1;
   impl_->refresh_kinematics();
 }
 
 void World::set_gripper_target(double opening_m) {
-  for (int f : {5, 6}) impl_->joints[static_cast<size_t>(f)].ref.command_position(0.5 * opening_m);
+  const int n = impl_->interval_steps(impl_->gripper_command_step);
+  for (int f : {5, 6}) impl_->joints[static_cast<size_t>(f)].ref.command_position(0.5 * opening_m, n);
 }
 void World::open_gripper() { set_gripper_target(gripper_max_opening_m()); }
 void World::close_gripper() { set_gripper_target(0.0); }
@@ -482,6 +507,7 @@ void World::set_gripper_opening(double opening_m) {
     mb.setJointVel(j.k, 0);
     j.ref.reset(h);
   }
+  impl_->gripper_command_step = -1;
   impl_->refresh_kinematics();
 }
 

@@ -20,6 +20,12 @@ struct PhysicsConfig {
   double motor_position_gain = 0.2;
   /// Velocity commands taper to zero toward a joint limit: |qd| <= limit_taper_per_s * (distance to limit).
   double limit_taper_per_s = 20.0;
+  /// Position targets sent every n steps (a controller's command period) are interpolated: each one is
+  /// reached n steps after it arrives, at constant speed, instead of in one step. n is the number of
+  /// steps since the previous target, at most this long [s]; 0 = no interpolation. Without it the joint
+  /// reference jumps to each 48 Hz target in one 240 Hz step and the TCP moves in pulses of ~70 m/s^2,
+  /// which shake a held cube out of the jaws (docs/facts.md, the grip).
+  double max_interpolation_s = 0.1;
   /// Tolerance for "diverged": any joint or cube speed above this [m/s or rad/s], or a non-finite state.
   double divergence_speed = 100.0;
 };

@@ -136,13 +136,9 @@ LiftResult measure_lift(const GripCase& c, const RigOptions& o, const LiftOption
   // squeeze with the weight cancelled, then let gravity act and settle
   w.set_cube_external_force(Eigen::Vector3d(0, 0, weight));
   const int settle = static_cast<int>(std::lround(o.settle_s / w.dt_s()));
-  for (int i = 0; i < settle; ++i) {
-    w.set_position_targets(q);
-    w.step();
-  }
-  w.set_cube_external_force(Eigen::Vector3d::Zero());
-  for (int i = 0; i < settle; ++i) {
-    w.set_position_targets(q);
+  for (int i = 0; i < 2 * settle; ++i) {
+    if (i == settle) w.set_cube_external_force(Eigen::Vector3d::Zero());
+    if (i % l.command_every == 0) w.set_position_targets(q);
     w.step();
   }
   LiftResult r;
@@ -156,8 +152,8 @@ LiftResult measure_lift(const GripCase& c, const RigOptions& o, const LiftOption
     if (i % l.command_every == 0) {
       z = std::min(kHandTcp.z() + l.lift_m, z + l.speed_mps * frame_s);
       top_down_ik(Eigen::Vector3d(tcp.x(), tcp.y(), z), 0.0, q);
+      w.set_position_targets(q);  // a new target every command_every steps, as the episode runner sends
     }
-    w.set_position_targets(q);
     w.step();
     const Eigen::Vector3d p2 = w.frame_pose("tcp").translation();
     if (i >= 1)
