@@ -198,7 +198,7 @@ RawWorld::RawWorld() {
     constraints.push_back(std::make_unique<btMultiBodyJointLimitConstraint>(mb.get(), i, l.lower, l.upper));
     auto m = std::make_unique<btMultiBodyJointMotor>(mb.get(), i, 0, 0.0, l.effort * kDt);
     m->setErp(1.0);
-    m->setRhsClamp(l.velocity);
+    m->setRhsClamp(i >= 5 ? 3.0 * l.velocity : l.velocity);  // fingers: (1 + 10 gain) v_max, as sim::World
     motors.push_back(m.get());
     constraints.push_back(std::move(m));
     if (l.friction > 0) {
