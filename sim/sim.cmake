@@ -21,11 +21,12 @@ add_library(vsgrasp_grip_rig STATIC ${CMAKE_CURRENT_LIST_DIR}/test/grip_rig.cpp)
 target_link_libraries(vsgrasp_grip_rig PUBLIC vsgrasp_sim)
 
 vsgrasp_add_unit_tests(sim_tests
-  LIBS vsgrasp_sim
+  LIBS vsgrasp_sim vsgrasp_grip_rig
   SOURCES
     ${CMAKE_CURRENT_LIST_DIR}/test/urdf_model_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/test/kinematics_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/test/joint_limits_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/test/tray_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/test/grasp_test.cpp
-    ${CMAKE_CURRENT_LIST_DIR}/test/determinism_test.cpp)
+    ${CMAKE_CURRENT_LIST_DIR}/test/determinism_test.cpp
+    ${CMAKE_CURRENT_LIST_DIR}/test/grip_test.cpp)

@@ -51,14 +51,18 @@ GripSnapshot snapshot(const World& w, const Eigen::Vector3d& load_dir, double lo
   return s;
 }
 
-GripResult measure_slip(const GripCase& c, const RigOptions& o, std::ostream* log, int log_every) {
-  const WorldConfig cfg = rig_config(c, o);
+RobotModel rig_robot(const WorldConfig& cfg, const GripCase& c) {
   RobotModel robot = load_urdf(default_urdf_path());
   for (const std::string& n : {cfg.names.finger_left_joint, cfg.names.finger_right_joint}) {
     JointSpec& j = robot.links[static_cast<size_t>(robot.joint_link_index(n))].joint;
     j.effort = std::max(j.effort, c.squeeze_n);
   }
-  World w(cfg, robot);
+  return robot;
+}
+
+GripResult measure_slip(const GripCase& c, const RigOptions& o, std::ostream* log, int log_every) {
+  const WorldConfig cfg = rig_config(c, o);
+  World w(cfg, rig_robot(cfg, c));
   Eigen::VectorXd q;
   top_down_ik(kHandTcp, 0.0, q);
   w.set_joint_positions(q);
@@ -114,18 +118,12 @@ GripResult measure_slip(const GripCase& c, const RigOptions& o, std::ostream* lo
   return r;
 }
 
-LiftResult measure_lift(const GripCase& c, const RigOptions& o, const LiftOptions& l, std::ostream* log,
-                        int log_every) {
+MotionResult measure_motion(const GripCase& c, const RigOptions& o, const HandPath& path, double duration_s,
+                            int command_every, std::ostream* log, int log_every) {
   const WorldConfig cfg = rig_config(c, o);
-  RobotModel robot = load_urdf(default_urdf_path());
-  for (const std::string& n : {cfg.names.finger_left_joint, cfg.names.finger_right_joint}) {
-    JointSpec& j = robot.links[static_cast<size_t>(robot.joint_link_index(n))].joint;
-    j.effort = std::max(j.effort, c.squeeze_n);
-  }
-  World w(cfg, robot);
+  World w(cfg, rig_robot(cfg, c));
   Eigen::VectorXd q;
-  Eigen::Vector3d tcp = kHandTcp;
-  top_down_ik(tcp, 0.0, q);
+  top_down_ik(kHandTcp, 0.0, q);
   w.set_joint_positions(q);
   w.set_gripper_opening(cfg.cube.size_m.y());
   Eigen::Isometry3d cube = Eigen::Isometry3d::Identity();
@@ -138,39 +136,43 @@ LiftResult measure_lift(const GripCase& c, const RigOptions& o, const LiftOption
   const int settle = static_cast<int>(std::lround(o.settle_s / w.dt_s()));
   for (int i = 0; i < 2 * settle; ++i) {
     if (i == settle) w.set_cube_external_force(Eigen::Vector3d::Zero());
-    if (i % l.command_every == 0) w.set_position_targets(q);
+    if (i % command_every == 0) w.set_position_targets(q);
     w.step();
   }
-  LiftResult r;
+  MotionResult r;
   const Eigen::Vector3d ref = w.frame_pose("tcp").inverse() * w.cube_pose().translation();
-  const double frame_s = l.command_every * w.dt_s();
-  const int lift_steps = static_cast<int>(std::lround(l.lift_m / l.speed_mps / w.dt_s()));
-  const int total = lift_steps + static_cast<int>(std::lround(l.hold_s / w.dt_s()));
-  double z = tcp.z();
+  const int total = static_cast<int>(std::lround(duration_s / w.dt_s()));
   Eigen::Vector3d p1 = w.frame_pose("tcp").translation(), p0 = p1;
   for (int i = 0; i < total; ++i) {
-    if (i % l.command_every == 0) {
-      z = std::min(kHandTcp.z() + l.lift_m, z + l.speed_mps * frame_s);
-      top_down_ik(Eigen::Vector3d(tcp.x(), tcp.y(), z), 0.0, q);
-      w.set_position_targets(q);  // a new target every command_every steps, as the episode runner sends
+    if (i % command_every == 0) {
+      // the target due when the next one comes, as a controller running every command_every steps sends
+      top_down_ik(kHandTcp + path((i + command_every) * w.dt_s()), 0.0, q);
+      w.set_position_targets(q);
     }
     w.step();
     const Eigen::Vector3d p2 = w.frame_pose("tcp").translation();
-    if (i >= 1)
-      r.peak_accel_mps2 = std::max(r.peak_accel_mps2, (p2 - 2 * p1 + p0).norm() / (w.dt_s() * w.dt_s()));
+    const double accel = i >= 1 ? (p2 - 2 * p1 + p0).norm() / (w.dt_s() * w.dt_s()) : 0.0;
+    r.accel_mps2.push_back(accel);
+    r.peak_accel_mps2 = std::max(r.peak_accel_mps2, accel);
     p0 = p1;
     p1 = p2;
     GripSnapshot s = snapshot(w, -Eigen::Vector3d::UnitZ(), weight);
     const double slip = (s.cube_in_tcp_m - ref).norm();
     r.max_slip_m = std::max(r.max_slip_m, slip);
     r.final_slip_m = slip;
-    if (i == lift_steps / 2) r.mid = s;
+    if (i == total / 2) r.mid = s;
     if (log && log_every > 0 && i % log_every == 0)
-      *log << "step " << i << " tcp z " << w.frame_pose("tcp").translation().z() << " slip " << slip * 1000
-           << " mm: " << describe(s) << "\n";
+      *log << "step " << i << " tcp " << p2.transpose() << " slip " << slip * 1000 << " mm: " << describe(s)
+           << "\n";
     if (i == total - 1) r.dropped = s.pad[0].empty() || s.pad[1].empty();
   }
   return r;
+}
+
+MotionResult measure_lift(const GripCase& c, const RigOptions& o, const LiftOptions& l, std::ostream* log,
+                          int log_every) {
+  const HandPath up = [&](double t) { return Eigen::Vector3d(0, 0, std::min(l.lift_m, l.speed_mps * t)); };
+  return measure_motion(c, o, up, l.lift_m / l.speed_mps + l.hold_s, l.command_every, log, log_every);
 }
 
 std::string describe(const SolverSettings& s) {

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <functional>
 #include <iosfwd>
 #include <string>
 #include <vector>
@@ -67,6 +68,9 @@ struct GripResult {
 /// The world the rig builds (a stationary tray, finger effort raised to the squeeze if needed).
 WorldConfig rig_config(const GripCase& c, const RigOptions& o);
 
+/// The RV-M2 with the finger effort raised to the case's squeeze where the URDF's 15 N is less.
+RobotModel rig_robot(const WorldConfig& cfg, const GripCase& c);
+
 /// Runs one case; if log is given, prints a line per snapshot every log_every steps.
 GripResult measure_slip(const GripCase& c, const RigOptions& o = {}, std::ostream* log = nullptr,
                         int log_every = 0);
@@ -78,17 +82,27 @@ struct LiftOptions {
   double hold_s = 1.0;    // after the lift
 };
 
-struct LiftResult {
+struct MotionResult {
   double max_slip_m = 0;  // largest cube displacement relative to the TCP
   double final_slip_m = 0;
-  bool dropped = false;        // no finger contact at the end
-  double peak_accel_mps2 = 0;  // largest |TCP acceleration| during the lift (second difference)
-  GripSnapshot mid;            // half way up
+  bool dropped = false;            // no finger contact at the end
+  double peak_accel_mps2 = 0;      // largest |TCP acceleration| (second difference over one step)
+  std::vector<double> accel_mps2;  // |TCP acceleration| at each step of the motion
+  GripSnapshot mid;                // half way through
 };
 
-/// The rig's cube held under gravity (no external load), then the TCP lifted straight up.
-LiftResult measure_lift(const GripCase& c, const RigOptions& o, const LiftOptions& l,
-                        std::ostream* log = nullptr, int log_every = 0);
+/// The TCP's offset from the rig's hand pose at time t [s] since the motion began [m].
+using HandPath = std::function<Eigen::Vector3d(double t_s)>;
+
+/// The rig's cube held under gravity (no external load), then the hand moved along path for
+/// duration_s, a new IK target every command_every steps (the one due command_every steps later).
+MotionResult measure_motion(const GripCase& c, const RigOptions& o, const HandPath& path, double duration_s,
+                            int command_every, std::ostream* log = nullptr, int log_every = 0);
+
+/// measure_motion with the grasp stage's lift: straight up at speed_mps, targets every command_every
+/// steps, then held.
+MotionResult measure_lift(const GripCase& c, const RigOptions& o, const LiftOptions& l,
+                          std::ostream* log = nullptr, int log_every = 0);
 
 /// Snapshot of the grip in a world (the cube and both pads).
 GripSnapshot snapshot(const World& w, const Eigen::Vector3d& load_dir, double load_n);
