@@ -54,6 +54,7 @@ control::GraspStageConfig grasp_stage_config(const Scenario& s) {
   g.approach_height_m = s.grasp.approach_height_m;
   g.descend_speed_mps = s.grasp.descend_speed_mps;
   g.lift_m = s.grasp.lift_m;
+  g.lift_speed_mps = kGraspLiftSpeedMps;
   g.hold_s = s.grasp.hold_s;
   g.close_time_s = s.grasp.close_time_s;
   g.align_err_px = s.controller.align_err_px;

@@ -43,7 +43,7 @@ class OracleController {
   static constexpr double kTipClearance_m = 0.005;    // fingertips this far above the tray at the grasp
   static constexpr double kTcpAboveTips_m = 0.010;    // rvm2.urdf: tcp at 0.170 m, fingertips at 0.180 m
   static constexpr double kAlignTolerance_m = 0.003;  // TCP within this of the target to move on
-  static constexpr double kLiftSpeed_mps = 0.05;
+  static constexpr double kLiftSpeed_mps = kGraspLiftSpeedMps;
 
  private:
   void enter(GraspPhase phase, double t);

@@ -108,6 +108,10 @@ struct PerceptionSpec {
   std::string method = "model";
 };
 
+/// The speed both controllers lift the cube at [m/s] (not a key; the grasp stage's lift_speed_mps and
+/// the oracle's lift).
+inline constexpr double kGraspLiftSpeedMps = 0.05;
+
 struct GraspSpec {
   double approach_height_m = 0.10;  // TCP above the cube top before descending
   double descend_speed_mps = 0.05;

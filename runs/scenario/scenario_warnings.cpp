@@ -38,17 +38,25 @@ std::vector<std::string> scenario_warnings(const Scenario& s) {
         "'controller.depth_mode' apparent_size is the biased depth kept for comparison (docs/control.md: the "
         "static servo settles 4.5-7.8 px off s*); measured, every episode ends joint_limit (with "
         "controller.align_err_px 3 and 20)");
-  // the grip's nominal friction: both pads at close_force_n, Bullet's combined coefficient the product of
-  // the pad's and the cube's
+  // Coulomb: two jaws pressing with close_force_n each hold a load up to 2 mu F_n (mu: Bullet's combined
+  // coefficient, the product of the pad's and the cube's). The lift asks m (g + a_lift), a_lift the lift
+  // speed reached within one camera frame; the grip rig measures the slip load within 5 % of 2 mu F_n
+  // (sim/test/grip_test.cpp, docs/facts.md)
   const double mu = sim::GripperConfig().pad_friction * s.cube.friction;
-  constexpr double kGravity = 9.81;  // m/s^2
-  const double share = s.cube.mass_kg * kGravity / (2.0 * mu * s.grasp.close_force_n);
-  if (share > 0.15) {
+  const double g = sim::PhysicsConfig().gravity_mps2;
+  const double a_lift = kGraspLiftSpeedMps / camera_frame_period_s(s.camera);
+  const double load = s.cube.mass_kg * (g + a_lift), hold = 2.0 * mu * s.grasp.close_force_n;
+  if (load > hold) {
     std::ostringstream w;
-    w << "the cube's weight is " << std::fixed << std::setprecision(1) << 100 * share
-      << " % of the grip's nominal friction (2 x cube.friction x pad friction x grasp.close_force_n); the "
-         "pads' compliant contact holds less than that: measured, 3 % (the defaults) holds, 16 % held 3 of 4 "
-         "episodes, 33 % and more dropped every one (docs/scenarios.md)";
+    w << std::fixed << std::setprecision(2)
+      << "the jaws cannot hold the cube in the lift: m (g + a_lift) = " << s.cube.mass_kg << " kg x (" << g
+      << " + " << a_lift << ") m/s^2 = " << load << " N > 2 mu F_n = 2 x " << mu << " x "
+      << s.grasp.close_force_n << " N = " << hold << " N (mu = cube.friction x pad friction "
+      << sim::GripperConfig().pad_friction << ", F_n = grasp.close_force_n, a_lift = the lift's "
+      << kGraspLiftSpeedMps << " m/s within one " << 1000 * camera_frame_period_s(s.camera)
+      << " ms camera frame); it slides out of the jaws (docs/facts.md). Raise cube.friction or "
+         "grasp.close_force_n, or lower cube.mass_kg below "
+      << hold / (g + a_lift) << " kg";
     out.push_back(w.str());
   }
   return out;

@@ -30,14 +30,26 @@ TEST(ScenarioWarnings, KeysThatDoNothingOrCannotWorkAreNamed) {
   EXPECT_FALSE(names(scenario_warnings(s), "'perception.method'"));
 }
 
+// Coulomb: the lift needs m (g + a_lift) <= 2 mu F_n, a_lift = 0.05 m/s within one 20.8 ms frame
 TEST(ScenarioWarnings, AGripThatCannotHoldTheCubeIsNamed) {
   Scenario s = default_scenario();
-  s.cube.mass_kg = 1.0;  // 33 % of 2 x 1 x 15 N: measured to drop
-  EXPECT_TRUE(names(scenario_warnings(s), "32.7 % of the grip's nominal friction"));
-  s.cube.mass_kg = 0.5;  // 16 %: held 3 of 4
-  EXPECT_TRUE(names(scenario_warnings(s), "16.4 %"));
-  s.cube.mass_kg = 0.4;
+  s.cube.mass_kg = 2.0;  // 2 x (9.81 + 2.40) = 24.4 N of 2 x 1 x 15 = 30 N: holds
   EXPECT_TRUE(scenario_warnings(s).empty());
+  s.cube.friction = 0.5;  // 24.4 N > 15 N
+  const auto w = scenario_warnings(s);
+  ASSERT_EQ(w.size(), 1u);
+  EXPECT_TRUE(names(w,
+                    "m (g + a_lift) = 2.00 kg x (9.81 + 2.40) m/s^2 = 24.42 N > 2 mu F_n = 2 x 0.50 x "
+                    "15.00 N = 15.00 N"))
+      << w[0];
+  EXPECT_TRUE(names(w, "below 1.23 kg")) << w[0];
+  s.cube.mass_kg = 1.2;  // 14.65 N: holds
+  EXPECT_TRUE(scenario_warnings(s).empty());
+  s.cube.mass_kg = 1.3;
+  EXPECT_FALSE(scenario_warnings(s).empty());
+  s.cube.friction = 1.0;
+  s.grasp.close_force_n = 5;  // 2 x 1 x 5 = 10 N < 1.3 x 12.21 = 15.9 N
+  EXPECT_TRUE(names(scenario_warnings(s), "2 mu F_n = 2 x 1.00 x 5.00 N = 10.00 N"));
 }
 
 TEST(ScenarioWarnings, ShippedScenariosHaveNone) {
