@@ -28,6 +28,33 @@ TEST(JointReference, PositionModeIsRateLimitedAndClamped) {
   EXPECT_DOUBLE_EQ(r.qd_ref(), 0.0);
 }
 
+// a target sent with an interval of n steps is reached after n steps at constant speed (a stream of
+// targets, one per camera frame, becomes a constant-speed motion instead of one jump per target)
+TEST(JointReference, PositionTargetIsInterpolatedOverItsInterval) {
+  const JointLimits lim{-1.0, 1.0, true, 2.0};
+  const double dt = 0.01;
+  JointReference r;
+  r.reset(0.0);
+  for (int frame = 1; frame <= 3; ++frame) {
+    r.command_position(0.05 * frame, 5);  // a ramp at 1 rad/s, a target every 5 steps
+    for (int i = 0; i < 5; ++i) {
+      r.advance(lim, r.q_ref(), dt, 20.0, 1.0);
+      EXPECT_NEAR(r.qd_ref(), 1.0, 1e-12);
+    }
+    EXPECT_NEAR(r.q_ref(), 0.05 * frame, 1e-12);
+  }
+  // past its interval the reference holds the target; an interval of 1 reaches it in one step
+  r.advance(lim, r.q_ref(), dt, 20.0, 1.0);
+  EXPECT_NEAR(r.qd_ref(), 0.0, 1e-12);
+  r.command_position(0.16, 1);
+  r.advance(lim, r.q_ref(), dt, 20.0, 1.0);
+  EXPECT_NEAR(r.q_ref(), 0.16, 1e-12);
+  // the speed limit still holds: 0.5 rad in 5 steps would be 10 rad/s
+  r.command_position(0.66, 5);
+  r.advance(lim, r.q_ref(), dt, 20.0, 1.0);
+  EXPECT_NEAR(r.qd_ref(), 2.0, 1e-12);
+}
+
 TEST(JointReference, VelocityModeTapersToZeroAtTheLimit) {
   const JointLimits lim{-1.0, 1.0, true, 2.0};
   JointReference r;
