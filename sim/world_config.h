@@ -71,7 +71,7 @@ struct GripperConfig {
   /// Contact properties of the finger pads (docs/design.md §5, the settings that held the cube).
   double pad_friction = 1.0;
   double pad_spinning_friction = 0.1;
-  double pad_contact_stiffness = 3e4;  // [N/m]
+  double pad_contact_stiffness = 3e4;  // [N/m]; <= 0: Bullet's rigid contact (erp2, no cfm)
   double pad_contact_damping = 1e3;    // [N s/m]
 };
 
