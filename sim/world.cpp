@@ -32,6 +32,9 @@ constexpr int kIdGround = 0, kIdTable = 1, kIdTray = 2, kIdCube = 3, kRobotOffse
 constexpr double kGearMaxForceN = 200.0;
 constexpr double kGearErp = 0.2;
 
+// anti-windup: the reference stays within this many steps at the speed limit of the measured position
+constexpr double kWindupSteps = 10.0;
+
 void require(bool ok, const std::string& what) {
   if (!ok) throw std::invalid_argument("sim::World: " + what);
 }
@@ -101,6 +104,19 @@ struct World::Impl {
   std::vector<JointLimits> arm_limits;
   std::string finger_names[2];
   double tray_z = 0;
+  btVector3 cube_force{0, 0, 0};  // external force on the cube [N] (diagnostics)
+  btMultiBodyConstraint* gear = nullptr;
+  // step of the last position target of the arm and of the gripper (-1: none since the start/teleport)
+  std::int64_t arm_command_step = -1, gripper_command_step = -1;
+  // steps over which a new position target is interpolated: those since the previous one, bounded
+  int interval_steps(std::int64_t& last) {
+    const double max_s = cfg.physics.max_interpolation_s;
+    const auto cap = static_cast<std::int64_t>(std::floor(max_s / dt + 1e-9));
+    const std::int64_t n =
+        last < 0 ? 1 : std::clamp<std::int64_t>(steps - last, 1, std::max<std::int64_t>(1, cap));
+    last = steps;
+    return static_cast<int>(n);
+  }
 
   Impl(const WorldConfig& c, const RobotModel& r) : cfg(c), robot(r) {}
   ~Impl();
@@ -172,6 +188,8 @@ void World::Impl::build() {
   require(ph.dt_s > 0 && ph.dt_s <= 0.05,
           "physics.dt_s must be in (0, 0.05] s, got " + std::to_string(ph.dt_s));
   require(ph.solver_iterations > 0, "physics.solver_iterations must be > 0");
+  require(ph.max_interpolation_s >= 0 && ph.max_interpolation_s <= 1,
+          "physics.max_interpolation_s must be in [0, 1] s, got " + std::to_string(ph.max_interpolation_s));
   require(ph.motor_position_gain > 0 && ph.motor_position_gain < 2,
           "physics.motor_position_gain must be in (0, 2), got " + std::to_string(ph.motor_position_gain));
   dt = ph.dt_s;
@@ -281,7 +299,12 @@ void World::Impl::add_joints() {
     // motor: v* = gain (q_ref - q)/dt + qd_ref, clamped to the speed limit; impulse <= force dt
     auto m = std::make_unique<btMultiBodyJointMotor>(mb, j.k, 0, 0.0, force * dt);
     m->setErp(1.0);
-    m->setRhsClamp(j.limits.max_speed);
+    // the motor asks for v* = gain (q_ref - q)/dt + qd_ref, bounded to the speed limit for the arm. A
+    // blocked finger's motor builds its squeeze within one step's solver iterations by about m_finger v*
+    // per iteration, so at v* = v_max (0.6 N per iteration) 50 iterations give 22 of 30 N; the fingers get
+    // the largest v* their reference can ask for instead, (1 + 10 gain) v_max (the anti-windup band of
+    // step()), which reaches 30 N in about 20. Free-moving jaws still follow the rate-limited reference.
+    m->setRhsClamp(i >= 5 ? (1.0 + kWindupSteps * gain) * j.limits.max_speed : j.limits.max_speed);
     m->setPositionTarget(0, gain);
     m->setVelocityTarget(0, 1.0);
     j.motor = m.get();
@@ -307,6 +330,7 @@ void World::Impl::add_joints() {
   gear->setGearRatio(-1);
   gear->setErp(kGearErp);
   gear->setMaxAppliedImpulse(kGearMaxForceN * dt);
+  this->gear = gear.get();
   world->addMultiBodyConstraint(gear.get());
   constraints.push_back(std::move(gear));
 
@@ -317,7 +341,8 @@ void World::Impl::add_joints() {
     const GripperConfig& g = cfg.gripper;
     c->setFriction(g.pad_friction);
     c->setSpinningFriction(g.pad_spinning_friction);
-    c->setContactStiffnessAndDamping(g.pad_contact_stiffness, g.pad_contact_damping);
+    if (g.pad_contact_stiffness > 0)
+      c->setContactStiffnessAndDamping(g.pad_contact_stiffness, g.pad_contact_damping);
     c->setCollisionFlags(c->getCollisionFlags() | btCollisionObject::CF_HAS_FRICTION_ANCHOR);
   }
 
@@ -388,11 +413,12 @@ void World::step() {
   const double taper = w.cfg.physics.limit_taper_per_s;
   for (Joint& j : w.joints) {
     const double q = mb.getJointPos(j.k);
-    j.ref.advance(j.limits, q, w.dt, taper, 10.0 * j.limits.max_speed * w.dt);
+    j.ref.advance(j.limits, q, w.dt, taper, kWindupSteps * j.limits.max_speed * w.dt);
     j.motor->setPositionTarget(j.ref.q_ref(), gain);
     j.motor->setVelocityTarget(j.ref.qd_ref(), 1.0);
     if (j.damping > 0) mb.addJointTorque(j.k, -j.damping * mb.getJointVel(j.k));
   }
+  if (!w.cube_force.isZero()) w.cube->applyCentralForce(w.cube_force);
   w.world->stepSimulation(w.dt, 0, w.dt);
   w.t = static_cast<double>(++w.steps) * w.dt;
   w.check_divergence();
@@ -432,11 +458,13 @@ Eigen::VectorXd World::joint_references() const {
 
 void World::set_position_targets(const Eigen::VectorXd& q) {
   check_size(q, "set_position_targets");
-  for (int i = 0; i < kNumArmJoints; ++i) impl_->joints[static_cast<size_t>(i)].ref.command_position(q[i]);
+  const int n = impl_->interval_steps(impl_->arm_command_step);
+  for (int i = 0; i < kNumArmJoints; ++i) impl_->joints[static_cast<size_t>(i)].ref.command_position(q[i], n);
 }
 
 void World::set_velocity_targets(const Eigen::VectorXd& qd) {
   check_size(qd, "set_velocity_targets");
+  impl_->arm_command_step = impl_->steps;  // the command period, should a position target follow
   for (int i = 0; i < kNumArmJoints; ++i) impl_->joints[static_cast<size_t>(i)].ref.command_velocity(qd[i]);
 }
 
@@ -450,11 +478,13 @@ void World::set_joint_positions(const Eigen::VectorXd& q) {
     mb.setJointVel(j.k, 0);
     j.ref.reset(qi);
   }
+  impl_->arm_command_step = -1;
   impl_->refresh_kinematics();
 }
 
 void World::set_gripper_target(double opening_m) {
-  for (int f : {5, 6}) impl_->joints[static_cast<size_t>(f)].ref.command_position(0.5 * opening_m);
+  const int n = impl_->interval_steps(impl_->gripper_command_step);
+  for (int f : {5, 6}) impl_->joints[static_cast<size_t>(f)].ref.command_position(0.5 * opening_m, n);
 }
 void World::open_gripper() { set_gripper_target(gripper_max_opening_m()); }
 void World::close_gripper() { set_gripper_target(0.0); }
@@ -477,6 +507,7 @@ void World::set_gripper_opening(double opening_m) {
     mb.setJointVel(j.k, 0);
     j.ref.reset(h);
   }
+  impl_->gripper_command_step = -1;
   impl_->refresh_kinematics();
 }
 
@@ -530,6 +561,11 @@ std::vector<Contact> World::contacts() const {
       c.distance_m = p.getDistance();
       c.point_on_a_m = to_eigen(p.getPositionWorldOnA());
       c.point_on_b_m = to_eigen(p.getPositionWorldOnB());
+      c.friction_force_n = to_eigen(p.m_lateralFrictionDir1 * p.m_appliedImpulseLateral1 +
+                                    p.m_lateralFrictionDir2 * p.m_appliedImpulseLateral2) *
+                           inv_dt;
+      c.friction_dir1 = to_eigen(p.m_lateralFrictionDir1);
+      c.friction_coefficient = p.m_combinedFriction;
       out.push_back(std::move(c));
     }
   }
@@ -545,6 +581,7 @@ std::vector<Contact> World::contacts_between(const std::string& a, const std::st
       std::swap(c.body_a, c.body_b);
       std::swap(c.point_on_a_m, c.point_on_b_m);
       c.normal_on_b = -c.normal_on_b;
+      c.friction_force_n = -c.friction_force_n;  // now the force on the new A
       out.push_back(std::move(c));
     }
   }
@@ -563,6 +600,56 @@ std::vector<Contact> World::cube_support_contacts() const {
   }
   return out;
 }
+
+SolverSettings World::solver_settings() const {
+  const btContactSolverInfo& i = impl_->world->getSolverInfo();
+  SolverSettings s;
+  s.iterations = i.m_numIterations;
+  s.erp = i.m_erp;
+  s.erp2 = i.m_erp2;
+  s.friction_erp = i.m_frictionERP;
+  s.global_cfm = i.m_globalCfm;
+  s.friction_cfm = i.m_frictionCFM;
+  s.split_impulse = i.m_splitImpulse != 0;
+  s.split_impulse_threshold_m = i.m_splitImpulsePenetrationThreshold;
+  s.warmstarting = (i.m_solverMode & SOLVER_USE_WARMSTARTING) != 0;
+  s.articulated_warmstarting = (i.m_solverMode & SOLVER_USE_ARTICULATED_WARMSTARTING) != 0;
+  s.warmstarting_factor = i.m_warmstartingFactor;
+  s.articulated_warmstarting_factor = i.m_articulatedWarmstartingFactor;
+  s.two_friction_directions = (i.m_solverMode & SOLVER_USE_2_FRICTION_DIRECTIONS) != 0;
+  s.cone_friction =
+      s.two_friction_directions && (i.m_solverMode & SOLVER_DISABLE_IMPLICIT_CONE_FRICTION) == 0;
+  s.solver_mode = i.m_solverMode;
+  return s;
+}
+
+GripperDrive World::gripper_drive() const {
+  const Impl& w = *impl_;
+  btMultiBody& mb = *w.arm.body;
+  const double inv_dt = 1.0 / w.dt;
+  GripperDrive d;
+  for (int f = 0; f < 2; ++f) {
+    const Joint& j = w.joints[static_cast<size_t>(5 + f)];
+    d.motor_force_n[f] = j.motor->getAppliedImpulse(0) * inv_dt;
+    d.damping_force_n[f] = -j.damping * mb.getJointVel(j.k);
+    const double q = mb.getJointPos(j.k);
+    for (const auto& lim : w.arm.limits) {
+      if (lim->getLinkA() != j.k) continue;
+      // row 0 pushes the joint up from its lower bound, row 1 down from its upper bound; a row is only
+      // solved while the joint is at or beyond that bound
+      if (q <= j.limits.lower) d.limit_force_n[f] += lim->getAppliedImpulse(0) * inv_dt;
+      if (q >= j.limits.upper) d.limit_force_n[f] -= lim->getAppliedImpulse(1) * inv_dt;
+    }
+  }
+  if (w.gear) {
+    const double g = w.gear->getAppliedImpulse(0) * inv_dt;  // row: qd_left - qd_right
+    d.gear_force_n[0] = g;
+    d.gear_force_n[1] = -g;
+  }
+  return d;
+}
+
+void World::set_cube_external_force(const Eigen::Vector3d& force_n) { impl_->cube_force = to_bt(force_n); }
 
 render::Scene World::visual_scene() const {
   const Impl& w = *impl_;

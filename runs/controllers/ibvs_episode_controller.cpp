@@ -53,6 +53,7 @@ control::GraspStageConfig grasp_stage_config(const Scenario& s) {
   control::GraspStageConfig g;
   static_cast<control::GraspMotion&>(g) = s.grasp;  // the motion part of grasp.* (not the squeeze)
   static_cast<control::StageThresholds&>(g) = s.controller;
+  g.lift_speed_mps = kGraspLiftSpeedMps;
   // the face plane the search assumes before its first full estimate: the set-up's support (table top +
   // tray thickness, the defaults runs/episode_runner.cpp keeps) + the cube height - known set-up, no
   // measurement of this episode

@@ -109,6 +109,10 @@ struct PerceptionSpec {
   std::string method = "model";
 };
 
+/// The speed both controllers lift the cube at [m/s] (not a key; the grasp stage's lift_speed_mps and
+/// the oracle's lift).
+inline constexpr double kGraspLiftSpeedMps = 0.05;
+
 /// grasp.*: the grasp's motion (approach height, descent speed, lift, hold, close time;
 /// control/grasp_settings.h) and the jaws' squeeze.
 struct GraspSpec : control::GraspMotion {
