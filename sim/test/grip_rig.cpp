@@ -14,6 +14,20 @@ namespace {
 // overlap the cube's side faces over 25 of its 30 mm, as in the grasp stage)
 const Eigen::Vector3d kHandTcp(0.45, 0.0, 0.22);
 
+// the hand at kHandTcp with the jaws open to the cube's width, the cube centred on the TCP, the jaws
+// closing; returns the hand's joint positions
+Eigen::VectorXd place_cube_in_closing_hand(World& w, const WorldConfig& cfg) {
+  Eigen::VectorXd q;
+  top_down_ik(kHandTcp, 0.0, q);
+  w.set_joint_positions(q);
+  w.set_gripper_opening(cfg.cube.size_m.y());
+  Eigen::Isometry3d cube = Eigen::Isometry3d::Identity();
+  cube.translation() = w.frame_pose("tcp").translation();
+  w.set_cube_state(cube);
+  w.close_gripper();
+  return q;
+}
+
 }  // namespace
 
 WorldConfig rig_config(const GripCase& c, const RigOptions& o) {
@@ -63,14 +77,7 @@ RobotModel rig_robot(const WorldConfig& cfg, const GripCase& c) {
 GripResult measure_slip(const GripCase& c, const RigOptions& o, std::ostream* log, int log_every) {
   const WorldConfig cfg = rig_config(c, o);
   World w(cfg, rig_robot(cfg, c));
-  Eigen::VectorXd q;
-  top_down_ik(kHandTcp, 0.0, q);
-  w.set_joint_positions(q);
-  w.set_gripper_opening(cfg.cube.size_m.y());
-  Eigen::Isometry3d cube = Eigen::Isometry3d::Identity();
-  cube.translation() = w.frame_pose("tcp").translation();
-  w.set_cube_state(cube);
-  w.close_gripper();
+  Eigen::VectorXd q = place_cube_in_closing_hand(w, cfg);
 
   const double weight = c.mass_kg * cfg.physics.gravity_mps2;
   GripResult r;
@@ -122,14 +129,7 @@ MotionResult measure_motion(const GripCase& c, const RigOptions& o, const HandPa
                             int command_every, std::ostream* log, int log_every) {
   const WorldConfig cfg = rig_config(c, o);
   World w(cfg, rig_robot(cfg, c));
-  Eigen::VectorXd q;
-  top_down_ik(kHandTcp, 0.0, q);
-  w.set_joint_positions(q);
-  w.set_gripper_opening(cfg.cube.size_m.y());
-  Eigen::Isometry3d cube = Eigen::Isometry3d::Identity();
-  cube.translation() = w.frame_pose("tcp").translation();
-  w.set_cube_state(cube);
-  w.close_gripper();
+  Eigen::VectorXd q = place_cube_in_closing_hand(w, cfg);
   const double weight = c.mass_kg * cfg.physics.gravity_mps2;
   // squeeze with the weight cancelled, then let gravity act and settle
   w.set_cube_external_force(Eigen::Vector3d(0, 0, weight));
