@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.25)
-project(vsgrasp LANGUAGES CXX)
+project(vsgrasp VERSION 0.9.0 LANGUAGES CXX)
 
 # One library target per folder (docs/design.md §2); unit tests sit beside the code in <folder>/test,
 # cross-module tests and benchmarks in tests/.
@@ -7,6 +7,8 @@ set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+# every library also goes into the shared libvsgrasp.so (the installed package) and the Python module
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
@@ -45,7 +47,25 @@ target_link_libraries(vsgrasp_opencv INTERFACE ${OPENCV_core_LIBRARY} ${OPENCV_i
 
 # Where the assets live, for tests and the CLI's defaults.
 set(VSGRASP_ASSETS_DIR "${CMAKE_SOURCE_DIR}/assets")
-add_compile_definitions(VSGRASP_ASSETS_DIR="${VSGRASP_ASSETS_DIR}" VSGRASP_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+add_compile_definitions(VSGRASP_ASSETS_DIR="${VSGRASP_ASSETS_DIR}" VSGRASP_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+                        VSGRASP_VERSION="${PROJECT_VERSION}")
+# the source commit of the build (vsgrasp --version, manifests): rewritten at every build when it changed
+set(VSGRASP_BUILD_COMMIT_SOURCE ${CMAKE_BINARY_DIR}/generated/build_commit.cpp)
+add_custom_target(build_commit BYPRODUCTS ${VSGRASP_BUILD_COMMIT_SOURCE}
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -DOUT=${VSGRASP_BUILD_COMMIT_SOURCE}
+          -P ${CMAKE_SOURCE_DIR}/cmake/write_build_commit.cmake VERBATIM)
+
+# The Python module (pybind11 and numpy from Debian; docs/api.md). Debian's interpreter, not one on PATH
+# that has no pybind11.
+option(VSGRASP_PYTHON "build the Python module (python/)" ON)
+if(VSGRASP_PYTHON)
+  if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python_EXECUTABLE /usr/bin/python3)
+  endif()
+  set(PYBIND11_FINDPYTHON ON)
+  find_package(Python 3.9 REQUIRED COMPONENTS Interpreter Development.Module)
+  find_package(pybind11 2.10 REQUIRED CONFIG)
+endif()
 
 enable_testing()
 include(GoogleTest)
@@ -91,7 +111,7 @@ set(VSGRASP_INCLUDE_CHECK ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -DRU
 # VSGRASP_SKIP_MODULES: a list of module folders to leave out (for work on one module at a time).
 set(VSGRASP_SKIP_MODULES "" CACHE STRING "module folders to leave out of the build")
 add_subdirectory(common)  # always: every module may use it
-foreach(module learning sim perception control runs tests)
+foreach(module learning sim perception control runs python tests)
   if(NOT module IN_LIST VSGRASP_SKIP_MODULES)
     add_subdirectory(${module})
   endif()
@@ -102,3 +122,5 @@ get_property(include_rules GLOBAL PROPERTY VSGRASP_INCLUDE_RULES)
 string(REPLACE ";" "\n" include_rules "${include_rules}")
 file(WRITE ${CMAKE_BINARY_DIR}/include_rules.txt "${include_rules}\n")
 add_custom_target(include_check ALL COMMAND ${VSGRASP_INCLUDE_CHECK} VERBATIM)
+
+include(cmake/package.cmake)  # cmake --install: libvsgrasp.so, the headers, find_package(vsgrasp)

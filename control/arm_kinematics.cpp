@@ -6,6 +6,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "common/assets_dir.h"
 #include "common/urdf_pose.h"
 
 namespace vsgrasp::control {
@@ -63,7 +64,7 @@ Matrix6d twist_transform(const Eigen::Isometry3d& b_T_a) {
   return m;
 }
 
-std::string ArmKinematics::default_urdf_path() { return std::string(VSGRASP_ASSETS_DIR) + "/rvm2/rvm2.urdf"; }
+std::string ArmKinematics::default_urdf_path() { return vsgrasp::assets_dir() + "/rvm2/rvm2.urdf"; }
 
 ArmKinematics ArmKinematics::rvm2() { return from_urdf_file(default_urdf_path()); }
 

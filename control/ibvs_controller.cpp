@@ -210,6 +210,9 @@ IbvsOutput IbvsController::step(const ControllerInput& in) {
   out.depth_m = 0.25 * (zs[0] + zs[1] + zs[2] + zs[3]);
   // the image Jacobian, kept for the next ego shift
   const ImageJacobian8x5 j_full = usable_rows_jacobian(f, zs, q);
+  out.q_rad = q;
+  out.camera_jacobian = arm_.camera_jacobian_in_camera(q);
+  out.image_jacobian_px = j_full;
   j_prev_ = j_full;
   q_prev_ = q;
   has_prev_ = true;

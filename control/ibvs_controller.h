@@ -93,6 +93,13 @@ struct IbvsOutput {
   std::array<double, kNumCorners> corner_depth_m{};  // Z_i used in L (detector order)
   FaceEstimate face;                                 // kHorizontalPlane with 4 corners (else invalid)
   double sigma_min = 0.0, sigma_max = 0.0, damping = 0.0;
+  // what a servo law needs beside the features (control/servo_law.h): the joint readings of this frame,
+  // the camera Jacobian cJc(q) (camera twist [v; omega] in the camera frame per joint rate) and the image
+  // Jacobian L cJc at the features used, px/rad (zero rows for corners not used)
+  Vector5d q_rad = Vector5d::Zero();
+  Jacobian6x5 camera_jacobian = Jacobian6x5::Zero();
+  Eigen::Matrix<double, 2 * kNumCorners, kNumArmJoints> image_jacobian_px =
+      Eigen::Matrix<double, 2 * kNumCorners, kNumArmJoints>::Zero();
 };
 
 class IbvsController {

@@ -2,8 +2,8 @@
 # links only the rooms below it; the include check (tests/architecture) fails the build on an include that
 # runs back up, or that reaches a room the links do not name.
 #
-#   cli ─▶ batch ─▶ episode ─▶ controllers ─▶ scenario
-#                      └──────▶ report
+#   api ─▶ cli ─▶ batch ─▶ episode ─▶ controllers ─▶ scenario
+#                              └──────▶ report
 #
 # vsgrasp_room(NAME SOURCES ... ROOMS <rooms below> LIBS <modules and packages>)
 function(vsgrasp_room name)
@@ -28,6 +28,7 @@ add_subdirectory(controllers)
 add_subdirectory(episode)
 add_subdirectory(batch)
 add_subdirectory(cli)
+add_subdirectory(api)
 
 # the rooms' unit tests, beside their code in <room>/test/
 vsgrasp_add_unit_tests(runs_tests LIBS vsgrasp_cli SOURCES

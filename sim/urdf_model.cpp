@@ -12,6 +12,7 @@
 #include <set>
 #include <sstream>
 
+#include "common/assets_dir.h"
 #include "common/urdf_pose.h"
 
 namespace vsgrasp::sim {
@@ -401,12 +402,6 @@ RobotModel load_urdf(const std::string& path) {
   return parse_urdf_string(ss.str(), path);
 }
 
-std::string default_urdf_path() {
-#ifdef VSGRASP_ASSETS_DIR
-  return std::string(VSGRASP_ASSETS_DIR) + "/rvm2/rvm2.urdf";
-#else
-  return "assets/rvm2/rvm2.urdf";
-#endif
-}
+std::string default_urdf_path() { return assets_dir() + "/rvm2/rvm2.urdf"; }
 
 }  // namespace vsgrasp::sim

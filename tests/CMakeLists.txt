@@ -23,7 +23,7 @@ add_test(NAME Urdf.CheckUrdfAcceptsRvm2 COMMAND ${CHECK_URDF} ${CMAKE_SOURCE_DIR
 set_tests_properties(Urdf.CheckUrdfAcceptsRvm2 PROPERTIES PASS_REGULAR_EXPRESSION "Successfully Parsed XML" LABELS fast)
 
 # Test names start with their group, so `ctest -R '^Cross'`, `-R '^Cli'` and `-R '^Golden'` run one group.
-if(TARGET vsgrasp_cli AND TARGET vsgrasp)
+if(TARGET vsgrasp_cli AND TARGET vsgrasp_program)
   # cross/: independent formulations against each other (kinematics vs Bullet, projection vs renderer+detector)
   vsgrasp_add_unit_tests(cross_tests LIBS vsgrasp_episode vsgrasp_control vsgrasp_sim vsgrasp_render
                          vsgrasp_perception vsgrasp_bench_accuracy SOURCES
@@ -38,7 +38,7 @@ if(TARGET vsgrasp_cli AND TARGET vsgrasp)
   # cli/ and golden/: the real vsgrasp binary in scratch folders
   add_library(vsgrasp_cli_test_support STATIC support/cli_runner.cpp)
   target_include_directories(vsgrasp_cli_test_support PUBLIC ${CMAKE_SOURCE_DIR})
-  target_compile_definitions(vsgrasp_cli_test_support PRIVATE VSGRASP_CLI="$<TARGET_FILE:vsgrasp>")
+  target_compile_definitions(vsgrasp_cli_test_support PRIVATE VSGRASP_CLI="$<TARGET_FILE:vsgrasp_program>")
 
   # slow: the tests over 8 s here (whole batches, trainings, kills and resumes, the 100-case bad-input table)
   set(slow_cli_tests
@@ -60,11 +60,20 @@ if(TARGET vsgrasp_cli AND TARGET vsgrasp)
     cli/video_test.cpp
     cli/config_test.cpp
     cli/still_test.cpp)
-  add_dependencies(cli_tests vsgrasp)
+  add_dependencies(cli_tests vsgrasp_program)
 
   vsgrasp_add_unit_tests(golden_tests LIBS vsgrasp_cli_test_support vsgrasp_scenario SOURCES
                          golden/trajectory_golden_test.cpp golden/golden_table.cpp)
   target_compile_definitions(golden_tests PRIVATE VSGRASP_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
                              VSGRASP_GOLDEN_COMPILER="${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}")
-  add_dependencies(golden_tests vsgrasp)
+  add_dependencies(golden_tests vsgrasp_program)
+endif()
+
+# package/: cmake --install into a fresh prefix, examples/cpp_servo built against it with
+# find_package(vsgrasp), and its servo run for one episode from the installed assets
+if(TARGET vsgrasp)
+  add_test(NAME Package.ExampleBuildsAndRunsAgainstTheInstalledPrefix
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/package/install_and_build_example.sh ${CMAKE_BINARY_DIR}
+                   ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/package_test)
+  set_tests_properties(Package.ExampleBuildsAndRunsAgainstTheInstalledPrefix PROPERTIES LABELS slow TIMEOUT 600)
 endif()

@@ -14,6 +14,7 @@
 #include <deque>
 #include <iostream>
 #include <stdexcept>
+#include <utility>
 
 #include "common/atomic_file.h"
 #include "common/fd_write.h"
@@ -105,6 +106,13 @@ EpisodeReport EpisodeWorker::run(int episode) {
   return {episode, to_json(r).dump(), r.timing};
 }
 
+ForkHooks& fork_hooks() {
+  static ForkHooks hooks;
+  return hooks;
+}
+
+void set_fork_hooks(ForkHooks hooks) { fork_hooks() = std::move(hooks); }
+
 int usable_cores() {
   cpu_set_t set;
   CPU_ZERO(&set);
@@ -137,9 +145,13 @@ void EpisodePool::start_children(const EpisodeJob& job, int jobs) {
     std::cout.flush();
     std::cerr.flush();
     std::fflush(nullptr);
+    const ForkHooks& hooks = fork_hooks();
+    if (hooks.before) hooks.before();
     const pid_t pid = ::fork();
+    if (pid != 0 && hooks.in_parent) hooks.in_parent();
     if (pid < 0) throw std::runtime_error(std::string("cannot fork a worker: ") + std::strerror(errno));
     if (pid == 0) {
+      if (hooks.in_child) hooks.in_child();
       ::prctl(PR_SET_PDEATHSIG, SIGKILL);  // a killed run takes its workers with it
       if (::getppid() != parent) std::_Exit(1);
       for (const Child& c : children_) {
@@ -205,7 +217,10 @@ void EpisodePool::run(const std::vector<int>& episodes,
     }
     if (fds.empty()) break;
     if (::poll(fds.data(), fds.size(), -1) < 0) {
-      if (errno == EINTR) continue;
+      if (errno == EINTR) {
+        if (fork_hooks().on_signal) fork_hooks().on_signal();
+        continue;
+      }
       throw std::runtime_error(std::string("poll: ") + std::strerror(errno));
     }
     for (std::size_t k = 0; k < fds.size(); ++k) {

@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "runs/batch/fork_hooks.h"
 #include "runs/episode/episode_runner.h"
 
 namespace vsgrasp::runs {

@@ -1,5 +1,6 @@
 #include "runs/batch/run_manifest.h"
 
+#include <dlfcn.h>
 #include <unistd.h>
 
 #include <fl/fuzzylite.h>  // fl::fuzzylite::version(): Debian's fuzzylite.pc has an empty Version
@@ -9,6 +10,8 @@
 #include <opencv2/core/version.hpp>
 #include <set>
 
+#include "common/assets_dir.h"
+#include "common/build_info.h"
 #include "common/provenance.h"
 #include "runs/controllers/controller_registry.h"
 #include "runs/scenario/scenario_error.h"
@@ -19,7 +22,7 @@ namespace {
 
 using Json = nlohmann::ordered_json;
 
-std::string default_urdf() { return std::string(VSGRASP_ASSETS_DIR) + "/rvm2/rvm2.urdf"; }
+std::string default_urdf() { return assets_dir() + "/rvm2/rvm2.urdf"; }
 
 void scenario_differences_at(const Json& a, const std::string& a_name, const Json& b,
                              const std::string& b_name, const std::string& prefix,
@@ -39,8 +42,15 @@ void scenario_differences_at(const Json& a, const std::string& a_name, const Jso
 
 }  // namespace
 
+// the file that holds this code: the program, or libvsgrasp.so / the Python module for a program that
+// links the library (its own executable is then the user's program or the Python interpreter)
 std::string binary_hash() {
-  static const std::string hash = file_hash("/proc/self/exe");
+  static const std::string hash = [] {
+    Dl_info info{};
+    const bool in_library = ::dladdr(reinterpret_cast<void*>(&binary_hash), &info) != 0 && info.dli_fname &&
+                            std::string(info.dli_fname).find(".so") != std::string::npos;
+    return file_hash(in_library ? std::string(info.dli_fname) : std::string("/proc/self/exe"));
+  }();
   return hash;
 }
 
@@ -51,6 +61,7 @@ Json run_identity(const Scenario& scenario, const RunOptions& options, std::uint
   j["controller"] = options.controller;
   j["predictor"] = options.predictor;
   const ControllerKind& kind = controller_kind(options.controller);
+  j["controller_version"] = kind.version.empty() ? tool_version() : kind.version;
   if (kind.add_identity) kind.add_identity(scenario, options, j);
   j["frames_every"] = options.frames_every;
   j["log_steps"] = options.log_steps;
@@ -87,7 +98,9 @@ std::vector<std::string> scenario_differences(const Json& a, const std::string& 
 }
 
 Json library_versions() {
-  return {{"bullet", VSGRASP_BULLET_VERSION},
+  return {{"vsgrasp", tool_version()},
+          {"vsgrasp_build_commit", build_commit()},
+          {"bullet", VSGRASP_BULLET_VERSION},
           {"urdfdom", VSGRASP_URDFDOM_VERSION},
           {"opencv", CV_VERSION},
           {"eigen", std::to_string(EIGEN_WORLD_VERSION) + "." + std::to_string(EIGEN_MAJOR_VERSION) + "." +

@@ -2,6 +2,7 @@
 #include "runs/batch/output_paths.h"
 #include "runs/cli/cli_checks.h"
 
+#include "common/assets_dir.h"
 #include "common/atomic_file.h"
 
 #include <CLI/CLI.hpp>
@@ -168,7 +169,7 @@ void write_critic_surface(const CriticSurfaceOptions& options) {
 
 void add_critic_command(CLI::App& app) {
   auto options = std::make_shared<CriticSurfaceOptions>();
-  options->rules_path = std::string(VSGRASP_ASSETS_DIR) + "/critic/firl_critic.fll";
+  options->rules_path = assets_dir() + "/critic/firl_critic.fll";
   CLI::App* cmd =
       app.add_subcommand("critic", "Evaluate the fuzzy critic on a grid; write CSV + PNG heat map");
   cmd->add_option("--rules", options->rules_path, "FLL rule base (2 inputs, 1 output)")

@@ -228,9 +228,7 @@ void add_run_flags(CLI::App* cmd, RunRequest* args) {
   cmd->add_flag("--freeze", args->options.freeze, "firl: no weight updates and no exploration noise");
 }
 
-void add_run_command(CLI::App& app) {
-  auto args = std::make_shared<RunRequest>();
-  CLI::App* cmd = app.add_subcommand("run", "run a batch of grasping episodes");
+void add_run_options(CLI::App* cmd, RunRequest* args) {
   std::string kinds = "controller:";
   for (const auto& k : controller_kinds()) kinds += "\n  " + k.name + ": " + k.description;
   cmd->add_option("--controller", args->options.controller, kinds)
@@ -248,12 +246,32 @@ void add_run_command(CLI::App& app) {
       "i/N: run every N-th episode starting at the i-th (default: SLURM_ARRAY_TASK_ID minus "
       "SLURM_ARRAY_TASK_MIN / SLURM_ARRAY_TASK_COUNT, else 0/1); combine the shards with `vsgrasp merge`");
   cmd->add_flag("--overwrite", args->overwrite, "replace an existing output folder (or an interrupted run)");
-  add_run_flags(cmd, args.get());
+  add_run_flags(cmd, args);
+}
+
+void add_run_command(CLI::App& app) {
+  auto args = std::make_shared<RunRequest>();
+  CLI::App* cmd = app.add_subcommand("run", "run a batch of grasping episodes");
+  add_run_options(cmd, args.get());
   cmd->callback([args] {
     RunRequest request = *args;
     if (request.shard.empty()) request.shard = to_string(shard_from_environment());
     run_batch(request);
   });
+}
+
+RunRequest parse_run_request(const std::vector<std::string>& flags) {
+  RunRequest request;
+  CLI::App cmd{"run"};
+  add_run_options(&cmd, &request);
+  std::vector<std::string> reversed(flags.rbegin(), flags.rend());  // CLI11 takes the arguments last first
+  try {
+    cmd.parse(reversed);
+  } catch (const CLI::ParseError& e) {
+    throw ScenarioError(std::string(e.what()));
+  }
+  if (request.shard.empty()) request.shard = to_string(shard_from_environment());
+  return request;
 }
 
 }  // namespace vsgrasp::runs

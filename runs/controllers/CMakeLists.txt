@@ -13,5 +13,6 @@ vsgrasp_room(controllers
   SOURCES outcome.cpp controller_registry.cpp ${CMAKE_CURRENT_BINARY_DIR}/controller_kind_table.cpp
           ${controller_kind_sources} oracle_controller.cpp ibvs_episode_controller.cpp
           firl_episode_controller.cpp firl_servo.cpp firl_settings.cpp servo_summary.cpp arm_checks.cpp
+          command_check.cpp
   ROOMS scenario report
   LIBS nlohmann_json::nlohmann_json vsgrasp_control vsgrasp_learning vsgrasp_sim vsgrasp_common)

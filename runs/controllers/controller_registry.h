@@ -6,6 +6,7 @@
 
 #include <any>
 #include <cstdint>
+#include <deque>
 #include <functional>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -36,6 +37,7 @@ struct ControllerContext {
 struct ControllerKind {
   std::string name;         // the value of --controller
   std::string description;  // one line for --help and the docs
+  std::string version;      // the controller's own version (manifest identity); "" = the tool's version
   int listing_order = 0;    // position in lists of the kinds (help, error messages)
 
   /// The one kind allowed to read the simulator's ground truth (an upper bound, docs/design.md §1) sets
@@ -45,6 +47,9 @@ struct ControllerKind {
 
   bool uses_predictor = true;        // --predictor applies (the summary names it)
   bool takes_learner_flags = false;  // --weights, --freeze and --rule apply
+  /// Registered by a program at run time (register_controller_kind), not shipped: its commands are checked
+  /// (finite, within Table 1) and its exceptions end the episode as controller_error.
+  bool user_supplied = false;
 
   /// Once per batch, before anything is written: loads and checks what the episodes share; throws
   /// ScenarioError (exit 2) naming the file and the fix. Optional.
@@ -61,8 +66,12 @@ struct ControllerKind {
   std::function<void(const std::vector<nlohmann::ordered_json>&, nlohmann::ordered_json&)> add_summary;
 };
 
-/// Every kind of this build, in listing order.
-const std::vector<ControllerKind>& controller_kinds();
+/// Every kind of this build, in listing order, then the kinds the program registered.
+const std::deque<ControllerKind>& controller_kinds();
+/// Adds a program's own kind (a user's controller) after the shipped ones; call it before the run's
+/// options are parsed. A program's kind of the same name is replaced. Throws ScenarioError for a shipped
+/// kind's name or one that is not a plain lower-case word.
+void register_controller_kind(ControllerKind kind);
 /// The names of controller_kinds(), in listing order.
 std::vector<std::string> controller_names();
 /// The kind called `name`; throws ScenarioError "--controller NAME: not available (available: ...)".

@@ -10,6 +10,7 @@
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <stdexcept>
 #include <string>
 
 #include "control/arm_types.h"
@@ -35,6 +36,20 @@ struct ControlCommand {
   std::array<Eigen::Vector2d, 4> reference_px{};  // s*
   bool has_features = false;
   bool servoing = false;  // the command came from the servo (track / visual descent)
+};
+
+/// What a user's controller (or servo law) throws to end the episode with outcome controller_error; the
+/// message names what failed. The run goes on with the next episode.
+class ControllerError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// What a user's controller throws to stop the whole run rather than one episode (the Python module: on
+/// Ctrl-C inside a callback). The finished episodes are kept (--resume continues).
+class RunInterrupted : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
 };
 
 /// A closed-loop grasping controller (IBVS, FIRL): camera-rate updates from perception only.

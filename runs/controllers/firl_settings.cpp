@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <iostream>
 
+#include "common/assets_dir.h"
 #include "learning/fuzzy_critic.h"
 #include "runs/controllers/firl_servo.h"
 #include "runs/scenario/scenario_error.h"
@@ -57,11 +58,10 @@ learning::FirlConfig firl_config(const Scenario& scenario, const RunOptions& opt
   return c;
 }
 
-std::string firl_critic_path() { return std::string(VSGRASP_ASSETS_DIR) + "/critic/firl_critic.fll"; }
+std::string firl_critic_path() { return assets_dir() + "/critic/firl_critic.fll"; }
 
 std::string default_weights_path(const std::string& rule, bool velocity_inputs) {
-  return std::string(VSGRASP_ASSETS_DIR) + "/firl/" + rule + (velocity_inputs ? "_velocity" : "") +
-         ".weights";
+  return assets_dir() + "/firl/" + rule + (velocity_inputs ? "_velocity" : "") + ".weights";
 }
 
 std::string firl_weights_path(const Scenario& scenario, const RunOptions& options) {

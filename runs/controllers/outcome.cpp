@@ -28,6 +28,8 @@ std::string to_string(EpisodeOutcome outcome) {
       return "learner_diverged";
     case EpisodeOutcome::kRenderFailed:
       return "render_failed";
+    case EpisodeOutcome::kControllerError:
+      return "controller_error";
   }
   return "unknown";
 }

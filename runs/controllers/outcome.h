@@ -18,6 +18,7 @@ enum class EpisodeOutcome {
   kPhysicsDiverged,  // NaN/Inf or exploding state in the simulator
   kLearnerDiverged,  // the learner reported divergence
   kRenderFailed,     // the renderer failed mid-episode
+  kControllerError,  // a user's controller threw, or gave a command that is not finite or beyond Table 1
 };
 
 /// Lower-case snake-case name used in results.jsonl (e.g. "success", "target_lost").

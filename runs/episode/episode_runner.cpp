@@ -10,6 +10,7 @@
 #include <optional>
 
 #include "control/arm_kinematics.h"
+#include "runs/controllers/command_check.h"
 #include "runs/controllers/controller_registry.h"
 #include "runs/episode/camera_rig.h"
 #include "runs/episode/fig7.h"
@@ -166,6 +167,8 @@ GroundTruthObservation ground_truth_observation(const sim::World& world, const S
   return obs;
 }
 
+}  // namespace
+
 /// One episode from set-up to outcome, split by what happens when: the set-up (draw, world, camera,
 /// controller, writers), a camera frame (capture, control, exports), the checks that end it after each
 /// physics step (judge, collision, divergence, timeout), and the result.
@@ -190,12 +193,14 @@ class EpisodeLoop {
     const ControllerKind& kind = controller_kind(options.controller);
     const ControllerContext context{
         scenario, options, arm_, camera_.intrinsics(), seed, resources.controller_batch};
-    if (resources.controller_override)
+    if (resources.controller_override) {
       closed_loop_ = resources.controller_override();
-    else if (kind.make_ground_truth)
+    } else if (kind.make_ground_truth) {
       ground_truth_ = kind.make_ground_truth(context);
-    else
+    } else {
       closed_loop_ = kind.make(context);
+      check_commands_ = kind.user_supplied;
+    }
     if (options.frames_every > 0) std::filesystem::create_directories(episode_dir / "frames");
     if (options.video) {  // --video: every camera frame
       const FrameRate rate{static_cast<int>(kPhysicsRateHz), steps_per_frame_};
@@ -206,31 +211,60 @@ class EpisodeLoop {
       log_.emplace(episode_dir / "trajectory.csv", trajectory::trajectory_columns());
   }
 
-  EpisodeResult run() {
-    for (std::int64_t step = 0;; ++step) {
-      const bool frame = step % steps_per_frame_ == 0;
-      const StepTruth truth{sim::summarize(world_.cube_finger_contacts(sim::Finger::kLeft)),
-                            sim::summarize(world_.cube_finger_contacts(sim::Finger::kRight)),
-                            world_.cube_pose(), world_.frame_pose("tcp")};
-      if (frame) {
-        if (auto end = camera_frame(truth)) return *end;
-      }
-      if (log_ && (frame || options_.log_steps)) {
-        const auto tl = Clock::now();
-        write_trajectory_row(*log_, world_, to_string(phase()), camera_.last(), cmd_, truth);
-        log_->end_row();
-        timing_.logging_s += seconds_since(tl);
-      }
-      if (auto end = after_step(truth)) return *end;
-      const auto tp = Clock::now();
-      world_.step();
-      timing_.physics_s += seconds_since(tp);
-      ++timing_.steps;
+  // Physics steps up to the next camera frame, which it captures; the result when the episode ended first.
+  std::optional<EpisodeResult> to_next_frame() {
+    for (;;) {
+      truth_ = StepTruth{sim::summarize(world_.cube_finger_contacts(sim::Finger::kLeft)),
+                         sim::summarize(world_.cube_finger_contacts(sim::Finger::kRight)), world_.cube_pose(),
+                         world_.frame_pose("tcp")};
+      if (step_ % steps_per_frame_ == 0) return capture();
+      if (auto end = end_step(false)) return end;
     }
   }
 
- private:
+  // The controller's command on the captured frame, then the physics up to the next frame.
+  std::optional<EpisodeResult> advance() {
+    if (auto end = control_frame()) return end;
+    if (auto end = end_step(true)) return end;
+    return to_next_frame();
+  }
+
   GraspPhase phase() const { return ground_truth_ ? ground_truth_->phase() : closed_loop_->phase(); }
+  const CameraFrame& frame() const { return camera_.last(); }
+  const control::ControllerInput& input() const { return input_; }
+  EpisodeTruth truth() const {
+    EpisodeTruth t;
+    t.time_s = world_.time_s();
+    t.cube_pose = truth_.cube_pose;
+    t.cube_velocity_mps = world_.cube_linear_velocity();
+    t.tcp_pose = truth_.tcp_pose;
+    t.left_force_n = truth_.left.normal_force_n;
+    t.right_force_n = truth_.right.normal_force_n;
+    t.gripper_opening_m = world_.gripper_opening_m();
+    t.true_px = camera_.last().true_px;
+    return t;
+  }
+  double frame_period_s() const { return frame_dt_; }
+  const control::ArmKinematics& arm() const { return arm_; }
+  const render::Intrinsics& intrinsics() const { return camera_.intrinsics(); }
+
+ private:
+  // the step's trajectory row, the checks that end the episode, then the physics step
+  std::optional<EpisodeResult> end_step(bool frame) {
+    if (log_ && (frame || options_.log_steps)) {
+      const auto tl = Clock::now();
+      write_trajectory_row(*log_, world_, to_string(phase()), camera_.last(), cmd_, truth_);
+      log_->end_row();
+      timing_.logging_s += seconds_since(tl);
+    }
+    if (auto end = after_step(truth_)) return end;
+    const auto tp = Clock::now();
+    world_.step();
+    timing_.physics_s += seconds_since(tp);
+    ++timing_.steps;
+    ++step_;
+    return std::nullopt;
+  }
 
   void record_setup() {
     result_.extra["cube_start_xy_m"] = {setup_.cube_start_xy.x(), setup_.cube_start_xy.y()};
@@ -247,28 +281,47 @@ class EpisodeLoop {
     }
   }
 
-  // camera frame: render, perceive, control, then the frame's records and exports
-  std::optional<EpisodeResult> camera_frame(const StepTruth& truth) {
+  // camera frame: render and perceive; the controller's input
+  std::optional<EpisodeResult> capture() {
+    const auto t0 = Clock::now();
     const CameraFrame* shot = nullptr;
-    auto t0 = Clock::now();
     try {
       shot = &camera_.capture(world_);
     } catch (const std::exception& e) {
       return finish(EpisodeOutcome::kRenderFailed, e.what());
     }
     timing_.capture_s += seconds_since(t0);
-    t0 = Clock::now();
+    input_ = control::ControllerInput{};  // perception output and joint readings only
+    input_.corners = shot->measurement;
+    input_.joints.time_s = world_.time_s();
+    input_.joints.q_rad = world_.joint_positions();
+    input_.joints.qdot_radps = world_.joint_velocities();
+    return std::nullopt;
+  }
+
+  // control on the captured frame, then the frame's records and exports
+  std::optional<EpisodeResult> control_frame() {
+    const CameraFrame* shot = &camera_.last();
+    const StepTruth& truth = truth_;
+    const auto t0 = Clock::now();
     const GraspPhase before = phase();
     if (ground_truth_) {
       cmd_ =
           ground_truth_->update(ground_truth_observation(world_, truth, scenario_.cube.size_m[2]), frame_dt_);
     } else {
-      control::ControllerInput input;  // perception output and joint readings only
-      input.corners = shot->measurement;
-      input.joints.time_s = world_.time_s();
-      input.joints.q_rad = world_.joint_positions();
-      input.joints.qdot_radps = world_.joint_velocities();
-      cmd_ = closed_loop_->update(input);
+      try {
+        cmd_ = closed_loop_->update(input_);
+      } catch (const RunInterrupted&) {
+        throw;
+      } catch (const ControllerError& e) {  // a user's controller failed: an outcome, the run goes on
+        return finish(EpisodeOutcome::kControllerError, e.what());
+      } catch (const std::exception& e) {
+        if (!check_commands_) throw;  // a shipped controller's bug stops the run
+        return finish(EpisodeOutcome::kControllerError, std::string("the controller threw: ") + e.what());
+      }
+      if (check_commands_) {
+        if (auto bad = command_error(cmd_, arm_)) return finish(EpisodeOutcome::kControllerError, *bad);
+      }
     }
     if (cmd_.failure) return finish(*cmd_.failure, cmd_.failure_reason);
     if (cmd_.mode == ControlCommand::Mode::kPosition) {
@@ -382,18 +435,40 @@ class EpisodeLoop {
   std::optional<HoldJudge> judge_;
   double lift_start_cube_z_ = 0;
   ControlCommand cmd_;
+  bool check_commands_ = false;  // a user's controller: its commands are checked before they are applied
+  StepTruth truth_;
+  control::ControllerInput input_;
+  std::int64_t step_ = 0;
   int frame_index_ = 0;
   int detected_frames_ = 0;
   double det_err_sum_ = 0;
   int det_err_count_ = 0;
 };
 
-}  // namespace
+Episode::Episode(const Scenario& scenario, const RunOptions& options, const EpisodeResources& resources,
+                 int episode, std::uint64_t seed, const std::filesystem::path& episode_dir)
+    : loop_(std::make_unique<EpisodeLoop>(scenario, options, resources, episode, seed, episode_dir)) {}
+
+Episode::~Episode() = default;
+
+std::optional<EpisodeResult> Episode::start() { return loop_->to_next_frame(); }
+std::optional<EpisodeResult> Episode::advance() { return loop_->advance(); }
+GraspPhase Episode::phase() const { return loop_->phase(); }
+const CameraFrame& Episode::frame() const { return loop_->frame(); }
+const control::ControllerInput& Episode::input() const { return loop_->input(); }
+EpisodeTruth Episode::truth() const { return loop_->truth(); }
+double Episode::frame_period_s() const { return loop_->frame_period_s(); }
+const control::ArmKinematics& Episode::arm() const { return loop_->arm(); }
+const render::Intrinsics& Episode::intrinsics() const { return loop_->intrinsics(); }
 
 EpisodeResult run_episode(const Scenario& scenario, const RunOptions& options,
                           const EpisodeResources& resources, int episode, std::uint64_t seed,
                           const std::filesystem::path& episode_dir) {
-  return EpisodeLoop(scenario, options, resources, episode, seed, episode_dir).run();
+  Episode e(scenario, options, resources, episode, seed, episode_dir);
+  if (auto end = e.start()) return *end;
+  for (;;) {
+    if (auto end = e.advance()) return *end;
+  }
 }
 
 }  // namespace vsgrasp::runs

@@ -8,11 +8,14 @@
 #include <filesystem>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "runs/controllers/episode_controller.h"
+#include "runs/episode/camera_rig.h"
 #include "runs/episode/episode_result.h"
+#include "runs/episode/episode_truth.h"
 #include "runs/scenario/run_options.h"
 #include "runs/scenario/scenario.h"
 #include "sim/render/renderer.h"
@@ -28,6 +31,37 @@ struct EpisodeResources {
   std::any controller_batch;
   /// Tests only: builds the closed-loop controller instead of the factory (e.g. a fake that misbehaves).
   std::function<std::unique_ptr<EpisodeController>()> controller_override;
+};
+
+class EpisodeLoop;
+
+/// One episode, one camera frame at a time: start() runs up to the first camera frame, each advance()
+/// gives the controller the current frame, applies its command and runs the physics up to the next frame.
+/// Both return the result once the episode has ended (then neither may be called again). run_episode()
+/// is this loop with nothing between the calls.
+class Episode {
+ public:
+  Episode(const Scenario& scenario, const RunOptions& options, const EpisodeResources& resources, int episode,
+          std::uint64_t seed, const std::filesystem::path& episode_dir);
+  ~Episode();
+  Episode(const Episode&) = delete;
+  Episode& operator=(const Episode&) = delete;
+
+  std::optional<EpisodeResult> start();
+  std::optional<EpisodeResult> advance();
+
+  GraspPhase phase() const;
+  /// The current camera frame (image, detection, measurement; its true_px are ground truth).
+  const CameraFrame& frame() const;
+  /// What the controller gets on the current frame: perception output and joint readings.
+  const control::ControllerInput& input() const;
+  EpisodeTruth truth() const;
+  double frame_period_s() const;
+  const control::ArmKinematics& arm() const;
+  const render::Intrinsics& intrinsics() const;
+
+ private:
+  std::unique_ptr<EpisodeLoop> loop_;
 };
 
 /// Runs episode `episode` with `seed`; writes trajectory.csv (and frames/) into `episode_dir`.

@@ -25,7 +25,7 @@ target_link_libraries(bench_render PRIVATE vsgrasp_bench_gl vsgrasp_perception)
 add_executable(render_lit_bench lit_bench.cpp)
 target_link_libraries(render_lit_bench PRIVATE vsgrasp_render)
 
-if(TARGET vsgrasp_cli AND TARGET vsgrasp)
+if(TARGET vsgrasp_cli AND TARGET vsgrasp_program)
   # bench_all runs the real vsgrasp binary for the whole-loop figures
   add_executable(bench_all bench_all.cpp bench_figure.cpp machine_info.cpp physics_figures.cpp
                            render_figures.cpp compute_figures.cpp episode_figures.cpp episode_runs.cpp
@@ -33,8 +33,8 @@ if(TARGET vsgrasp_cli AND TARGET vsgrasp)
                            look_figures.cpp)
   target_link_libraries(bench_all PRIVATE vsgrasp_bench_physics vsgrasp_bench_rtrl vsgrasp_bench_gl vsgrasp_episode vsgrasp_common
                                           CLI11::CLI11)
-  target_compile_definitions(bench_all PRIVATE VSGRASP_CLI="$<TARGET_FILE:vsgrasp>")
-  add_dependencies(bench_all vsgrasp)
+  target_compile_definitions(bench_all PRIVATE VSGRASP_CLI="$<TARGET_FILE:vsgrasp_program>")
+  add_dependencies(bench_all vsgrasp_program)
 
   # corner_accuracy: the table (corner error against the ground-truth projection per look, noise, blur)
   add_library(vsgrasp_bench_accuracy STATIC corner_accuracy.cpp)

@@ -3,7 +3,7 @@
 # run byte for byte. The script installs slurm-wlm and munge when missing (needs root or password-less sudo;
 # exit 77 = skipped otherwise). docs/cluster.md, docs/testing.md.
 add_test(NAME Slurm.ArrayOfShardsMergesToTheUnshardedRun
-         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm_array_test.sh $<TARGET_FILE:vsgrasp> ${CMAKE_SOURCE_DIR})
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm_array_test.sh $<TARGET_FILE:vsgrasp_program> ${CMAKE_SOURCE_DIR})
 set_tests_properties(Slurm.ArrayOfShardsMergesToTheUnshardedRun PROPERTIES
                      LABELS slurm
                      TIMEOUT 900

@@ -1,0 +1,25 @@
+// _vsgrasp: the extension module under the vsgrasp Python package (python/vsgrasp/__init__.py).
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include "common/build_info.h"
+#include "python/bindings/py_controllers.h"
+#include "python/bindings/py_env.h"
+#include "python/bindings/py_run.h"
+#include "runs/controllers/controller_registry.h"
+
+namespace py = pybind11;
+
+PYBIND11_MODULE(_vsgrasp, m) {
+  m.doc() = "vsgrasp's C++ core (use the vsgrasp package)";
+  m.attr("__version__") = vsgrasp::tool_version();
+  m.attr("build_commit") = vsgrasp::build_commit();
+  m.attr("_controllers") = py::dict();  // the registered Python controllers, by name
+  m.def("version_line", &vsgrasp::version_line);
+  m.def("controller_names", &vsgrasp::runs::controller_names);
+  m.def("register_controller", &vsgrasp::python::register_python_controller, py::arg("name"),
+        py::arg("version"), py::arg("kind"), py::arg("description"), py::arg("controller"));
+  m.def("run_flags", &vsgrasp::python::run_flags, py::arg("flags"));
+  vsgrasp::python::bind_env(m);
+  vsgrasp::python::install_fork_hooks();
+}

@@ -1,0 +1,27 @@
+"""vsgrasp: visual servoing and grasping of a moving cube with a simulated Mitsubishi RV-M2 (Bullet, EGL,
+OpenCV), from Python. See docs/api.md.
+
+    vsgrasp.Env(scenario, seed=..., **overrides)   Gymnasium-style stepping: camera image, corners, joints
+    vsgrasp.run(scenario, controller=..., ...)     a batch with your servo law or controller, the same run
+                                                   folder as `vsgrasp run`
+    vsgrasp.load_results(folder)                   a run folder's episodes
+    vsgrasp.ServoLaw, vsgrasp.Controller           the two controller interfaces
+"""
+
+from . import _vsgrasp
+from .controllers import Controller, ControllerError, ServoLaw, run
+from .env import Env
+from .results import load_results, load_summary, load_trajectory
+from . import spaces
+
+__version__ = _vsgrasp.__version__
+build_commit = _vsgrasp.build_commit
+
+
+def version():
+    """'vsgrasp X.Y.Z (commit ...)', as `vsgrasp --version` prints it."""
+    return _vsgrasp.version_line()
+
+
+__all__ = ["Env", "run", "load_results", "load_summary", "load_trajectory", "ServoLaw", "Controller",
+           "ControllerError", "spaces", "version", "__version__"]

@@ -1,0 +1,26 @@
+#include "runs/controllers/command_check.h"
+
+#include <cmath>
+#include <sstream>
+
+namespace vsgrasp::runs {
+
+std::optional<std::string> command_error(const ControlCommand& command, const control::ArmKinematics& arm) {
+  const bool velocity = command.mode == ControlCommand::Mode::kVelocity;
+  const control::Vector5d lo = velocity ? control::Vector5d(-arm.max_speed_radps()) : arm.lower_rad();
+  const control::Vector5d hi = velocity ? arm.max_speed_radps() : arm.upper_rad();
+  for (int j = 0; j < control::kNumArmJoints; ++j) {
+    const double v = command.value(j);
+    if (std::isfinite(v) && v >= lo(j) && v <= hi(j)) continue;
+    std::ostringstream m;
+    m.precision(6);
+    m << (velocity ? "joint speed target" : "joint position target") << " " << j + 1 << " ("
+      << control::ArmKinematics::kJointNames[j] << ") = " << v << (velocity ? " rad/s" : " rad")
+      << (std::isfinite(v) ? " is outside " : " is not finite; allowed: ") << "[" << lo(j) << ", " << hi(j)
+      << "]" << (velocity ? " rad/s (Table 1)" : " rad (the joint's range)");
+    return m.str();
+  }
+  return std::nullopt;
+}
+
+}  // namespace vsgrasp::runs

@@ -1,0 +1,16 @@
+// The check a user's command passes before the episode applies it: finite values within the arm's joint
+// ranges (position targets) or within Table 1's joint speeds (velocity targets).
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "control/arm_kinematics.h"
+#include "runs/controllers/episode_controller.h"
+
+namespace vsgrasp::runs {
+
+/// Why `command` cannot be applied, naming the joint, the value and the allowed range; nullopt when it can.
+std::optional<std::string> command_error(const ControlCommand& command, const control::ArmKinematics& arm);
+
+}  // namespace vsgrasp::runs

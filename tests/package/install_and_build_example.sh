@@ -1,0 +1,30 @@
+#!/usr/bin/env bash
+# The installed package from a user's side: installs the build into a fresh prefix, configures and builds
+# examples/cpp_servo against it with find_package(vsgrasp), runs the example's servo for one episode with
+# the installed assets, and checks the run folder names the controller and its version.
+#   install_and_build_example.sh BUILD_DIR SOURCE_DIR WORK_DIR
+set -euo pipefail
+build=$1 source=$2 work=$3
+rm -rf "$work" && mkdir -p "$work"
+prefix=$work/prefix
+cmake --install "$build" --prefix "$prefix" >"$work/install.log"
+test -f "$prefix/lib/cmake/vsgrasp/vsgrasp-config.cmake"
+test -f "$prefix/include/vsgrasp/vsgrasp/vsgrasp.h"
+cmake -S "$source/examples/cpp_servo" -B "$work/example" -DCMAKE_PREFIX_PATH="$prefix" \
+  -DCMAKE_BUILD_TYPE=Release >"$work/configure.log"
+cmake --build "$work/example" -j2 >"$work/build.log"
+cd "$work"  # away from the source tree: the installed assets only
+version=$("$work/example/p_servo" --version)
+echo "$version"
+grep -q "^vsgrasp $(sed -n 's/^project(vsgrasp VERSION \([0-9.]*\).*/\1/p' "$source/CMakeLists.txt") " <<<"$version"
+"$work/example/p_servo" run --controller p_servo --scenario "$prefix/share/vsgrasp/assets/scenarios/paper.yaml" \
+  --episodes 1 --seed 3 --out "$work/run" --quiet
+grep -q '"controller":"p_servo"' <(tr -d ' \n' <"$work/run/manifest.json")
+grep -q '"controller_version":"1.0"' <(tr -d ' \n' <"$work/run/manifest.json")
+grep -q "$prefix/share/vsgrasp/assets/rvm2/rvm2.urdf" "$work/run/manifest.json"
+python3 - "$work/run/results.jsonl" <<'PY'
+import json, sys
+r = [json.loads(l) for l in open(sys.argv[1])]
+assert len(r) == 1 and r[0]["outcome"] == "success", r
+print("p_servo episode 0:", r[0]["outcome"], "in", round(r[0]["time_to_grasp_s"], 2), "s")
+PY
