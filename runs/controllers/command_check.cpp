@@ -1,5 +1,6 @@
 #include "runs/controllers/command_check.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -11,7 +12,9 @@ std::optional<std::string> command_error(const ControlCommand& command, const co
   const control::Vector5d hi = velocity ? arm.max_speed_radps() : arm.upper_rad();
   for (int j = 0; j < control::kNumArmJoints; ++j) {
     const double v = command.value(j);
-    if (std::isfinite(v) && v >= lo(j) && v <= hi(j)) continue;
+    // a command scaled to the limit lands on either side of it by rounding: that is within it
+    const double slack = 1e-9 * std::max(std::abs(lo(j)), std::abs(hi(j)));
+    if (std::isfinite(v) && v >= lo(j) - slack && v <= hi(j) + slack) continue;
     std::ostringstream m;
     m.precision(6);
     m << (velocity ? "joint speed target" : "joint position target") << " " << j + 1 << " ("

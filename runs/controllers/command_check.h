@@ -1,5 +1,6 @@
 // The check a user's command passes before the episode applies it: finite values within the arm's joint
-// ranges (position targets) or within Table 1's joint speeds (velocity targets).
+// ranges (position targets) or within Table 1's joint speeds (velocity targets), up to a relative 1e-9 (a
+// command scaled onto the limit lands on either side of it by rounding).
 #pragma once
 
 #include <optional>

@@ -50,6 +50,8 @@ TEST(CommandCheck, NamesTheJointTheValueAndTheRange) {
   ASSERT_TRUE(bad);
   EXPECT_NE(bad->find("joint speed target 3 (joint3_elbow) = 10 rad/s is outside"), std::string::npos)
       << *bad;
+  c.value(2) = -arm.max_speed_radps()(2) * (1 + 1e-15);  // scaled onto the limit: rounding is within
+  EXPECT_FALSE(command_error(c, arm));
   c.value(2) = std::nan("");
   EXPECT_NE(command_error(c, arm)->find("not finite"), std::string::npos);
   c = ControlCommand{};  // position targets: the joint's range
