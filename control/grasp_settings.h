@@ -21,6 +21,12 @@ struct StageThresholds {
   double target_lost_s = 1.0;         // no face this long before the descent: target_lost
   double search_timeout_s = 15.0;     // no face found this long: target_lost
   double lead_s = 0.06;               // position targets look this far ahead on the estimated motion
+  // interception (docs/closed_loop.md): a cube estimated faster than intercept_min_speed_mps is met by a
+  // position-based descent over its predicted path instead of the image-based track and descent
+  bool intercept = true;
+  double intercept_min_speed_mps = 0.075;
+  double intercept_descend_speed_mps = 0.15;  // the descent of the interception
+  double intercept_max_sigma_m = 0.01;        // a meeting point less certain than this: track instead
 };
 
 }  // namespace vsgrasp::control

@@ -10,6 +10,7 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kPi = std::numbers::pi;
+constexpr int kFastFramesToIntercept = 10;  // the speed estimate above the threshold this many views in a row
 
 void require(bool ok, const std::string& field, double value, const std::string& allowed) {
   if (!ok)
@@ -41,6 +42,8 @@ std::string to_string(GraspStageStep s) {
       return "descend_visual";
     case GraspStageStep::kDescendBlind:
       return "descend_blind";
+    case GraspStageStep::kIntercept:
+      return "intercept";
     case GraspStageStep::kClose:
       return "close";
     case GraspStageStep::kLift:
@@ -86,6 +89,10 @@ void validate(const GraspStageConfig& c) {
   require(c.unreachable_s >= 0, "unreachable_s", c.unreachable_s, ">= 0");
   require(c.velocity_window_s > 0, "velocity_window_s", c.velocity_window_s, "> 0");
   require(c.lead_s >= 0, "lead_s", c.lead_s, ">= 0");
+  require(c.intercept_min_speed_mps >= 0, "intercept_min_speed_mps", c.intercept_min_speed_mps, ">= 0");
+  require(c.intercept_descend_speed_mps > 0, "intercept_descend_speed_mps", c.intercept_descend_speed_mps,
+          "> 0");
+  require(c.intercept_max_sigma_m > 0, "intercept_max_sigma_m", c.intercept_max_sigma_m, "> 0");
   require(c.search_sweep_degps > 0, "search_sweep_degps", c.search_sweep_degps, "> 0");
   require(c.search_min_radius_m > 0 && c.search_min_radius_m < c.search_max_radius_m, "search_min_radius_m",
           c.search_min_radius_m, "in (0, search_max_radius_m)");
@@ -107,6 +114,7 @@ GraspPhase GraspStage::phase_of(GraspStageStep s) {
       return GraspPhase::kApproach;
     case GraspStageStep::kDescendVisual:
     case GraspStageStep::kDescendBlind:
+    case GraspStageStep::kIntercept:
       return GraspPhase::kDescend;
     case GraspStageStep::kClose:
       return GraspPhase::kClose;
@@ -148,9 +156,18 @@ void GraspStage::observe_face(double t, const FaceEstimate& f) {
   if (!f.valid) return;
   faces_.push_back({t, f.centre_m});
   while (!faces_.empty() && faces_.front().t < t - cfg_.velocity_window_s - 1e-9) faces_.pop_front();
+  // a fast shuttle's reversal inside the window: the older half moves against the newer one; keep the newer
+  if (cfg_.intercept && cfg_.reverses_at_reach_edge && faces_.size() >= 6 &&
+      velocity_mps_.head<2>().norm() >= cfg_.intercept_min_speed_mps) {
+    const std::size_t h = faces_.size() / 2;
+    const Eigen::Vector3d older = faces_[h].centre - faces_.front().centre;
+    const Eigen::Vector3d newer = faces_.back().centre - faces_[h].centre;
+    if (older.head<2>().dot(newer.head<2>()) < 0) faces_.erase(faces_.begin(), faces_.begin() + h);
+  }
   // velocity: least-squares line through the centres of the window (needs >= 0.1 s of samples)
   const double span = faces_.back().t - faces_.front().t;
-  if (faces_.size() >= 3 && span >= 0.1) {
+  velocity_fitted_ = faces_.size() >= 3 && span >= 0.1;
+  if (velocity_fitted_) {
     double tm = 0;
     Eigen::Vector3d pm = Eigen::Vector3d::Zero();
     for (const auto& s : faces_) {
@@ -168,9 +185,20 @@ void GraspStage::observe_face(double t, const FaceEstimate& f) {
     velocity_mps_ = stp / stt;
     velocity_mps_.z() = 0.0;                    // the tray moves in the horizontal plane
     centre_m_ = pm + velocity_mps_ * (t - tm);  // the fitted line at t (less noisy than the last sample)
+    // the fit's scatter (xy): 1 sigma of the line at t and of the velocity
+    double rss = 0;
+    for (const auto& s : faces_) rss += (s.centre - pm - velocity_mps_ * (s.t - tm)).head<2>().squaredNorm();
+    const double n = static_cast<double>(faces_.size());
+    const double var = rss / std::max(1.0, n - 2.0);
+    velocity_sigma_mps_ = std::sqrt(var / stt);
+    centre_sigma_m_ = std::sqrt(var * (1.0 / n + (t - tm) * (t - tm) / stt));
   } else {
     centre_m_ = f.centre_m;
   }
+  // frames in a row on which the cube is surely faster than interception's threshold (2 sigma)
+  const bool fast = velocity_fitted_ && velocity_mps_.head<2>().norm() - 2.0 * velocity_sigma_mps_ >=
+                                            cfg_.intercept_min_speed_mps;
+  fast_frames_ = fast ? fast_frames_ + 1 : 0;
   centre_t_s_ = t;
   top_z_m_ = f.top_z_m;
   // jaw yaw: along the face's first edge (the IK folds it by the cube's symmetry toward the current J5)
@@ -341,6 +369,14 @@ bool GraspStage::step_search(Frame& f) {
 }
 
 bool GraspStage::step_coarse(Frame& f) {
+  if (wants_interception(f)) {
+    const Meeting m = plan_meeting(f);
+    if (m.found && m.sigma_m <= cfg_.intercept_max_sigma_m) {
+      z_cmd_m_ = top_z_m_ + cfg_.approach_height_m;
+      enter(GraspStageStep::kIntercept, f.t);
+      return step_intercept(f);
+    }
+  }
   // position-based approach to the pre-grasp above the estimated (predicted) cube position
   position(f, Eigen::Vector3d(f.ahead.x(), f.ahead.y(), top_z_m_ + cfg_.approach_height_m));
   if (f.out.ibvs.status == ControlStatus::kOk && f.full_view &&
@@ -350,7 +386,7 @@ bool GraspStage::step_coarse(Frame& f) {
 }
 
 bool GraspStage::step_track(Frame& f) {
-  if (f.out.ibvs.status != ControlStatus::kOk) {
+  if (f.out.ibvs.status != ControlStatus::kOk || wants_interception(f)) {  // to coarse, which may intercept
     reapproach(f);
     return false;
   }
@@ -416,6 +452,80 @@ bool GraspStage::step_descend_blind(Frame& f) {
   settled_frames_ = there ? settled_frames_ + 1 : 0;
   if (settled_frames_ >= cfg_.blind_settle_frames || f.t - step_start_s_ > cfg_.blind_max_s)
     enter(GraspStageStep::kClose, f.t);
+  return false;
+}
+
+bool GraspStage::wants_interception(const Frame& f) const {
+  return cfg_.intercept && have_face_ && f.full_view && fast_frames_ >= kFastFramesToIntercept;
+}
+
+GraspStage::Meeting GraspStage::plan_meeting(const Frame& f) const {
+  constexpr double kStep = 0.02, kHorizon = 3.0;
+  const Vector5d speed = arm_.max_speed_radps();
+  Meeting m;
+  for (double tau = kStep; tau <= kHorizon + 1e-9; tau += kStep) {
+    const Eigen::Vector3d c = predicted_centre(f.t + tau);
+    const Eigen::Vector3d grasp(c.x(), c.y(), f.grasp_z);
+    const IkResult r = ik(grasp, f.q);
+    if (!r.ok()) continue;
+    // the slowest joint at half its Table 1 speed, and the descent at its own speed
+    const double joints_s = ((r.q_rad - f.q).cwiseAbs().array() / (0.5 * speed.array())).maxCoeff();
+    const double descent_s = std::max(0.0, f.tcp.z() - f.grasp_z) / cfg_.intercept_descend_speed_mps;
+    if (std::max(joints_s, descent_s) <= tau) {
+      m.found = true;
+      m.t_s = f.t + tau;
+      m.point_m = grasp;
+      m.sigma_m = centre_sigma_m_ + velocity_sigma_mps_ * tau;
+      return m;
+    }
+  }
+  return m;
+}
+
+bool GraspStage::step_intercept(Frame& f) {
+  const Meeting m = plan_meeting(f);
+  if (!m.found || m.sigma_m > cfg_.intercept_max_sigma_m) {  // no meeting the arm can make: track instead
+    aligned_frames_ = 0;
+    reapproach(f);
+    return false;
+  }
+  if (f.t - last_face_s_ > cfg_.target_lost_s) {  // the prediction has gone stale: up to see the face again
+    reapproach(f);
+    return false;
+  }
+  f.out.meeting_m = m.point_m;
+  f.out.meeting_t_s = m.t_s;
+  f.out.meeting_sigma_m = m.sigma_m;
+  // over the cube's predicted position; down while the TCP is over it (a gate that narrows with height),
+  // the fingertips kept above the face until the TCP is within the jaws' clearance of the centre
+  const double dt = std::max(1e-3, ibvs_.config().kalman.ts_s);
+  const Eigen::Vector3d now = predicted_centre(f.t);
+  const double height = std::max(0.0, f.tcp.z() - f.grasp_z);
+  const double xy_err = (f.tcp.head<2>() - now.head<2>()).norm();
+  const double above_face_z = top_z_m_ + cfg_.tcp_above_tips_m + 0.01;
+  // the last centimetre (the fingertips pass the face) on a fresh full view only: a prediction that ran
+  // on without one (a shuttle's turn, the jaws hiding the face) may be off by more than the jaws' clearance
+  const bool fresh = f.t - last_face_s_ <= 0.1;
+  const bool committed = z_cmd_m_ < above_face_z - 1e-9;
+  const double floor_z = (xy_err < cfg_.blind_xy_tolerance_m && (fresh || committed))
+                             ? f.grasp_z
+                             : std::max(f.grasp_z, above_face_z);
+  if (xy_err < cfg_.blind_xy_tolerance_m + 0.25 * height)
+    z_cmd_m_ = std::max(floor_z, z_cmd_m_ - cfg_.intercept_descend_speed_mps * dt);
+  else if (z_cmd_m_ < floor_z)
+    z_cmd_m_ = std::min(floor_z, z_cmd_m_ + cfg_.intercept_descend_speed_mps * dt);  // back over the face
+  // the position servo lags a moving target: aim ahead by the lag the TCP shows now
+  const Eigen::Vector2d lag = now.head<2>() - f.tcp.head<2>();
+  const Eigen::Vector2d aim = f.ahead.head<2>() + lag;
+  const IkResult r = position(f, Eigen::Vector3d(aim.x(), aim.y(), z_cmd_m_));
+  if (!r.ok()) {  // the aim left the reach: the coarse approach (and its unreachable timer) decides
+    reapproach(f);
+    return false;
+  }
+  const bool there = z_cmd_m_ == f.grasp_z && std::abs(f.tcp.z() - f.grasp_z) < cfg_.settle_tolerance_m &&
+                     (f.tcp.head<2>() - now.head<2>()).norm() < cfg_.blind_xy_tolerance_m;
+  settled_frames_ = there ? settled_frames_ + 1 : 0;
+  if (settled_frames_ >= cfg_.blind_settle_frames) enter(GraspStageStep::kClose, f.t);
   return false;
 }
 
@@ -496,6 +606,9 @@ GraspStageOutput GraspStage::update(const ControllerInput& in) {
       break;
     case GraspStageStep::kDescendBlind:
       failed = step_descend_blind(f);
+      break;
+    case GraspStageStep::kIntercept:
+      failed = step_intercept(f);
       break;
     case GraspStageStep::kClose:
       failed = step_close(f);

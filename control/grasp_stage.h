@@ -14,6 +14,11 @@
 //              blind    position targets down to the grasp height over the estimated cube position,
 //                       updated by every full view and extrapolated with the estimated velocity in between
 //                       (the jaws hide the face in the last centimetres)
+//   kDescend   intercept (a cube estimated faster than intercept_min_speed_mps) instead of track and the
+//                       visual descent: position targets over the cube's predicted position, descending at
+//                       intercept_descend_speed_mps while the TCP is over it, to the meeting point at the
+//                       grasp height; re-planned every frame, back to coarse (then track) when the meeting
+//                       point is less certain than intercept_max_sigma_m or cannot be reached
 //   kClose     jaws closing for close_time_s, following the predicted cube motion
 //   kLift      TCP straight up by lift_m (IK), at lift_speed_mps
 //   kHold      hold_s, then kDone.
@@ -45,6 +50,7 @@ enum class GraspStageStep {
   kTrack,
   kDescendVisual,
   kDescendBlind,
+  kIntercept,
   kClose,
   kLift,
   kHold,
@@ -114,6 +120,11 @@ struct GraspStageOutput {
   bool from_servo_law = false;   // the command came from the ServoLaw (the learned net), not from IBVS
   bool tracking_sample = false;  // servoing after the first convergence: counts for the median
   double measured_err_px = std::numeric_limits<double>::quiet_NaN();  // eq. (14), measured corners vs s*
+  // the planned meeting with the cube (interception; NaN when none): where, when, and its uncertainty (1
+  // sigma of the predicted position there, m)
+  Eigen::Vector3d meeting_m = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
+  double meeting_t_s = std::numeric_limits<double>::quiet_NaN();
+  double meeting_sigma_m = std::numeric_limits<double>::quiet_NaN();
 };
 
 class GraspStage {
@@ -142,6 +153,13 @@ class GraspStage {
   struct FaceSample {
     double t;
     Eigen::Vector3d centre;
+  };
+  /// Where and when the TCP can meet the cube at the grasp height (found = false: not within the horizon).
+  struct Meeting {
+    bool found = false;
+    double t_s = 0;
+    Eigen::Vector3d point_m = Eigen::Vector3d::Zero();
+    double sigma_m = 0;
   };
   void enter(GraspStageStep s, double t);
   void observe_face(double t, const FaceEstimate& f);
@@ -173,6 +191,12 @@ class GraspStage {
   bool step_track(Frame& f);
   bool step_descend_visual(Frame& f);
   bool step_descend_blind(Frame& f);
+  bool step_intercept(Frame& f);
+  /// The meeting point: the earliest time the arm (at intercept speed) can be at the grasp pose over the
+  /// cube's predicted position then; its uncertainty from the velocity fit.
+  Meeting plan_meeting(const Frame& f) const;
+  /// True when the estimated motion asks for interception now.
+  bool wants_interception(const Frame& f) const;
   bool step_close(Frame& f);
   bool step_lift(Frame& f);
   bool step_hold(Frame& f);
@@ -202,6 +226,9 @@ class GraspStage {
   Eigen::Vector3d centre_m_ = Eigen::Vector3d::Zero();
   double centre_t_s_ = 0.0;
   Eigen::Vector3d velocity_mps_ = Eigen::Vector3d::Zero();
+  double centre_sigma_m_ = 0.0, velocity_sigma_mps_ = 0.0;  // 1 sigma of the fit (0 before a fit)
+  bool velocity_fitted_ = false;
+  int fast_frames_ = 0;  // full views in a row with the speed surely above intercept_min_speed_mps
   double top_z_m_ = 0.0;
   double jaw_yaw_rad_ = 0.0;
   bool have_face_ = false;

@@ -36,6 +36,11 @@ struct ControlCommand {
   std::array<Eigen::Vector2d, 4> reference_px{};  // s*
   bool has_features = false;
   bool servoing = false;  // the command came from the servo (track / visual descent)
+  /// The planned meeting with the cube (interception), world frame, with its 1-sigma uncertainty; NaN
+  /// when none.
+  Eigen::Vector3d meeting_m = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
+  double meeting_t_s = std::numeric_limits<double>::quiet_NaN();
+  double meeting_sigma_m = std::numeric_limits<double>::quiet_NaN();
 };
 
 /// What a user's controller (or servo law) throws to end the episode with outcome controller_error; the

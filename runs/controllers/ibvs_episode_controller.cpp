@@ -123,6 +123,9 @@ ControlCommand IbvsEpisodeController::update(const control::ControllerInput& inp
   for (int i = 0; i < 4; ++i) measured = measured && input.corners.visible[i];
   cmd.image_error_px =
       measured && cmd.has_features ? out.measured_err_px : std::numeric_limits<double>::quiet_NaN();
+  cmd.meeting_m = out.meeting_m;
+  cmd.meeting_t_s = out.meeting_t_s;
+  cmd.meeting_sigma_m = out.meeting_sigma_m;
   return cmd;
 }
 

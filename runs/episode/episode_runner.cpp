@@ -137,6 +137,7 @@ void write_trajectory_row(CsvWriter& log, const sim::World& world, const std::st
     }
   }
   log.add(detection_error_px(shot).value_or(kNaN)).add(cmd.image_error_px);
+  log.add(cmd.meeting_m.x()).add(cmd.meeting_m.y()).add(cmd.meeting_t_s).add(cmd.meeting_sigma_m);
 }
 
 /// What the judge sees of one physics step (ground truth: judging only).

@@ -1,5 +1,6 @@
 #include "runs/report/episode_plot.h"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <map>
@@ -69,6 +70,35 @@ std::vector<Band> phase_bands(const Table& t, const std::vector<double>& time,
   return bands;
 }
 
+// interception: how far the planned meeting point lies from where the cube really is at the meeting time
+// (ground truth, from the rows at that time), beside the planner's own 1 sigma; empty without a meeting
+cv::Mat meeting_chart(const Table& t, const std::vector<double>& time, const std::filesystem::path& file,
+                      const std::vector<Band>& bands) {
+  const auto mx = t.numbers(trajectory::kMeetX, file), my = t.numbers(trajectory::kMeetY, file),
+             mt = t.numbers(trajectory::kMeetT, file), ms = t.numbers(trajectory::kMeetSigma, file);
+  const auto cx = t.numbers(trajectory::kCubeX, file), cy = t.numbers(trajectory::kCubeY, file);
+  std::vector<double> miss(time.size(), NAN), sigma(time.size(), NAN), ahead(time.size(), NAN);
+  bool any = false;
+  for (size_t i = 0; i < time.size(); ++i) {
+    if (!std::isfinite(mt[i])) continue;
+    const auto at = std::lower_bound(time.begin(), time.end(), mt[i]);
+    if (at == time.end()) continue;  // the episode ended before the meeting time
+    const size_t k = static_cast<size_t>(at - time.begin());
+    miss[i] = 1e3 * std::hypot(mx[i] - cx[k], my[i] - cy[k]);
+    sigma[i] = 1e3 * ms[i];
+    ahead[i] = 1e3 * (mt[i] - time[i]) / 10.0;
+    any = true;
+  }
+  if (!any) return {};
+  ChartSpec spec{"interception: the planned meeting point", "time [s]", "mm"};
+  return draw_line_chart(
+      spec,
+      {Series{"meeting point vs the cube then (ground truth)", time, miss, cv::Scalar(40, 40, 200)},
+       Series{"its 1 sigma (the planner's)", time, sigma, cv::Scalar(160, 120, 20)},
+       Series{"time to the meeting [10 ms]", time, ahead, cv::Scalar(90, 160, 90)}},
+      bands);
+}
+
 }  // namespace
 
 void write_episode_plot(const std::filesystem::path& trajectory_csv, const std::filesystem::path& png) {
@@ -105,6 +135,8 @@ void write_episode_plot(const std::filesystem::path& trajectory_csv, const std::
                       bands);
   cv::Mat both;
   cv::vconcat(top, bottom, both);
+  if (cv::Mat meeting = meeting_chart(t, time, trajectory_csv, bands); !meeting.empty())
+    cv::vconcat(both, meeting, both);
   if (!cv::imwrite(png.string(), both)) throw std::runtime_error("cannot write " + png.string());
 }
 

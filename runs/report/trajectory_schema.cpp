@@ -32,6 +32,7 @@ std::vector<std::string> trajectory_columns() {
   }
   cols.push_back(kDetectionErrorPx);
   cols.push_back(kImageErrorPx);
+  for (const char* c : {kMeetX, kMeetY, kMeetT, kMeetSigma}) cols.push_back(c);
   return cols;
 }
 

@@ -19,6 +19,11 @@ inline constexpr const char* kTcpZ = "tcp_z_m";
 inline constexpr const char* kFaceStatus = "face_status";
 inline constexpr const char* kDetectionErrorPx = "det_err_px";
 inline constexpr const char* kImageErrorPx = "image_err_px";
+// the controller's planned meeting with the cube (interception; NaN when none)
+inline constexpr const char* kMeetX = "meet_x_m";
+inline constexpr const char* kMeetY = "meet_y_m";
+inline constexpr const char* kMeetT = "meet_t_s";
+inline constexpr const char* kMeetSigma = "meet_sigma_m";
 
 /// Every column in file order: time, phase, q1..q5 [rad], qd1..qd5 [rad/s], cmd1..cmd5, opening, cube
 /// position and quaternion, TCP position, finger forces, face status, then per corner i = 0..3 the

@@ -116,6 +116,11 @@ void read_controller(YamlMap m, ControllerSpec& c) {
   c.target_lost_s = m.number("target_lost_s", c.target_lost_s, 0.02, 60.0);
   c.search_timeout_s = m.number("search_timeout_s", c.search_timeout_s, 0.1, 600.0);
   c.lead_s = m.number("lead_s", c.lead_s, 0.0, 1.0);
+  c.intercept = m.boolean("intercept", c.intercept);
+  c.intercept_min_speed_mps = m.number("intercept_min_speed_mps", c.intercept_min_speed_mps, 0.0, 1.0);
+  c.intercept_descend_speed_mps =
+      m.number("intercept_descend_speed_mps", c.intercept_descend_speed_mps, 0.01, 0.5);
+  c.intercept_max_sigma_m = m.number("intercept_max_sigma_m", c.intercept_max_sigma_m, 0.0005, 0.1);
   YamlMap k = m.map("kalman");
   c.kalman_process_std_pxps2 = k.number("process_std_pxps2", c.kalman_process_std_pxps2, 1e-3, 1e4);
   c.kalman_measurement_std_px = k.number("measurement_std_px", c.kalman_measurement_std_px, 1e-3, 100.0);
