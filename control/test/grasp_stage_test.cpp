@@ -4,6 +4,8 @@
 // with the TCP on the moving cube; without a cube it fails as target_lost; out of reach as unreachable.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <optional>
 
 #include "control/grasp_stage.h"
@@ -82,11 +84,12 @@ struct StageRun {
 
 StageRun run_stage(const Eigen::Vector3d& top0, const Eigen::Vector3d& vel, double yaw, double seconds,
                    IbvsVariant variant = IbvsVariant::kFeedForward, bool cube_present = true,
-                   double gain_per_s = 5.0, bool partial_views = true) {
+                   double gain_per_s = 5.0, bool partial_views = true, bool intercept = true) {
   const ArmKinematics& arm = test::arm();
   const render::Intrinsics k = test::camera_640x480();
   const CubeModel cube;
   GraspStageConfig cfg;
+  cfg.intercept = intercept;
   IbvsConfig icfg;
   icfg.variant = variant;
   icfg.gain_per_s = gain_per_s;
@@ -140,6 +143,34 @@ StageRun run_stage(const Eigen::Vector3d& top0, const Eigen::Vector3d& vel, doub
     r.median_track_err_px = errs[errs.size() / 2];
   }
   return r;
+}
+
+TEST(GraspStage, InterceptsAFastCubeAndTracksASlowOne) {
+  // 100 mm/s along a near-tangential line through the front of the workspace: met by interception, the
+  // jaws within their clearance at the close
+  const Eigen::Vector3d fast(0.0, 0.10, 0.0);
+  const Eigen::Vector3d top0 =
+      Eigen::Vector3d(0.42, 0.0, 0.14) - 1.5 * fast;  // in front of the base at 1.5 s
+  const auto has = [](const StageRun& r, GraspStageStep s) {
+    return std::find(r.steps.begin(), r.steps.end(), s) != r.steps.end();
+  };
+  const StageRun met = run_stage(top0, fast, 0.3, 12.0);
+  EXPECT_EQ(met.failure, GraspFailure::kNone) << to_string(met.failure) << " after " << to_string(met.last);
+  EXPECT_EQ(met.last, GraspStageStep::kDone);
+  EXPECT_TRUE(has(met, GraspStageStep::kIntercept));
+  EXPECT_FALSE(has(met, GraspStageStep::kDescendVisual));
+  EXPECT_LT(met.close_xy_err_m, 0.004);  // jaws open 60 mm around a 50 mm cube
+  EXPECT_LE(met.max_speed_ratio, 1.0 + 1e-9);
+  // interception off, or a slow cube: the image-based track and descent as before
+  const StageRun off = run_stage(top0, fast, 0.3, 12.0, IbvsVariant::kFeedForward, true, 5.0, true, false);
+  EXPECT_FALSE(has(off, GraspStageStep::kIntercept));
+  const StageRun slow = run_stage(top0, fast / 12.0, 0.3, 30.0);
+  EXPECT_FALSE(has(slow, GraspStageStep::kIntercept));
+  EXPECT_TRUE(has(slow, GraspStageStep::kDescendVisual));
+  EXPECT_EQ(slow.last, GraspStageStep::kDone);
+  std::printf("intercepted: grasp at %.2f s, close xy err %.2f mm; tracking only: %s after %s\n",
+              met.grasp_time_s, 1e3 * met.close_xy_err_m, to_string(off.failure).c_str(),
+              to_string(off.last).c_str());
 }
 
 TEST(GraspStage, SearchesTracksDescendsAndClosesOnAMovingCube) {
