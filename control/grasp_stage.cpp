@@ -10,7 +10,10 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kPi = std::numbers::pi;
-constexpr int kFastFramesToIntercept = 10;  // the speed estimate above the threshold this many views in a row
+constexpr int kFastFramesToIntercept = 10;
+constexpr double kUnseenClimbS =
+    0.3;  // interception: no full view this long before the last centimetre: climb  // the speed estimate
+          // above the threshold this many views in a row
 
 void require(bool ok, const std::string& field, double value, const std::string& allowed) {
   if (!ok)
@@ -309,7 +312,7 @@ void GraspStage::apply_servo(Frame& f, const ServoCommand& c) {
 }
 
 bool GraspStage::step_search(Frame& f) {
-  if (have_face_) {  // a full view this frame: hand over to the coarse approach at once
+  if (have_face_ && f.full_view) {  // a full view this frame: hand over to the coarse approach at once
     reapproach(f);
     return false;
   }
@@ -489,9 +492,12 @@ bool GraspStage::step_intercept(Frame& f) {
     reapproach(f);
     return false;
   }
-  if (f.t - last_face_s_ > cfg_.target_lost_s) {  // the prediction has gone stale: up to see the face again
-    reapproach(f);
-    return false;
+  if (f.t - last_face_s_ > cfg_.target_lost_s) {  // the prediction has gone stale: search for the cube again
+    enter(GraspStageStep::kSearch, f.t);
+    search_last_s_ = kNaN;
+    blob_seen_s_ = kNaN;
+    sweeping_ = true;
+    return step_search(f);
   }
   f.out.meeting_m = m.point_m;
   f.out.meeting_t_s = m.t_s;
@@ -510,7 +516,11 @@ bool GraspStage::step_intercept(Frame& f) {
   const double floor_z = (xy_err < cfg_.blind_xy_tolerance_m && (fresh || committed))
                              ? f.grasp_z
                              : std::max(f.grasp_z, above_face_z);
-  if (xy_err < cfg_.blind_xy_tolerance_m + 0.25 * height)
+  const double approach_z = top_z_m_ + cfg_.approach_height_m;
+  if (!committed &&
+      f.t - last_face_s_ > kUnseenClimbS)  // no face for a while: climb to see more of the scene
+    z_cmd_m_ = std::min(approach_z, z_cmd_m_ + cfg_.intercept_descend_speed_mps * dt);
+  else if (xy_err < cfg_.blind_xy_tolerance_m + 0.25 * height)
     z_cmd_m_ = std::max(floor_z, z_cmd_m_ - cfg_.intercept_descend_speed_mps * dt);
   else if (z_cmd_m_ < floor_z)
     z_cmd_m_ = std::min(floor_z, z_cmd_m_ + cfg_.intercept_descend_speed_mps * dt);  // back over the face
