@@ -33,6 +33,20 @@ std::vector<std::string> scenario_warnings(const Scenario& s) {
         "world light breaks it (docs/perception.md: 17 % of lit + shadows views found; measured: every "
         "closed-loop episode target_lost). scene.shadows: false, scene.light_mount: camera or "
         "perception.method: model avoid it");
+  // the top-colour detector's chroma mask frays under pixel noise: paper.yaml, ibvs, 20 episodes of seed
+  // 2026, grasped 20 at sigma 4, 8 at 4.5, 0 at 5 (edge_residual: the stage never leaves the approach); the
+  // model detector on a one-colour cube grasped 20 at sigma 5
+  constexpr double kTopColourMaxNoise = 4.0;
+  if (s.perception.method == "top_colour" && s.camera.pixel_noise_std > kTopColourMaxNoise) {
+    std::ostringstream w;
+    w << "'camera.pixel_noise_std' " << s.camera.pixel_noise_std
+      << " with perception.method top_colour: the top-colour detector refuses most noisy frames "
+         "(edge_residual) above sigma "
+      << kTopColourMaxNoise
+      << " (measured on paper.yaml, ibvs, seed 2026: 20/20 grasped at sigma 4, 8/20 at 4.5, 0/20 at 5). "
+         "perception.method: model with scene.cube_top_rgb: same holds (20/20 at sigma 5)";
+    out.push_back(w.str());
+  }
   if (s.controller.depth_mode == "apparent_size")
     out.push_back(
         "'controller.depth_mode' apparent_size is the biased depth kept for comparison (docs/control.md: the "

@@ -30,6 +30,19 @@ TEST(ScenarioWarnings, KeysThatDoNothingOrCannotWorkAreNamed) {
   EXPECT_FALSE(names(scenario_warnings(s), "'perception.method'"));
 }
 
+TEST(ScenarioWarnings, NoiseTheTopColourDetectorCannotTakeIsNamedWithTheDetectorThatWorks) {
+  Scenario s = default_scenario();
+  s.perception.method = "top_colour";
+  s.camera.pixel_noise_std = 4.0;  // still grasps every episode
+  EXPECT_FALSE(names(scenario_warnings(s), "'camera.pixel_noise_std'"));
+  s.camera.pixel_noise_std = 5.0;
+  const auto w = scenario_warnings(s);
+  ASSERT_TRUE(names(w, "'camera.pixel_noise_std' 5 with perception.method top_colour"));
+  EXPECT_TRUE(names(w, "perception.method: model with scene.cube_top_rgb: same"));
+  s.perception.method = "model";  // the noise-robust detector: no warning
+  EXPECT_FALSE(names(scenario_warnings(s), "'camera.pixel_noise_std'"));
+}
+
 // Coulomb: the lift needs m (g + a_lift) <= 2 mu F_n, a_lift = 0.05 m/s within one 20.8 ms frame
 TEST(ScenarioWarnings, AGripThatCannotHoldTheCubeIsNamed) {
   Scenario s = default_scenario();
