@@ -377,7 +377,7 @@ bool GraspStage::step_coarse(Frame& f) {
     if (m.found && m.sigma_m <= cfg_.intercept_max_sigma_m) {
       z_cmd_m_ = top_z_m_ + cfg_.approach_height_m;
       enter(GraspStageStep::kIntercept, f.t);
-      return step_intercept(f);
+      return step_intercept(f, m);
     }
   }
   // position-based approach to the pre-grasp above the estimated (predicted) cube position
@@ -485,8 +485,7 @@ GraspStage::Meeting GraspStage::plan_meeting(const Frame& f) const {
   return m;
 }
 
-bool GraspStage::step_intercept(Frame& f) {
-  const Meeting m = plan_meeting(f);
+bool GraspStage::step_intercept(Frame& f, const Meeting& m) {
   if (!m.found || m.sigma_m > cfg_.intercept_max_sigma_m) {  // no meeting the arm can make: track instead
     aligned_frames_ = 0;
     reapproach(f);
@@ -618,7 +617,7 @@ GraspStageOutput GraspStage::update(const ControllerInput& in) {
       failed = step_descend_blind(f);
       break;
     case GraspStageStep::kIntercept:
-      failed = step_intercept(f);
+      failed = step_intercept(f, plan_meeting(f));
       break;
     case GraspStageStep::kClose:
       failed = step_close(f);

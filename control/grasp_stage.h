@@ -191,7 +191,7 @@ class GraspStage {
   bool step_track(Frame& f);
   bool step_descend_visual(Frame& f);
   bool step_descend_blind(Frame& f);
-  bool step_intercept(Frame& f);
+  bool step_intercept(Frame& f, const Meeting& m);  // m: this frame's plan_meeting
   /// The meeting point: the earliest time the arm (at intercept speed) can be at the grasp pose over the
   /// cube's predicted position then; its uncertainty from the velocity fit.
   Meeting plan_meeting(const Frame& f) const;

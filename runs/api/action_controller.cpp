@@ -7,10 +7,7 @@
 namespace vsgrasp::runs {
 
 std::string action_error(const Action& action, const control::ArmKinematics& arm) {
-  ControlCommand c;
-  c.mode = ControlCommand::Mode::kVelocity;
-  c.value = action.qdot_radps;
-  return command_error(c, arm).value_or("");
+  return speed_command_error(action.qdot_radps, arm);
 }
 
 ActionController::ActionController(const Scenario& scenario, const control::ArmKinematics& arm, Source source)

@@ -2,6 +2,7 @@
 
 #include <stdexcept>
 
+#include "runs/batch/episode_pool.h"
 #include "runs/controllers/arm_checks.h"
 #include "runs/episode/episode_runner.h"
 #include "runs/scenario/scenario_overrides.h"
@@ -19,16 +20,6 @@ struct Env::Session {
   std::unique_ptr<Episode> episode;
   bool ended = false;
 };
-
-namespace {
-
-std::unique_ptr<render::Renderer> quiet_renderer() {
-  render::RendererOptions options;
-  options.log = [](const std::string&) {};
-  return render::Renderer::create(options);
-}
-
-}  // namespace
 
 Env::Env(const EnvConfig& config)
     : urdf_path_(config.urdf_path),
@@ -111,6 +102,6 @@ std::string Env::face_status() const {
 const control::ControllerInput& Env::input() const { return session().episode->input(); }
 EpisodeTruth Env::truth() const { return session().episode->truth(); }
 GraspPhase Env::phase() const { return session().episode->phase(); }
-double Env::frame_period_s() const { return camera_steps_per_frame(scenario_.camera) / kPhysicsRateHz; }
+double Env::frame_period_s() const { return camera_frame_period_s(scenario_.camera); }
 
 }  // namespace vsgrasp::runs

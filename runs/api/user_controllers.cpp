@@ -54,10 +54,7 @@ ControllerKind user_kind(const ControllerInfo& info) {
 
 std::string servo_command_error(const control::ServoCommand& command, const control::ArmKinematics& arm) {
   if (command.kind != control::ServoCommand::Kind::kCommand) return "";
-  ControlCommand c;
-  c.mode = ControlCommand::Mode::kVelocity;
-  c.value = command.qdot_radps;
-  return command_error(c, arm).value_or("");
+  return speed_command_error(command.qdot_radps, arm);
 }
 
 void register_servo_law(const ControllerInfo& info, ServoLawFactory make) {

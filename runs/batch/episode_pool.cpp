@@ -77,14 +77,13 @@ bool read_line(int fd, std::string& buffer, std::string& line) {
   throw std::runtime_error(text);
 }
 
-/// A renderer that keeps its device report to itself: the run prints it once (gl_info()["summary"]).
+}  // namespace
+
 std::unique_ptr<render::Renderer> quiet_renderer() {
   render::RendererOptions options;
   options.log = [](const std::string&) {};
   return render::Renderer::create(options);
 }
-
-}  // namespace
 
 EpisodeWorker::EpisodeWorker(const EpisodeJob& job) : job_(job), renderer_(quiet_renderer()) {
   resources_.renderer = renderer_.get();

@@ -53,6 +53,9 @@ class EpisodeWorker {
   EpisodeResources resources_;
 };
 
+/// A renderer that keeps its device report to itself (a run prints it once: gl_info()["summary"]).
+std::unique_ptr<render::Renderer> quiet_renderer();
+
 /// The number of cores this process may run on (its CPU affinity, e.g. a Slurm allocation).
 int usable_cores();
 

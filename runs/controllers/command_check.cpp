@@ -26,4 +26,11 @@ std::optional<std::string> command_error(const ControlCommand& command, const co
   return std::nullopt;
 }
 
+std::string speed_command_error(const control::Vector5d& qdot_radps, const control::ArmKinematics& arm) {
+  ControlCommand c;
+  c.mode = ControlCommand::Mode::kVelocity;
+  c.value = qdot_radps;
+  return command_error(c, arm).value_or("");
+}
+
 }  // namespace vsgrasp::runs

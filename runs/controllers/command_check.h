@@ -13,5 +13,7 @@ namespace vsgrasp::runs {
 
 /// Why `command` cannot be applied, naming the joint, the value and the allowed range; nullopt when it can.
 std::optional<std::string> command_error(const ControlCommand& command, const control::ArmKinematics& arm);
+/// The same for joint speed targets alone; "" when they can be applied.
+std::string speed_command_error(const control::Vector5d& qdot_radps, const control::ArmKinematics& arm);
 
 }  // namespace vsgrasp::runs
