@@ -22,6 +22,22 @@ foreach(flags_var CMAKE_CXX_FLAGS CMAKE_CXX_FLAGS_RELEASE CMAKE_CXX_FLAGS_RELWIT
   endif()
 endforeach()
 
+# Sanitizer build (docs/testing.md): -DVSGRASP_SANITIZE=address,undefined instruments every target; the first
+# finding aborts the program. -DVSGRASP_FUZZ=ON (clang) adds libFuzzer's coverage and the fuzz targets of
+# tests/fuzz. scripts/sanitize.sh configures both into build-sanitize/.
+set(VSGRASP_SANITIZE "" CACHE STRING "sanitizers for every target, e.g. address,undefined (empty: none)")
+option(VSGRASP_FUZZ "build the libFuzzer targets of tests/fuzz (clang only)" OFF)
+if(VSGRASP_SANITIZE)
+  add_compile_options(-fsanitize=${VSGRASP_SANITIZE} -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=${VSGRASP_SANITIZE})
+endif()
+if(VSGRASP_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "VSGRASP_FUZZ needs clang (libFuzzer); configure with -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+
 find_package(PkgConfig REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(GTest REQUIRED)

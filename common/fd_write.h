@@ -10,6 +10,8 @@
 #include <string>
 #include <string_view>
 
+#include "common/io_failure.h"
+
 namespace vsgrasp {
 
 /// Throws std::runtime_error "<what>: <strerror>" when the descriptor refuses the bytes.
@@ -18,7 +20,7 @@ inline void write_all(int fd, std::string_view bytes, const std::string& what) {
   while (done < bytes.size()) {
     const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
     if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) throw std::runtime_error(what + ": " + std::strerror(errno));
+    if (n <= 0) throw std::runtime_error(io_failure(what, n < 0 ? errno : ENOSPC));
     done += static_cast<std::size_t>(n);
   }
 }

@@ -61,47 +61,54 @@ void save_checkpoint(const FirlLearner& learner, const std::string& path) {
 
 void load_checkpoint(FirlLearner& learner, const std::string& path) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error("load_checkpoint: cannot open " + path + " (check the path)");
-  Reader rd(in, path);
-  const DrnnConfig& net = learner.drnn().config();
-  auto expect_text = [&](const std::string& key, const std::string& want) {
-    const std::string got = rd.field(key);
-    if (got != want) rd.fail(key + " '" + got + "' does not match the learner's '" + want + "'");
-  };
-  auto expect_int = [&](const std::string& key, long long want) {
-    const long long got = rd.integer(key);
-    if (got != want)
-      rd.fail(key + " " + std::to_string(got) + " does not match the learner's " + std::to_string(want));
-  };
-  const std::string magic = rd.field(kMagic);
-  if (magic != std::to_string(kVersion))
-    rd.fail("unsupported checkpoint version '" + magic + "', expected 1");
-  expect_text("rule", to_string(learner.config().rule));
-  expect_text("activation", to_string(net.activation));
-  expect_text("input_coupling", to_string(net.input_coupling));
-  expect_int("n_units", net.n_units);
-  expect_int("n_inputs", net.n_inputs);
-  expect_int("n_outputs", net.n_outputs);
-
+  if (!in) throw CheckpointError("load_checkpoint: cannot open " + path + " (check the path)");
   FirlLearnerState s;
-  s.step_count = rd.integer("step_count");
-  const std::string status = rd.field("status");
-  if (status != "ok" && status != "diverged") rd.fail("status must be ok or diverged, got '" + status + "'");
-  s.status = status == "ok" ? LearnerStatus::kOk : LearnerStatus::kDiverged;
-  s.divergence_reason = rd.field("divergence_reason");
-  s.has_previous_action = rd.integer("has_previous_action") != 0;
-  s.positive_sum = rd.number("positive_sum");
-  s.negative_sum = rd.number("negative_sum");
-  s.baseline = rd.number("baseline");
-  s.last_sigma = rd.number("last_sigma");
-  const Eigen::Index n = net.n_units, q = learner.drnn().n_columns();
-  s.weights = rd.matrix("weights", n, q);
-  s.y = rd.vector("y", n);
-  s.mu = rd.vector("mu", n);
-  s.h = rd.vector("h", n);
-  s.sensitivities = rd.matrix("sensitivities", n, n * q);
-  rd.field("end");
-  rd.expect_end();
+  try {  // the reader's errors are the file's
+    Reader rd(in, path);
+    const DrnnConfig& net = learner.drnn().config();
+    auto expect_text = [&](const std::string& key, const std::string& want) {
+      const std::string got = rd.field(key);
+      if (got != want) rd.fail(key + " '" + got + "' does not match the learner's '" + want + "'");
+    };
+    auto expect_int = [&](const std::string& key, long long want) {
+      const long long got = rd.integer(key);
+      if (got != want)
+        rd.fail(key + " " + std::to_string(got) + " does not match the learner's " + std::to_string(want));
+    };
+    const std::string magic = rd.field(kMagic);
+    if (magic != std::to_string(kVersion))
+      rd.fail("unsupported checkpoint version '" + magic + "', expected 1");
+    expect_text("rule", to_string(learner.config().rule));
+    expect_text("activation", to_string(net.activation));
+    expect_text("input_coupling", to_string(net.input_coupling));
+    expect_int("n_units", net.n_units);
+    expect_int("n_inputs", net.n_inputs);
+    expect_int("n_outputs", net.n_outputs);
+
+    s.step_count = rd.integer("step_count");
+    const std::string status = rd.field("status");
+    if (status != "ok" && status != "diverged")
+      rd.fail("status must be ok or diverged, got '" + status + "'");
+    s.status = status == "ok" ? LearnerStatus::kOk : LearnerStatus::kDiverged;
+    s.divergence_reason = rd.field("divergence_reason");
+    s.has_previous_action = rd.integer("has_previous_action") != 0;
+    s.positive_sum = rd.number("positive_sum");
+    s.negative_sum = rd.number("negative_sum");
+    s.baseline = rd.number("baseline");
+    s.last_sigma = rd.number("last_sigma");
+    const Eigen::Index n = net.n_units, q = learner.drnn().n_columns();
+    s.weights = rd.matrix("weights", n, q);
+    s.y = rd.vector("y", n);
+    s.mu = rd.vector("mu", n);
+    s.h = rd.vector("h", n);
+    s.sensitivities = rd.matrix("sensitivities", n, n * q);
+    rd.field("end");
+    rd.expect_end();
+  } catch (const CheckpointError&) {
+    throw;
+  } catch (const std::runtime_error& e) {
+    throw CheckpointError(e.what());
+  }
   learner.restore(s);
 }
 

@@ -26,17 +26,26 @@
 ///   sensitivities N NQ        then N lines: row k holds z^k at flat index p + q·N
 ///   end
 /// The header fields rule/activation/input_coupling/N/M/K must match the learner it is loaded into.
+#include <stdexcept>
 #include <string>
 
+#include "common/user_input_error.h"
 #include "learning/firl_learner.h"
 
 namespace vsgrasp::learning {
+
+/// A checkpoint file that cannot be read, is malformed or belongs to another learner; what() names the
+/// file and line.
+class CheckpointError : public std::runtime_error, public UserInputError {
+ public:
+  using std::runtime_error::runtime_error;
+};
 
 /// Writes the learner's state to `path` atomically (temporary file + rename).
 /// Throws std::runtime_error naming the path when it cannot be written.
 void save_checkpoint(const FirlLearner& learner, const std::string& path);
 
-/// Reads `path` into `learner`. Throws std::runtime_error "<path>:<line>: <reason>" for a malformed
+/// Reads `path` into `learner`. Throws CheckpointError "<path>:<line>: <reason>" for a missing or malformed
 /// file or one whose header does not match the learner's configuration; the learner is unchanged then.
 void load_checkpoint(FirlLearner& learner, const std::string& path);
 

@@ -104,10 +104,11 @@ void check_finite(const fl::Engine& engine, const std::string& source) {
       throw FllError(source, 0, "variable " + v->getName() + ": range must be finite with min < max");
     if (const auto* out = dynamic_cast<const fl::OutputVariable*>(v)) {
       const auto* integral = dynamic_cast<const fl::IntegralDefuzzifier*>(out->getDefuzzifier());
-      if (integral && !(integral->getResolution() >= 2 && integral->getResolution() <= 1e6))
+      // the load evaluates the engine 81 times (0.27 s at 10^5 here; 10^6 took 2.7 s)
+      if (integral && !(integral->getResolution() >= 2 && integral->getResolution() <= 1e5))
         throw FllError(source, 0,
                        "variable " + v->getName() + ": defuzzifier resolution " +
-                           std::to_string(integral->getResolution()) + " must be an integer in 2..1000000");
+                           std::to_string(integral->getResolution()) + " must be an integer in 2..100000");
     }
     for (std::size_t t = 0; t < v->numberOfTerms(); ++t) {
       const fl::Term* term = v->getTerm(t);
@@ -133,16 +134,22 @@ FuzzyCritic FuzzyCritic::from_string(const std::string& fll, const std::string& 
   try {
     engine = import(fll);
   } catch (const std::exception& whole) {
-    // fuzzylite reports no line: find the shortest prefix of the file that fails to import; its last
-    // line is the culprit (FLL blocks are line based, so a prefix is itself a well-formed FLL text).
-    for (std::size_t k = 1; k <= lines.size(); ++k) {
+    // fuzzylite reports no line: find by bisection a prefix of the file that imports while the prefix one
+    // line longer fails; that line is the culprit (FLL blocks are line based, so a prefix is itself a
+    // well-formed FLL text). log2(lines) imports, where a linear search took seconds on a long file.
+    std::size_t good = 0, bad = lines.size() + 1;  // prefix lengths: `good` imports, `bad` fails
+    std::string bad_reason = whole.what();
+    while (bad - good > 1) {
+      const std::size_t mid = good + (bad - good) / 2;
       try {
-        import(join_lines(lines, k));
+        import(join_lines(lines, mid));
+        good = mid;
       } catch (const std::exception& ex) {
-        throw FllError(source_name, static_cast<int>(k), clean_reason(ex.what()));
+        bad = mid;
+        bad_reason = ex.what();
       }
     }
-    throw FllError(source_name, 0, clean_reason(whole.what()));
+    throw FllError(source_name, bad <= lines.size() ? static_cast<int>(bad) : 0, clean_reason(bad_reason));
   }
   // fuzzylite keeps a rule it cannot load (unknown variable or term) and only logs it: reject it here.
   const std::vector<int> rule_line = rule_lines(lines);
@@ -175,9 +182,9 @@ FuzzyCritic FuzzyCritic::from_string(const std::string& fll, const std::string& 
   check_finite(*engine, source_name);
   FuzzyCritic critic(std::move(engine));
   // the whole input box must give a finite reinforcement (a 9-point grid per input, corners included)
-  if (critic.inputs().size() == 2) {
-    const auto& a = critic.inputs()[0];
-    const auto& b = critic.inputs()[1];
+  if (const std::vector<FuzzyVariableInfo> inputs = critic.inputs(); inputs.size() == 2) {
+    const FuzzyVariableInfo& a = inputs[0];  // a copy: inputs() returns by value
+    const FuzzyVariableInfo& b = inputs[1];
     for (int i = 0; i <= 8; ++i)
       for (int k = 0; k <= 8; ++k) {
         const double x = a.minimum + (a.maximum - a.minimum) * i / 8.0,

@@ -263,13 +263,20 @@ void World::Impl::add_scene() {
 
 Joint World::Impl::make_joint(const std::string& joint_name) {
   Joint j;
-  j.link = robot.joint_link_index(joint_name);
+  try {
+    j.link = robot.joint_link_index(joint_name);
+  } catch (const std::invalid_argument& e) {  // a URDF of another robot: bad input, named
+    throw UrdfError(std::string(e.what()) + ": the simulated arm drives the RV-M2's joints " +
+                    "(assets/rvm2/rvm2.urdf names them)");
+  }
   const LinkSpec& l = robot.links[static_cast<size_t>(j.link)];
-  require(l.joint.type == JointType::kRevolute || l.joint.type == JointType::kPrismatic ||
-              l.joint.type == JointType::kContinuous,
-          "joint '" + joint_name + "' must be revolute, continuous or prismatic to be driven");
-  require(l.joint.velocity > 0 && l.joint.effort > 0,
-          "joint '" + joint_name + "' needs velocity > 0 and effort > 0 in its URDF <limit>");
+  if (l.joint.type != JointType::kRevolute && l.joint.type != JointType::kPrismatic &&
+      l.joint.type != JointType::kContinuous)
+    throw UrdfError("robot '" + robot.name + "': joint '" + joint_name +
+                    "' must be revolute, continuous or prismatic to be driven");
+  if (!(l.joint.velocity > 0 && l.joint.effort > 0))
+    throw UrdfError("robot '" + robot.name + "': joint '" + joint_name +
+                    "' needs velocity > 0 and effort > 0 in its <limit>");
   j.k = arm.bt_index[static_cast<size_t>(j.link)];
   j.limits = {l.joint.lower, l.joint.upper, l.joint.type != JointType::kContinuous, l.joint.velocity};
   j.effort = l.joint.effort;

@@ -2,6 +2,9 @@
 add_subdirectory(bench)
 # slurm/: a real single-node Slurm runs an array of shards and the merge (docs/cluster.md)
 add_subdirectory(slurm)
+# fuzz/: a fuzz target per input the tool reads; libFuzzer programs in a clang sanitizer build
+# (scripts/sanitize.sh), and in every build the replay of the inputs the fuzzers found
+add_subdirectory(fuzz)
 
 # architecture/: the include check passes on this tree, and fails on a small tree with an upward include
 # and a simulator header in a module that must not see one
@@ -36,8 +39,16 @@ if(TARGET vsgrasp_cli AND TARGET vsgrasp_program)
                          SOURCES mutation/mutation_test.cpp)
 
   # cli/ and golden/: the real vsgrasp binary in scratch folders
-  add_library(vsgrasp_cli_test_support STATIC support/cli_runner.cpp)
+  add_library(vsgrasp_cli_test_support STATIC support/cli_runner.cpp support/background_run.cpp)
   target_include_directories(vsgrasp_cli_test_support PUBLIC ${CMAKE_SOURCE_DIR})
+  target_link_libraries(vsgrasp_cli_test_support PUBLIC GTest::gtest)
+  # an injected fault (LD_PRELOAD): the first process to initialise EGL fails to
+  add_library(vsgrasp_egl_fails_in_one_process MODULE support/egl_fails_in_one_process.cpp)
+  target_link_libraries(vsgrasp_egl_fails_in_one_process PRIVATE ${CMAKE_DL_LIBS})
+  if(VSGRASP_SANITIZE OR VSGRASP_FUZZ)  # preloaded into any program: no sanitizer runtime of its own
+    target_compile_options(vsgrasp_egl_fails_in_one_process PRIVATE -fno-sanitize=all)
+    target_link_options(vsgrasp_egl_fails_in_one_process PRIVATE -fno-sanitize=all)
+  endif()
   target_compile_definitions(vsgrasp_cli_test_support PRIVATE VSGRASP_CLI="$<TARGET_FILE:vsgrasp_program>")
 
   # slow: the tests over 8 s here (whole batches, trainings, kills and resumes, the 100-case bad-input table)
@@ -46,7 +57,7 @@ if(TARGET vsgrasp_cli AND TARGET vsgrasp_program)
       ":CliRunBadInput.EachCaseExitsTwoNamingTheProblemAndChangesNothing:CliDeterminism.*:CliOracle.*"
       ":*CliClosedLoopDeterminism.*:CliParallelRuns.ShardsMergedEqualTheUnshardedRun"
       ":CliParallelRuns.TwoJobsWriteTheBytesOfOneJob:CliSweep.*:CliRunOutputLock.AFolderAnotherProcessWritesIsLeftAlone"
-      ":CliIbvs.DefaultLookLitWithShadowsAndTheModelDetectorGrasps")
+      ":CliIbvs.DefaultLookLitWithShadowsAndTheModelDetectorGrasps:*CliFaults.*:*CliWorkerFaults.*:*CliSignalFaults.*")
   string(REPLACE ";" "" slow_cli_tests "${slow_cli_tests}")
   vsgrasp_add_unit_tests(cli_tests SLOW "${slow_cli_tests}" LIBS vsgrasp_cli_test_support nlohmann_json::nlohmann_json SOURCES
     cli/determinism_test.cpp
@@ -59,8 +70,11 @@ if(TARGET vsgrasp_cli AND TARGET vsgrasp_program)
     cli/firl_test.cpp
     cli/video_test.cpp
     cli/config_test.cpp
-    cli/still_test.cpp)
-  add_dependencies(cli_tests vsgrasp_program)
+    cli/still_test.cpp
+    cli/faults_test.cpp)
+  add_dependencies(cli_tests vsgrasp_program vsgrasp_egl_fails_in_one_process)
+  target_compile_definitions(cli_tests PRIVATE
+                             VSGRASP_EGL_FAULT_LIBRARY="$<TARGET_FILE:vsgrasp_egl_fails_in_one_process>")
 
   vsgrasp_add_unit_tests(golden_tests LIBS vsgrasp_cli_test_support vsgrasp_scenario SOURCES
                          golden/trajectory_golden_test.cpp golden/golden_table.cpp)

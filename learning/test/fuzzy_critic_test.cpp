@@ -55,7 +55,7 @@ TEST(FuzzyCritic, HandComputedTwoInputsMinConjunctionMaxAggregation) {
       "Engine: two\n"
       "InputVariable: a\n  range: 0 10\n  term: LO Triangle 0 0 10\n  term: HI Triangle 0 10 10\n"
       "InputVariable: b\n  range: 0 10\n  term: LO Triangle 0 0 10\n  term: HI Triangle 0 10 10\n"
-      "OutputVariable: r\n  range: 0 1\n  aggregation: Maximum\n  defuzzifier: Centroid 200000\n"
+      "OutputVariable: r\n  range: 0 1\n  aggregation: Maximum\n  defuzzifier: Centroid 100000\n"
       "  default: nan\n  term: BAD Triangle 0 0 1\n  term: GOOD Triangle 0 1 1\n"
       "RuleBlock: rb\n  conjunction: Minimum\n  implication: Minimum\n  activation: General\n"
       "  rule: if a is HI and b is HI then r is GOOD\n"

@@ -126,6 +126,7 @@ EpisodePool::EpisodePool(const EpisodeJob& job, int jobs) {
     return;
   }
   start_children(job, jobs);
+  jobs_ = static_cast<int>(children_.size());
 }
 
 EpisodePool::~EpisodePool() { stop(true); }
@@ -165,14 +166,46 @@ void EpisodePool::start_children(const EpisodeJob& job, int jobs) {
     ::close(up[1]);
     children_.push_back({pid, down[1], up[0], "", -1});
   }
+  // a worker that cannot start (its EGL context, say) leaves the run to the others: results do not
+  // depend on the number of workers; bad input fails every worker alike and stops the run
+  std::vector<Child> started;
+  Json failure;
   for (Child& c : children_) {
-    const Json hello = receive(c);
-    if (!hello.contains("hello")) rethrow(hello, "worker " + std::to_string(c.pid) + " could not start: ");
+    Json hello;
+    const pid_t pid = c.pid;
+    try {
+      hello = receive(c);
+    } catch (const std::runtime_error& e) {
+      hello = {{"error", e.what()}};
+    }
+    if (!hello.contains("hello")) {
+      if (hello.value("user_input", false)) rethrow(hello, "worker " + std::to_string(pid) + ": ");
+      close_child(c);
+      failure = hello;
+      std::cerr << "vsgrasp: worker process " << pid
+                << " could not start: " << hello.value("error", std::string("unknown error"))
+                << "\nvsgrasp: the run goes on with the workers that started\n";
+      continue;
+    }
     if (gl_info_.is_null()) gl_info_ = hello["hello"];
     if (hello["hello"] != gl_info_) {
       throw std::runtime_error("the workers got different GL renderers (" + gl_info_.dump() + " vs " +
                                hello["hello"].dump() + "): results would depend on the worker; use --jobs 1");
     }
+    started.push_back(c);
+  }
+  children_ = std::move(started);
+  if (children_.empty()) rethrow(failure, "no worker process could start; the last one said: ");
+}
+
+void EpisodePool::close_child(Child& c) {
+  if (c.to_child >= 0) ::close(c.to_child);
+  if (c.from_child >= 0) ::close(c.from_child);
+  c.to_child = c.from_child = -1;
+  if (c.pid > 0) {
+    int status = 0;
+    ::waitpid(c.pid, &status, 0);
+    c.pid = -1;
   }
 }
 
@@ -183,11 +216,14 @@ Json EpisodePool::receive(Child& c) {
     ::waitpid(c.pid, &status, 0);
     const pid_t pid = c.pid;
     c.pid = -1;
-    const std::string how = WIFSIGNALED(status) ? "was killed by signal " + std::to_string(WTERMSIG(status))
-                                                : "exited with status " + std::to_string(WEXITSTATUS(status));
+    std::string how = "exited with status " + std::to_string(WEXITSTATUS(status));
+    if (WIFSIGNALED(status)) {
+      const char* name = ::sigabbrev_np(WTERMSIG(status));
+      how = "was killed by signal " + std::to_string(WTERMSIG(status)) + " (SIG" + (name ? name : "?") +
+            ": " + ::strsignal(WTERMSIG(status)) + ")";
+    }
     throw std::runtime_error("worker process " + std::to_string(pid) + " " + how +
-                             (c.busy_with >= 0 ? " during episode " + std::to_string(c.busy_with) : "") +
-                             " (the finished episodes are kept: continue with --resume)");
+                             (c.busy_with >= 0 ? " during episode " + std::to_string(c.busy_with) : ""));
   }
   return Json::parse(line);
 }

@@ -63,7 +63,8 @@ class EpisodePool {
  public:
   /// jobs == 1: an EpisodeWorker in this process. jobs > 1: forks `jobs` worker processes (this process
   /// must not have started threads or an EGL context), each with LP_NUM_THREADS = max(1, cores / jobs)
-  /// unless the environment sets it. Throws what a worker's start threw (EGL errors, ...).
+  /// unless the environment sets it. A worker that cannot start is left out with a message on stderr;
+  /// throws what a worker's start threw (EGL errors, ...) when none starts, or bad input (ScenarioError).
   EpisodePool(const EpisodeJob& job, int jobs);
   ~EpisodePool();  // stops the workers (kills them if a run was cut short)
   EpisodePool(const EpisodePool&) = delete;
@@ -71,6 +72,8 @@ class EpisodePool {
 
   /// GL_VENDOR, GL_RENDERER, ... of the workers' contexts (they must all agree; an error otherwise).
   const nlohmann::ordered_json& gl_info() const { return gl_info_; }
+  /// The workers running episodes: `jobs`, less those that could not start (each one's error is printed).
+  int jobs() const { return jobs_; }
 
   /// Runs `episodes`; calls `on_done` in this process as each finishes (in completion order). A worker
   /// that fails or dies stops the run with std::runtime_error naming it and the episode.
@@ -86,10 +89,12 @@ class EpisodePool {
   void start_children(const EpisodeJob& job, int jobs);
   nlohmann::ordered_json receive(Child& child);  // the next message; throws on EOF
   void stop(bool kill_them);
+  static void close_child(Child& child);  // closes its pipes and waits for it
 
   std::unique_ptr<EpisodeWorker> local_;
   std::vector<Child> children_;
   nlohmann::ordered_json gl_info_;
+  int jobs_ = 1;
 };
 
 }  // namespace vsgrasp::runs

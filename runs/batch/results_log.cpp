@@ -22,7 +22,7 @@ std::string errno_text() { return std::strerror(errno); }
 
 ResultsLog::ResultsLog(const fs::path& path) : path_(path) {
   fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
-  if (fd_ < 0) throw std::runtime_error("cannot open " + path.string() + " for appending: " + errno_text());
+  if (fd_ < 0) throw_io_failure("cannot open " + path.string() + " for appending");
 }
 
 ResultsLog::~ResultsLog() {
@@ -33,7 +33,7 @@ void ResultsLog::append(const std::string& line) {
   write_all(
       fd_, line + "\n",
       "cannot append to " + path_.string());  // one write: a kill leaves a whole line or a torn last one
-  if (::fsync(fd_) != 0) throw std::runtime_error("cannot fsync " + path_.string() + ": " + errno_text());
+  if (::fsync(fd_) != 0) throw_io_failure("cannot fsync " + path_.string());
 }
 
 std::vector<std::string> recover_results(const fs::path& path, const std::vector<int>& episode_order) {

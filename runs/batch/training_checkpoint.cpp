@@ -1,11 +1,13 @@
 #include "runs/batch/training_checkpoint.h"
 
+#include <cerrno>
 #include <cstdio>
 #include <fstream>
 #include <stdexcept>
 #include <utility>
 
 #include "common/atomic_file.h"
+#include "common/io_failure.h"
 #include "runs/scenario/scenario_error.h"
 
 namespace vsgrasp::runs {
@@ -17,11 +19,13 @@ constexpr const char* kCurve = "learning_curve.csv";
 constexpr const char* kResults = "results.jsonl";
 
 void append_and_sync(const fs::path& path, const std::string& text) {
+  errno = 0;
   std::FILE* f = std::fopen(path.c_str(), "ab");
-  if (!f) throw std::runtime_error("cannot append to " + path.string());
+  if (!f) throw_io_failure("cannot open " + path.string() + " for appending");
   const bool ok = std::fwrite(text.data(), 1, text.size(), f) == text.size() && std::fflush(f) == 0;
-  std::fclose(f);
-  if (!ok) throw std::runtime_error("cannot append to " + path.string());
+  const int error = errno;
+  if (std::fclose(f) != 0 || !ok)
+    throw std::runtime_error(io_failure("cannot append to " + path.string(), ok ? errno : error));
 }
 
 }  // namespace

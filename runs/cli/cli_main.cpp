@@ -9,6 +9,7 @@
 #include "common/build_info.h"
 #include "common/provenance.h"
 #include "common/user_input_error.h"
+#include "runs/batch/interrupt_notice.h"
 #include "runs/cli/config_command.h"
 #include "runs/cli/critic_command.h"
 #include "runs/cli/fig6_command.h"
@@ -29,6 +30,7 @@ int run_cli(int argc, char** argv, const std::string& program_name) {
       "and the fix); a signal gives 128 + its number (130 Ctrl-C, 137 kill -9).");
   app.set_version_flag("--version", version_line(), "print the version and the source commit, then exit");
   remember_command_line(argc, argv);
+  install_interrupt_notice();  // SIGINT / SIGTERM say what is kept and how to continue
   add_run_command(app);
   add_train_command(app);
   add_fig6_command(app);

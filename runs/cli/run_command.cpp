@@ -14,6 +14,7 @@
 
 #include "common/atomic_file.h"
 #include "runs/batch/episode_pool.h"
+#include "runs/batch/interrupt_notice.h"
 #include "runs/batch/output_paths.h"
 #include "runs/batch/results_log.h"
 #include "runs/batch/run_folder.h"
@@ -23,6 +24,7 @@
 #include "runs/cli/cli_checks.h"
 #include "runs/controllers/arm_checks.h"
 #include "runs/controllers/controller_registry.h"
+#include "runs/controllers/episode_controller.h"
 #include "runs/controllers/firl_settings.h"
 #include "runs/report/video_writer.h"
 #include "runs/scenario/episode_setup.h"
@@ -81,6 +83,15 @@ PreparedRun prepare(const RunRequest& args, bool warn) {
   return p;
 }
 
+/// What a failed run leaves and how to finish it once the cause is fixed.
+std::string kept_episodes_note(const RunFolder& folder, std::size_t finished, const std::string& out,
+                               const RunRequest& args) {
+  return std::to_string(finished) + (finished == 1 ? " finished episode is" : " finished episodes are") +
+         " kept in " + folder.staging_dir().string() +
+         "; once that is fixed, finish the run with the same command" +
+         (args.resume_dir.empty() ? " plus --resume " + out : "") + " (nothing finished is run again)";
+}
+
 void print_timing(const Json& timing, const Json& parts) {
   if (!parts.contains("wall_s") || parts["wall_s"].get<double>() <= 0) return;
   const double w = parts["wall_s"].get<double>();
@@ -132,50 +143,67 @@ Json run_batch(const RunRequest& args) {
   // the EGL contexts (one per worker); throws render::EglError (what to install or set) if none works
   EpisodePool pool(job, jobs);
   if (!args.quiet) std::cerr << "[render] " << pool.gl_info().value("summary", std::string()) << "\n";
-  folder.write_manifest({p.identity, p.header, p.shard, &p.scenario, jobs, pool.gl_info()}, lines.size());
+  folder.write_manifest({p.identity, p.header, p.shard, &p.scenario, pool.jobs(), pool.gl_info()},
+                        lines.size());
 
-  ResultsLog log(folder.staging_dir() / "results.jsonl");
-  int successes = 0;
-  for (const auto& l : lines) successes += Json::parse(l).value("success", false);
-  RunProgress progress(static_cast<int>(p.episodes.size()), static_cast<int>(lines.size()), successes,
-                       args.quiet);
-  std::map<int, EpisodeReport> waiting;  // finished out of order, not yet in results.jsonl
-  Json parts = Json::object();           // per-part wall time summed over this process's episodes
-  double sim_here = 0;
-  const auto start = std::chrono::steady_clock::now();
-  pool.run(remaining, [&](const EpisodeReport& r) {
-    const Json result = Json::parse(r.line);
-    progress.episode_done(r.episode, result.value("success", false), result.value("outcome", std::string()),
-                          result.value("reason", std::string()));
-    sim_here += result.value("sim_time_s", 0.0);
-    for (const auto& [key, value] : r.timing.items())
-      if (value.is_number()) parts[key] = parts.value(key, 0.0) + value.get<double>();
-    waiting.emplace(r.episode, r);
-    // results.jsonl keeps the run's episode order, whichever worker finished first
-    while (lines.size() < p.episodes.size() && waiting.count(p.episodes[lines.size()])) {
-      auto it = waiting.find(p.episodes[lines.size()]);
-      log.append(it->second.line);
-      lines.push_back(it->second.line);
-      waiting.erase(it);
-    }
-  });
-  progress.finish();
-  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  Json summary, timing,
+      parts = Json::object();  // parts: per-part wall time summed over this process's episodes
+  // a failure from here on (a worker killed, the disk full, the folder read-only) keeps what is finished
+  const auto keep_notice = [&] {
+    set_interrupt_notice(kept_episodes_note(folder, lines.size(), p.out, args));
+  };
+  keep_notice();
+  try {
+    ResultsLog log(folder.staging_dir() / "results.jsonl");
+    int successes = 0;
+    for (const auto& l : lines) successes += Json::parse(l).value("success", false);
+    RunProgress progress(static_cast<int>(p.episodes.size()), static_cast<int>(lines.size()), successes,
+                         args.quiet);
+    std::map<int, EpisodeReport> waiting;  // finished out of order, not yet in results.jsonl
+    double sim_here = 0;
+    const auto start = std::chrono::steady_clock::now();
+    pool.run(remaining, [&](const EpisodeReport& r) {
+      const Json result = Json::parse(r.line);
+      progress.episode_done(r.episode, result.value("success", false), result.value("outcome", std::string()),
+                            result.value("reason", std::string()));
+      sim_here += result.value("sim_time_s", 0.0);
+      for (const auto& [key, value] : r.timing.items())
+        if (value.is_number()) parts[key] = parts.value(key, 0.0) + value.get<double>();
+      waiting.emplace(r.episode, r);
+      // results.jsonl keeps the run's episode order, whichever worker finished first
+      while (lines.size() < p.episodes.size() && waiting.count(p.episodes[lines.size()])) {
+        auto it = waiting.find(p.episodes[lines.size()]);
+        log.append(it->second.line);
+        lines.push_back(it->second.line);
+        waiting.erase(it);
+        keep_notice();
+      }
+    });
+    progress.finish();
+    const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
-  std::vector<Json> results;
-  for (const auto& l : lines) results.push_back(Json::parse(l));
-  const Json summary = summarise(p.header, results);
-  write_file_atomically(folder.staging_dir() / "summary.json", summary.dump(2) + "\n");
-  Json timing;
-  timing["wall_s"] = wall_s;
-  timing["episodes_run"] = static_cast<int>(remaining.size());
-  timing["jobs"] = jobs;
-  timing["real_time_factor"] = wall_s > 0 ? sim_here / wall_s : 0.0;
-  parts.erase("real_time_factor");
-  timing["episodes_total"] = parts;
-  timing["camera"] = {{"width", p.scenario.camera.width}, {"height", p.scenario.camera.height}};
-  write_file_atomically(folder.staging_dir() / "timing.json", timing.dump(2) + "\n");
-  folder.commit();
+    std::vector<Json> results;
+    for (const auto& l : lines) results.push_back(Json::parse(l));
+    summary = summarise(p.header, results);
+    write_file_atomically(folder.staging_dir() / "summary.json", summary.dump(2) + "\n");
+    timing["wall_s"] = wall_s;
+    timing["episodes_run"] = static_cast<int>(remaining.size());
+    timing["jobs"] = pool.jobs();
+    timing["real_time_factor"] = wall_s > 0 ? sim_here / wall_s : 0.0;
+    parts.erase("real_time_factor");
+    timing["episodes_total"] = parts;
+    timing["camera"] = {{"width", p.scenario.camera.width}, {"height", p.scenario.camera.height}};
+    write_file_atomically(folder.staging_dir() / "timing.json", timing.dump(2) + "\n");
+    folder.commit();
+    set_interrupt_notice("");
+  } catch (const ScenarioError&) {
+    throw;
+  } catch (const RunInterrupted&) {
+    throw;
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error(std::string(e.what()) + "\n  " +
+                             kept_episodes_note(folder, lines.size(), p.out, args));
+  }
   if (!args.quiet) print_timing(timing, parts);
   std::cerr << "vsgrasp: " << summary["successes"] << "/" << summary["episodes"] << " grasped ("
             << p.scenario.name << ", " << args.options.controller

@@ -10,6 +10,7 @@
 
 #include "common/atomic_file.h"
 #include "common/provenance.h"
+#include "runs/batch/interrupt_notice.h"
 #include "runs/batch/output_paths.h"
 #include "runs/batch/run_folder.h"
 #include "runs/batch/run_manifest.h"
@@ -118,8 +119,15 @@ TrainingCheckpoint resume_training(const RunFolder& folder, Training& t, int epi
                                    std::vector<CurveRow>& curve) {
   TrainingCheckpoint checkpoint = TrainingCheckpoint::resume(folder, t.configuration, episodes);
   const std::string weights = checkpoint.weights_path().string();
-  if (!weights.empty()) learning::apply_weights(learning::load_weights(weights), *t.learner, weights);
-  curve = read_learning_curve(checkpoint.curve_path());
+  try {
+    if (!weights.empty()) learning::apply_weights(learning::load_weights(weights), *t.learner, weights);
+    curve = read_learning_curve(checkpoint.curve_path());
+  } catch (const std::runtime_error& e) {  // a weights file or learning curve cut short or overwritten
+    throw ScenarioError(std::string("--resume: ") + e.what() + "\n  the checkpoint in " +
+                        folder.staging_dir().string() +
+                        " is damaged; start the training afresh with --overwrite (the same command gives "
+                        "the same weights)");
+  }
   std::cerr << "vsgrasp train: resuming " << folder.staging_dir().string() << " at episode "
             << checkpoint.next_episode() << "\n";
   return checkpoint;
@@ -167,6 +175,9 @@ int run_training_episodes(Training& t, const TrainArgs& args, const fs::path& di
     };
     checkpoint.record_episode(ep, learning_curve_rows(rows), to_json(r).dump() + "\n", save_weights,
                               clock.wall_s());
+    set_interrupt_notice("the training's checkpoint after episode " + std::to_string(ep) + " is kept in " +
+                         checkpoint.curve_path().parent_path().string() +
+                         "; continue it with the same command plus --resume");
     const double wall = checkpoint.wall_s();
     print_progress(t, ep, args.episodes, r, samples, wall, (wall - clock.before_s) / (ep + 1 - first));
   }
@@ -244,6 +255,7 @@ void train(const TrainArgs& args) {
   const int successes =
       run_training_episodes(t, args, folder.staging_dir(), checkpoint, *renderer, clock, curve);
   finish_training(t, args, folder, checkpoint, curve, clock, commit, successes);
+  set_interrupt_notice("");
 }
 
 }  // namespace

@@ -395,7 +395,8 @@ class EpisodeLoop {
     result_.extra["camera_frames"] = frame_index_;
     result_.extra["frames_with_face"] = detected_frames_;
     result_.extra["mean_detection_error_px"] = det_err_count_ ? det_err_sum_ / det_err_count_ : kNaN;
-    if (eye_video_) {  // ffmpeg's failures throw (the run stops), they are no outcome
+    if (log_) log_->close();  // a trajectory the disk could not take stops the run, it is no outcome
+    if (eye_video_) {         // ffmpeg's failures throw (the run stops), they are no outcome
       const auto te = Clock::now();
       eye_video_->finish();
       overview_video_->finish();

@@ -2,9 +2,10 @@
 
 #include <cmath>
 #include <cstdio>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
+
+#include "runs/report/png_file.h"
 
 namespace vsgrasp::runs {
 namespace {
@@ -13,10 +14,6 @@ std::filesystem::path frame_path(const std::filesystem::path& dir, const char* p
   char name[64];
   std::snprintf(name, sizeof name, "%s_%06d.png", prefix, index);
   return dir / name;
-}
-
-void write_png(const std::filesystem::path& path, const cv::Mat& image) {
-  if (!cv::imwrite(path.string(), image)) throw std::runtime_error("cannot write " + path.string());
 }
 
 }  // namespace
@@ -86,7 +83,7 @@ cv::Mat overview_frame_image(const render::RenderResult& image, const std::strin
 
 void write_frame_png(const std::filesystem::path& dir, const char* camera, int frame_index,
                      const cv::Mat& image) {
-  write_png(frame_path(dir, camera, frame_index), image);
+  write_png_atomically(frame_path(dir, camera, frame_index), image);
 }
 
 }  // namespace vsgrasp::runs

@@ -1,13 +1,18 @@
 #include "runs/report/csv_writer.h"
 
+#include <cerrno>
 #include <charconv>
 #include <stdexcept>
+
+#include "common/io_failure.h"
 
 namespace vsgrasp::runs {
 
 CsvWriter::CsvWriter(const std::filesystem::path& path, std::vector<std::string> columns)
-    : out_(path, std::ios::binary | std::ios::trunc), columns_(std::move(columns)) {
-  if (!out_) throw std::runtime_error("cannot write " + path.string());
+    : path_(path), columns_(std::move(columns)) {
+  errno = 0;
+  out_.open(path, std::ios::binary | std::ios::trunc);
+  if (!out_) throw_io_failure("cannot create " + path.string());
   std::string header;
   for (const auto& c : columns_) header += (header.empty() ? "" : ",") + c;
   out_ << header << "\n";
@@ -32,9 +37,18 @@ void CsvWriter::end_row() {
     throw std::logic_error("CSV row has " + std::to_string(in_row_) + " values, expected " +
                            std::to_string(columns_.size()));
   }
+  errno = 0;
   out_ << row_ << '\n';
+  if (!out_) throw_io_failure("cannot write " + path_.string());
   row_.clear();
   in_row_ = 0;
+}
+
+void CsvWriter::close() {
+  if (!out_.is_open()) return;
+  errno = 0;
+  out_.close();
+  if (!out_) throw_io_failure("cannot write " + path_.string());
 }
 
 }  // namespace vsgrasp::runs

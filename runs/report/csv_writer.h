@@ -11,7 +11,8 @@ namespace vsgrasp::runs {
 
 class CsvWriter {
  public:
-  /// Opens `path` for writing and writes the header. Throws std::runtime_error if it cannot.
+  /// Opens `path` for writing and writes the header. Throws std::runtime_error (io_failure.h) if it cannot;
+  /// so do end_row() and close() when the file cannot take the row.
   CsvWriter(const std::filesystem::path& path, std::vector<std::string> columns);
 
   CsvWriter& add(double value);
@@ -19,10 +20,14 @@ class CsvWriter {
   CsvWriter& add(const std::string& text);  // must not contain commas or newlines
   /// Ends the row; throws std::logic_error if it does not have one value per column.
   void end_row();
+  /// Writes what is buffered and closes the file; throws std::runtime_error (io_failure.h) if the file
+  /// could not take all of it. Rows after close() are an error.
+  void close();
 
   std::size_t columns() const { return columns_.size(); }
 
  private:
+  std::filesystem::path path_;
   std::ofstream out_;
   std::vector<std::string> columns_;
   std::string row_;

@@ -4,13 +4,13 @@
 #include <cmath>
 #include <fstream>
 #include <map>
-#include <opencv2/imgcodecs.hpp>
 #include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "runs/report/line_chart.h"
+#include "runs/report/png_file.h"
 #include "runs/report/trajectory_schema.h"
 
 namespace vsgrasp::runs {
@@ -137,7 +137,7 @@ void write_episode_plot(const std::filesystem::path& trajectory_csv, const std::
   cv::vconcat(top, bottom, both);
   if (cv::Mat meeting = meeting_chart(t, time, trajectory_csv, bands); !meeting.empty())
     cv::vconcat(both, meeting, both);
-  if (!cv::imwrite(png.string(), both)) throw std::runtime_error("cannot write " + png.string());
+  write_png_atomically(png, both);
 }
 
 }  // namespace vsgrasp::runs

@@ -268,6 +268,10 @@ SceneSpec published_look() {
   return s;
 }
 
+namespace {
+Scenario read_scenario(const YAML::Node& tree, const std::string& path, const std::string& label);
+}
+
 Scenario load_scenario(const std::string& path, const std::vector<ScenarioOverride>& overrides) {
   YAML::Node tree = path.empty() ? YAML::Node(YAML::NodeType::Map) : YamlMap::parse_file(path);
   std::string label = path.empty() ? "built-in scenario" : path;
@@ -286,6 +290,16 @@ Scenario load_scenario(const std::string& path, const std::vector<ScenarioOverri
         throw ScenarioError("--set " + overrides[i].key + "=" + overrides[i].value + " and --set " +
                             overrides[k].key + "=" + overrides[k].value +
                             " set the same key twice (--speed-mps sets motion.speed_mps too): give it once");
+  try {  // yaml-cpp's own conversions are the file's errors too: named, never escaping as YAML::Exception
+    return read_scenario(tree, path, label);
+  } catch (const YAML::Exception& e) {
+    throw ScenarioError(label + ":" + std::to_string(e.mark.line + 1) +
+                        ": cannot read the scenario: " + e.msg);
+  }
+}
+
+namespace {
+Scenario read_scenario(const YAML::Node& tree, const std::string& path, const std::string& label) {
   YamlMap root = YamlMap::from_root(tree, label);
   Scenario s = default_scenario();
   s.file = path;
@@ -306,6 +320,7 @@ Scenario load_scenario(const std::string& path, const std::vector<ScenarioOverri
   validate(s);
   return s;
 }
+}  // namespace
 
 void validate(const Scenario& s) {
   const std::string where = s.source();

@@ -3,6 +3,7 @@
 #include <vector>
 
 #include "runs/scenario/scenario_error.h"
+#include "runs/scenario/yaml_documents.h"
 
 namespace vsgrasp::runs {
 namespace {
@@ -36,7 +37,7 @@ void apply_override(YAML::Node& tree, const ScenarioOverride& o) {
   }
   YAML::Node value;
   try {
-    const std::vector<YAML::Node> docs = YAML::LoadAll(o.value);
+    const std::vector<YAML::Node> docs = load_yaml_documents(o.value);
     if (docs.size() > 1)
       throw ScenarioError("--set " + o.key + "=" + o.value + ": the value holds " +
                           std::to_string(docs.size()) + " YAML documents; give one value");

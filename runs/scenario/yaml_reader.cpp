@@ -2,8 +2,11 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <sstream>
+
+#include "runs/scenario/yaml_documents.h"
 
 namespace vsgrasp::runs {
 namespace {
@@ -72,7 +75,11 @@ YAML::Node YamlMap::parse_file(const std::string& path) {
   }
   YAML::Node root;
   try {
-    const std::vector<YAML::Node> docs = YAML::LoadAllFromFile(path);
+    std::ifstream in(path, std::ios::binary);
+    std::ostringstream text;
+    text << in.rdbuf();
+    if (!in) throw ScenarioError(path + ": cannot read the scenario file");
+    const std::vector<YAML::Node> docs = load_yaml_documents(text.str());
     if (docs.size() > 1)
       throw ScenarioError(path + ": holds " + std::to_string(docs.size()) +
                           " YAML documents (separated by '---'); a scenario file is one mapping");
@@ -299,7 +306,9 @@ YamlMap YamlMap::map(const std::string& key) {
 void YamlMap::finish() const {
   if (!node_.IsMap()) return;
   for (const auto& item : node_) {
-    const std::string key = item.first.as<std::string>();
+    if (!item.first.IsScalar())  // a YAML complex key ("? a: 1"): no scenario key is one
+      fail(describe(item.first), item.first, "a key must be a plain name, not " + describe(item.first));
+    const std::string key = item.first.Scalar();
     if (read_.count(key)) continue;
     std::string allowed;
     for (const auto& k : read_) allowed += (allowed.empty() ? "" : ", ") + k;

@@ -68,11 +68,15 @@ Figure closed_loop_frame(const std::vector<Sample>& samples, const std::string& 
           "again before each episode"};
   Figure f = make_figure(label, values_of(samples, [](const Sample& s) { return s.frame_ms; }),
                          values_of(samples, [](const Sample& s) { return s.floor_sum(); }));
-  nlohmann::ordered_json parts, floors;  // medians over the episodes
-  for (const auto& [name, ms] : samples.front().parts_ms)
+  nlohmann::ordered_json parts, floors;                // medians over the episodes
+  for (const auto& part : samples.front().parts_ms) {  // clang 14 cannot capture a structured binding
+    const std::string& name = part.first;
     parts[name] = median(values_of(samples, [&](const Sample& s) { return s.parts_ms.at(name); }));
-  for (const auto& [name, ms] : samples.front().floors_ms)
+  }
+  for (const auto& floor : samples.front().floors_ms) {
+    const std::string& name = floor.first;
     floors[name] = median(values_of(samples, [&](const Sample& s) { return s.floors_ms.at(name); }));
+  }
   f.extra["parts_ms"] = parts;
   f.extra["floors_ms"] = floors;
   f.extra["physics_steps_per_frame"] =

@@ -11,7 +11,7 @@
 #include <random>
 #include <thread>
 
-#include "tests/support/cli_runner.h"
+#include "tests/support/background_run.h"
 
 namespace vsgrasp::tests {
 namespace {
@@ -32,20 +32,6 @@ std::vector<std::string> ibvs_run(const std::string& out, std::vector<std::strin
                                 out};
   a.insert(a.end(), extra.begin(), extra.end());
   return a;
-}
-
-/// Every reproducible file of `expected` exists in `actual` with the same bytes, and no file is extra.
-void expect_same_run(const fs::path& expected, const fs::path& actual, const std::string& what) {
-  const auto files = list_files(expected);
-  EXPECT_EQ(files, list_files(actual)) << what << ": other files than the reference run";
-  int compared = 0;
-  for (const auto& f : files) {
-    if (!reproducible_output(f)) continue;
-    EXPECT_TRUE(fs::exists(actual / f) && read_file(expected / f) == read_file(actual / f))
-        << f << " differs: " << what;
-    ++compared;
-  }
-  EXPECT_GE(compared, 10) << "too few files compared";
 }
 
 class CliParallelRuns : public ::testing::Test {

@@ -4,6 +4,7 @@
 
 #include "runs/episode/camera_rig.h"
 #include "runs/scenario/episode_setup.h"
+#include "runs/scenario/scenario_overrides.h"
 
 #include <filesystem>
 #include <fstream>
@@ -108,6 +109,18 @@ TEST_F(ScenarioFile, MissingFileIsNamed) {
 TEST_F(ScenarioFile, MalformedYamlGivesTheLine) {
   const std::string msg = error_of("cube:\n  mass_kg: [0.1\n");
   EXPECT_NE(msg.find("not valid YAML"), std::string::npos) << msg;
+}
+
+// yaml-cpp 0.7's LoadAll never returns on these (an empty document again and again, allocating); found by
+// the scenario fuzzer (tests/fuzz/regressions/scenario_yaml/)
+TEST_F(ScenarioFile, TextTheYamlParserCannotReadPastIsInvalidYamlNotAHang) {
+  for (const std::string text : {",", ",# comment\nname: x\n", "name: x\n,\n"}) {
+    const std::string msg = error_of(text);
+    EXPECT_NE(msg.find("not valid YAML"), std::string::npos) << text << " -> " << msg;
+  }
+  ScenarioOverride comma{"motion.speed_mps", ","};
+  YAML::Node tree(YAML::NodeType::Map);
+  EXPECT_THROW(apply_override(tree, comma), ScenarioError);
 }
 
 TEST_F(ScenarioFile, BadChoiceListsTheChoices) {
