@@ -27,6 +27,7 @@ endforeach()
 # tests/fuzz. scripts/sanitize.sh configures both into build-sanitize/.
 set(VSGRASP_SANITIZE "" CACHE STRING "sanitizers for every target, e.g. address,undefined (empty: none)")
 option(VSGRASP_FUZZ "build the libFuzzer targets of tests/fuzz (clang only)" OFF)
+option(VSGRASP_BENCHMARKS "build the benchmark programs of tests/bench" ON)
 if(VSGRASP_SANITIZE)
   add_compile_options(-fsanitize=${VSGRASP_SANITIZE} -fno-sanitize-recover=all -fno-omit-frame-pointer)
   add_link_options(-fsanitize=${VSGRASP_SANITIZE})

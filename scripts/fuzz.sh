@@ -47,9 +47,9 @@ esac
 dict=(-dict="$root/tests/fuzz/dict/$dict.dict")
 
 log=$build/fuzz/$target.log
-export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1}
-export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$root/tests/sanitize/lsan.supp:print_suppressions=0}
-export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
+export ASAN_OPTIONS=detect_leaks=1
+export LSAN_OPTIONS=suppressions=$root/tests/sanitize/lsan.supp:print_suppressions=0
+export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 rc=0
 (cd "$build/fuzz" && "$binary" -max_total_time="$seconds" -max_len=65536 -timeout=1 -rss_limit_mb=2048 \
    -print_final_stats=1 -artifact_prefix="$findings/" "${dict[@]}" "$@" "$corpus" "${existing[@]}") >"$log" 2>&1 || rc=$?

@@ -13,6 +13,8 @@ add_library(vsgrasp_bench_gl STATIC raw_gl_floor.cpp)
 target_include_directories(vsgrasp_bench_gl PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(vsgrasp_bench_gl PUBLIC vsgrasp_render OpenGL::OpenGL)
 
+# the programs (-DVSGRASP_BENCHMARKS=OFF leaves them out: the sanitizer build)
+if(VSGRASP_BENCHMARKS)
 add_executable(bench_rtrl bench_rtrl.cpp)
 target_link_libraries(bench_rtrl PRIVATE vsgrasp_bench_rtrl)
 add_executable(bench_physics bench_physics.cpp)
@@ -24,8 +26,9 @@ target_link_libraries(bench_render PRIVATE vsgrasp_bench_gl vsgrasp_perception)
 # render_lit_bench: ms per frame of flat, lit and lit+shadow rendering (docs/render.md, "Lit rendering")
 add_executable(render_lit_bench lit_bench.cpp)
 target_link_libraries(render_lit_bench PRIVATE vsgrasp_render)
+endif()
 
-if(TARGET vsgrasp_cli AND TARGET vsgrasp_program)
+if(TARGET vsgrasp_cli AND TARGET vsgrasp_program AND VSGRASP_BENCHMARKS)
   # bench_all runs the real vsgrasp binary for the whole-loop figures
   add_executable(bench_all bench_all.cpp bench_figure.cpp machine_info.cpp physics_figures.cpp
                            render_figures.cpp compute_figures.cpp episode_figures.cpp episode_runs.cpp
@@ -36,10 +39,15 @@ if(TARGET vsgrasp_cli AND TARGET vsgrasp_program)
   target_compile_definitions(bench_all PRIVATE VSGRASP_CLI="$<TARGET_FILE:vsgrasp_program>")
   add_dependencies(bench_all vsgrasp_program)
 
-  # corner_accuracy: the table (corner error against the ground-truth projection per look, noise, blur)
+endif()
+if(TARGET vsgrasp_cli AND TARGET vsgrasp_program)
+  # corner_accuracy: the table (corner error against the ground-truth projection per look, noise, blur);
+  # its library is also cross_tests'
   add_library(vsgrasp_bench_accuracy STATIC corner_accuracy.cpp)
   target_include_directories(vsgrasp_bench_accuracy PUBLIC ${CMAKE_SOURCE_DIR})
   target_link_libraries(vsgrasp_bench_accuracy PUBLIC vsgrasp_episode)
+endif()
+if(TARGET vsgrasp_cli AND TARGET vsgrasp_program AND VSGRASP_BENCHMARKS)
   add_executable(corner_accuracy corner_accuracy_main.cpp)
   target_link_libraries(corner_accuracy PRIVATE vsgrasp_bench_accuracy CLI11::CLI11)
 
