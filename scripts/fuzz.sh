@@ -6,7 +6,8 @@
 #   bash scripts/fuzz.sh --list
 # The build is scripts/sanitize.sh's (build-sanitize/ unless --build). Contract of every target: an input of
 # at most 64 KiB is accepted or refused with the tool's error type within 1 s, with no sanitizer report,
-# leak or other exception (docs/testing.md, "Fuzzing").
+# leak or other exception (docs/testing.md, "Fuzzing"). VSGRASP_FUZZ_TIMEOUT_S changes the 1 s (CI's smoke runs
+# allow 3 s: two sanitizer processes share its cores).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 targets=(scenario_yaml set_overrides urdf weights checkpoint critic_fll resume train_state merge)
@@ -47,11 +48,13 @@ esac
 dict=(-dict="$root/tests/fuzz/dict/$dict.dict")
 
 log=$build/fuzz/$target.log
+# the targets write each input's files under $TMPDIR: a RAM disk where there is one (1.5x the executions)
+if [ -z "${TMPDIR:-}" ] && [ -w /dev/shm ]; then export TMPDIR=/dev/shm; fi
 export ASAN_OPTIONS=detect_leaks=1
 export LSAN_OPTIONS=suppressions=$root/tests/sanitize/lsan.supp:print_suppressions=0
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 rc=0
-(cd "$build/fuzz" && "$binary" -max_total_time="$seconds" -max_len=65536 -timeout=1 -rss_limit_mb=2048 \
+(cd "$build/fuzz" && "$binary" -max_total_time="$seconds" -max_len=65536 -timeout="${VSGRASP_FUZZ_TIMEOUT_S:-1}" -rss_limit_mb=2048 \
    -print_final_stats=1 -artifact_prefix="$findings/" "${dict[@]}" "$@" "$corpus" "${existing[@]}") >"$log" 2>&1 || rc=$?
 runs=$(grep -o 'stat::number_of_executed_units: [0-9]*' "$log" | awk '{s+=$2} END {print s+0}' || true)
 last=$(grep -E '^#[0-9]+' "$log" | tail -1 || true)

@@ -1,8 +1,10 @@
 // Files and descriptors: the atomic write leaves the whole new content or the old one, never a part; the
-// write loop sends every byte through a pipe; file and text hashes agree and name an empty path "".
+// write loop sends every byte through a pipe; a failed write names the system's reason and, for a full
+// disk, what to do; file and text hashes agree and name an empty path "".
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -11,6 +13,7 @@
 
 #include "common/atomic_file.h"
 #include "common/fd_write.h"
+#include "common/io_failure.h"
 #include "common/provenance.h"
 
 namespace vsgrasp {
@@ -72,6 +75,19 @@ TEST(FdWrite, AClosedDescriptorThrowsWithWhatItWrote) {
   } catch (const std::runtime_error& e) {
     EXPECT_EQ(std::string(e.what()).rfind("the log: ", 0), 0u) << e.what();
   }
+}
+
+// A full disk (/dev/full: every write fails with ENOSPC) is named as such, with what to do
+TEST(IoFailure, AFullDiskSaysSoAndWhatToDo) {
+  std::ofstream full("/dev/full");
+  errno = 0;
+  full << std::string(1 << 16, 'x') << std::flush;
+  ASSERT_FALSE(full.good());
+  const std::string text = io_failure("cannot write /dev/full", errno);
+  EXPECT_EQ(text, "cannot write /dev/full: No space left on device (the disk is full: free space on it)");
+  EXPECT_NE(io_failure("cannot create x", EROFS).find("read-only: remount it writable"), std::string::npos);
+  EXPECT_NE(io_failure("cannot create x", EACCES).find("no permission"), std::string::npos);
+  EXPECT_NE(io_failure("cannot write x", 0).find("no reason given"), std::string::npos);
 }
 
 TEST(Provenance, FileHashIsTheTextHashOfItsBytes) {
