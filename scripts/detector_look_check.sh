@@ -2,7 +2,7 @@
 # Every corner detector with every look it can be given, over the sensor noise and blur a scenario allows:
 # closed-loop ibvs runs of paper.yaml's motion (EPISODES episodes of SEED per cell) through `vsgrasp sweep`
 # over camera.pixel_noise_std, without and with the longest exposure (camera.exposure_s 0.02 at 50 Hz).
-# VSGRASP_CHECK_NOISE (a comma list) and VSGRASP_CHECK_EXPOSURES (a space list) change the grid.
+# VSGRASP_CHECK_NOISE (a comma list of two or more) and VSGRASP_CHECK_EXPOSURES (a space list) change the grid.
 # Writes OUT/table.csv (look, detector, exposure, noise, grasped, episodes); the scenario warnings
 # (runs/scenario/scenario_warnings.cpp) name the cells that fail. docs/perception.md has the last table.
 #   bash scripts/detector_look_check.sh [OUT=out/detector_look_check] [EPISODES=10] [SEED=2026] [JOBS=2]
@@ -13,12 +13,15 @@ cli=${VSGRASP_CLI:-$root/build/runs/vsgrasp}
 [ -x "$cli" ] || { echo "detector_look_check: $cli not built (bash scripts/setup.sh)" >&2; exit 2; }
 noise=${VSGRASP_CHECK_NOISE:-0,5,10,20,50}
 exposures=${VSGRASP_CHECK_EXPOSURES:-0 0.02}
-# look: the scene keys (paper.yaml has the green top, scene.cube_top_rgb [0.1, 0.8, 0.2]); its detectors
+# look: the scene keys (paper.yaml has the green top, scene.cube_top_rgb [0.1, 0.8, 0.2]); the detectors it
+# can be given (model needs a one-colour cube: the scenario refuses it with a coloured top)
 looks=(
-  "flat|scene.lighting=flat|top_colour shading model"
-  "lit_shadows|scene.lighting=lit scene.shadows=true|top_colour model"
-  "lit_shadows_one_colour|scene.lighting=lit scene.shadows=true scene.cube_top_rgb=same|model"
-  "lit_no_shadows|scene.lighting=lit scene.shadows=false|top_colour shading model"
+  "flat|scene.lighting=flat|top_colour shading"
+  "flat_one_colour|scene.lighting=flat scene.cube_top_rgb=same|shading model"
+  "lit_shadows|scene.lighting=lit scene.shadows=true|top_colour shading"
+  "lit_shadows_one_colour|scene.lighting=lit scene.shadows=true scene.cube_top_rgb=same|shading model"
+  "lit_no_shadows|scene.lighting=lit scene.shadows=false|top_colour shading"
+  "lit_no_shadows_one_colour|scene.lighting=lit scene.shadows=false scene.cube_top_rgb=same|shading model"
 )
 mkdir -p "$out"
 echo "look,detector,exposure_s,noise_std,grasped,episodes" >"$out/table.csv.tmp"
@@ -29,6 +32,7 @@ for entry in "${looks[@]}"; do
       sets=()
       for k in $keys; do sets+=(--set "$k"); done
       cell=$out/$look/$detector/exposure_$exposure
+      mkdir -p "$(dirname "$cell")"
       "$cli" sweep --scenario "$root/assets/scenarios/paper.yaml" "${sets[@]}" --set "perception.method=$detector" \
         --set "camera.exposure_s=$exposure" --set "camera.pixel_noise_std=$noise" --controllers ibvs \
         --episodes "$episodes" --seed "$seed" --jobs "$jobs" --quiet --resume --out "$cell" >/dev/null 2>"$cell.log" ||

@@ -60,14 +60,27 @@ Json read_record(const fs::path& file) {
 /// configuration, listing every difference.
 void check_same_configuration(const std::string& where, const Json& saved, const std::string& scenario_key,
                               const FolderKind& kind, const FolderConfiguration& c) {
-  auto diffs = identity_differences(saved["identity"], where, c.identity, "this command");
-  if (saved.contains(scenario_key)) {  // the keys behind a different scenario hash
-    const auto keys = scenario_differences(saved[scenario_key], where, c.scenario, "this command");
-    diffs.insert(diffs.end(), keys.begin(), keys.end());
+  std::vector<std::string> diffs;
+  Shard theirs;
+  try {  // a record edited or damaged by hand: its JSON types are the folder's problem, named
+    diffs = identity_differences(saved["identity"], where, c.identity, "this command");
+    if (saved.contains(scenario_key)) {  // the keys behind a different scenario hash
+      const auto keys = scenario_differences(saved[scenario_key], where, c.scenario, "this command");
+      diffs.insert(diffs.end(), keys.begin(), keys.end());
+    }
+    if (saved.contains("shard")) {
+      const Json& shard = saved["shard"];
+      if (!shard.is_object() || !shard.value("index", Json()).is_number_integer() ||
+          !shard.value("count", Json()).is_number_integer())
+        throw ScenarioError(where +
+                            ": its \"shard\" is not {\"index\": i, \"count\": n} (a damaged folder): "
+                            "start afresh with --overwrite, or choose another --out");
+      theirs = Shard{shard["index"].get<int>(), shard["count"].get<int>()};
+    }
+  } catch (const Json::exception& e) {
+    throw ScenarioError(where + ": a value of its record has the wrong type (a damaged folder: " + e.what() +
+                        "): start afresh with --overwrite, or choose another --out");
   }
-  const Shard theirs = saved.contains("shard")
-                           ? Shard{saved["shard"].value("index", 0), saved["shard"].value("count", 1)}
-                           : Shard{};
   if (!(theirs == c.shard))
     diffs.push_back("shard: " + to_string(theirs) + " in " + where + ", " + to_string(c.shard) +
                     " in this command");

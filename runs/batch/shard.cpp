@@ -14,8 +14,9 @@ bool parse_int(const std::string& text, long long& out) {
 }
 
 Shard checked(long long i, long long n, const std::string& what) {
-  if (n < 1 || n > 100000 || i < 0 || i >= n) {
-    throw ScenarioError(what + ": shard index must be in [0, N) and N in [1, 100000] (e.g. --shard 0/4)");
+  if (n < 1 || n > kMaxShards || i < 0 || i >= n) {
+    throw ScenarioError(what + ": shard index must be in [0, N) and N in [1, " + std::to_string(kMaxShards) +
+                        "] (e.g. --shard 0/4)");
   }
   return {static_cast<int>(i), static_cast<int>(n)};
 }

@@ -16,7 +16,10 @@ struct Shard {
   bool operator==(const Shard&) const = default;
 };
 
-/// "i/N" with 0 <= i < N <= 100000. Throws ScenarioError naming the text and the form.
+/// The most shards a run may have.
+inline constexpr int kMaxShards = 100000;
+
+/// "i/N" with 0 <= i < N <= kMaxShards. Throws ScenarioError naming the text and the form.
 Shard parse_shard(const std::string& text);
 
 /// The shard of a Slurm array task: i = SLURM_ARRAY_TASK_ID - SLURM_ARRAY_TASK_MIN (MIN absent: 0),

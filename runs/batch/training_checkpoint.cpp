@@ -1,5 +1,6 @@
 #include "runs/batch/training_checkpoint.h"
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdio>
 #include <fstream>
@@ -48,24 +49,41 @@ TrainingCheckpoint TrainingCheckpoint::resume(const RunFolder& folder,
                                               const FolderConfiguration& configuration, int episodes) {
   TrainingCheckpoint c(folder.staging_dir(), configuration);
   const fs::path state_file = c.dir_ / training_kind().record;
-  const auto st = nlohmann::ordered_json::parse(std::ifstream(state_file));
-  c.next_episode_ = st.value("next_episode", -1);
-  if (c.next_episode_ < 0 || c.next_episode_ > episodes)
-    throw ScenarioError("--resume: " + state_file.string() + ": next_episode " +
-                        std::to_string(c.next_episode_) + " is outside 0.." + std::to_string(episodes) +
-                        " (a damaged checkpoint)");
-  c.wall_s_ = st["wall_s"].get<double>();
-  // the two files may hold a partly appended episode beyond the recorded lengths, never less
-  for (const auto& [file, key] : {std::pair{kCurve, "curve_bytes"}, std::pair{kResults, "results_bytes"}}) {
-    const std::uintmax_t recorded = st[key].get<std::uintmax_t>();
-    if (!fs::exists(c.dir_ / file) || fs::file_size(c.dir_ / file) < recorded)
-      throw ScenarioError("--resume: " + (c.dir_ / file).string() +
-                          " is shorter than the checkpoint recorded (" + std::to_string(recorded) +
-                          " bytes): the checkpoint is damaged; start afresh with --overwrite");
+  const auto damaged = [&](const std::string& what) {
+    return ScenarioError("--resume: " + state_file.string() + ": " + what +
+                         " (a damaged checkpoint): start afresh with --overwrite");
+  };
+  std::uintmax_t curve_bytes = 0, results_bytes = 0;
+  try {  // a state file edited or damaged by hand: its values are the folder's problem, named
+    const auto st = nlohmann::ordered_json::parse(std::ifstream(state_file));
+    c.next_episode_ = st.value("next_episode", -1);
+    if (c.next_episode_ < 0 || c.next_episode_ > episodes)
+      throw ScenarioError("--resume: " + state_file.string() + ": next_episode " +
+                          std::to_string(c.next_episode_) + " is outside 0.." + std::to_string(episodes) +
+                          " (a damaged checkpoint)");
+    c.wall_s_ = st["wall_s"].get<double>();
+    // the two files may hold a partly appended episode beyond the recorded lengths, never less
+    for (const auto& [file, key] : {std::pair{kCurve, "curve_bytes"}, std::pair{kResults, "results_bytes"}}) {
+      const std::uintmax_t recorded = st[key].get<std::uintmax_t>();
+      if (!fs::exists(c.dir_ / file) || fs::file_size(c.dir_ / file) < recorded)
+        throw ScenarioError("--resume: " + (c.dir_ / file).string() +
+                            " is shorter than the checkpoint recorded (" + std::to_string(recorded) +
+                            " bytes): the checkpoint is damaged; start afresh with --overwrite");
+    }
+    curve_bytes = st["curve_bytes"].get<std::uintmax_t>();
+    results_bytes = st["results_bytes"].get<std::uintmax_t>();
+    c.weights_file_ = st["weights_file"].get<std::string>();
+  } catch (const nlohmann::ordered_json::exception& e) {
+    throw damaged(std::string("a value is missing or of the wrong type: ") + e.what());
   }
-  fs::resize_file(c.dir_ / kCurve, st["curve_bytes"].get<std::uintmax_t>());
-  fs::resize_file(c.dir_ / kResults, st["results_bytes"].get<std::uintmax_t>());
-  c.weights_file_ = st["weights_file"].get<std::string>();
+  // the weights it names lie in its own checkpoints/ folder
+  const fs::path weights(c.weights_file_);
+  if (!c.weights_file_.empty() && (weights.is_absolute() || *weights.begin() != "checkpoints" ||
+                                   std::find(weights.begin(), weights.end(), "..") != weights.end()))
+    throw damaged("weights_file '" + c.weights_file_ + "' is not a file under checkpoints/");
+  // all checked: cut the files back (a partly appended episode goes)
+  fs::resize_file(c.dir_ / kCurve, curve_bytes);
+  fs::resize_file(c.dir_ / kResults, results_bytes);
   return c;
 }
 

@@ -13,6 +13,7 @@
 #include "runs/batch/run_folder.h"
 #include "runs/batch/run_manifest.h"
 #include "runs/batch/run_summary.h"
+#include "runs/batch/shard.h"
 #include "runs/scenario/scenario_error.h"
 
 namespace vsgrasp::runs {
@@ -38,6 +39,10 @@ ShardFolder read_shard(const std::string& dir) {
   ShardFolder s{dir, read_manifest(dir), {}, 0, 1};
   s.index = s.manifest["shard"].value("index", 0);
   s.count = s.manifest["shard"].value("count", 1);
+  if (s.count < 1 || s.count > kMaxShards || s.index < 0 || s.index >= s.count)
+    throw ScenarioError(
+        "merge: " + dir + "/manifest.json: shard " + std::to_string(s.index) + "/" + std::to_string(s.count) +
+        " is not a shard i/N with 0 <= i < N <= " + std::to_string(kMaxShards) + " (a damaged folder)");
   std::ifstream in(fs::path(dir) / "results.jsonl");
   if (!in || !fs::exists(fs::path(dir) / "summary.json"))
     throw ScenarioError("merge: " + dir + " has no results.jsonl or summary.json: not a finished run folder");
@@ -136,16 +141,30 @@ void copy_episode(const fs::path& from, const fs::path& to) {
 
 void merge_shards(const std::string& out_text, const std::vector<std::string>& dirs, bool overwrite) {
   const std::string out = output_folder_path(out_text, "merge OUT").string();
+  // everything is read and checked before anything is written; a manifest or results line of the wrong
+  // JSON types is the shard's problem, named
   std::vector<ShardFolder> shards;
-  for (const auto& d : dirs) {
-    if (path_within(d, out) || path_within(out, d))
-      throw ScenarioError("merge: the output folder " + out +
-                          (path_within(d, out) ? " is or holds" : " lies inside") + " the shard " + d +
-                          ", which the merge would replace or write into; give another OUT");
-    shards.push_back(read_shard(d));
+  std::vector<std::string> lines;
+  std::vector<Json> parsed;
+  Json summary;
+  try {
+    for (const auto& d : dirs) {
+      if (path_within(d, out) || path_within(out, d))
+        throw ScenarioError("merge: the output folder " + out +
+                            (path_within(d, out) ? " is or holds" : " lies inside") + " the shard " + d +
+                            ", which the merge would replace or write into; give another OUT");
+      shards.push_back(read_shard(d));
+    }
+    check_shards(shards);
+    lines = merged_lines(shards);
+    for (const auto& l : lines) parsed.push_back(Json::parse(l));
+    summary = summarise(shards.front().manifest["summary_header"], parsed);
+  } catch (const Json::exception& e) {
+    throw ScenarioError(
+        std::string("merge: a shard's manifest.json or results.jsonl holds a value of the wrong "
+                    "type (") +
+        e.what() + "): not a shard as vsgrasp run writes it; re-run that shard");
   }
-  check_shards(shards);
-  const std::vector<std::string> lines = merged_lines(shards);
   RunFolder output = RunFolder::fresh(out, overwrite);
   output.create();
   Json manifest = shards.front().manifest;
@@ -167,14 +186,9 @@ void merge_shards(const std::string& out_text, const std::vector<std::string>& d
   }
   manifest["merged_from"] = from;
   std::string results;
-  std::vector<Json> parsed;
-  for (const auto& l : lines) {
-    results += l + "\n";
-    parsed.push_back(Json::parse(l));
-  }
+  for (const auto& l : lines) results += l + "\n";
   write_file_atomically(output.staging_dir() / "results.jsonl", results);
   write_file_atomically(output.staging_dir() / "manifest.json", manifest.dump(2) + "\n");
-  const Json summary = summarise(shards.front().manifest["summary_header"], parsed);
   write_file_atomically(output.staging_dir() / "summary.json", summary.dump(2) + "\n");
   write_file_atomically(output.staging_dir() / "timing.json", Json{{"shards", timing}}.dump(2) + "\n");
   output.commit();

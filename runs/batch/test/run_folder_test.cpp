@@ -173,6 +173,24 @@ TEST_F(RunFolderTest, ATrainingCheckpointResumesAtItsLastEpisodeWithTheFilesCutB
   fs::resize_file(staging / "results.jsonl", 3);
   EXPECT_NE(refusal([&] { TrainingCheckpoint::resume(again, config(1), 3); }).find("shorter"),
             std::string::npos);
+
+  // a state edited by hand: a value of the wrong type, weights outside its checkpoints/ (nothing is cut)
+  const std::string state = read(staging / "train_state.json");
+  const auto with = [&](const std::string& from, const std::string& to) {
+    std::string edited = state;
+    edited.replace(edited.find(from), from.size(), to);
+    std::ofstream(staging / "train_state.json") << edited;
+  };
+  with("\"wall_s\": 2.5", "\"wall_s\": \"soon\"");
+  EXPECT_NE(refusal([&] { TrainingCheckpoint::resume(again, config(1), 3); }).find("wrong type"),
+            std::string::npos);
+  fs::resize_file(staging / "results.jsonl", 30);
+  with("\"checkpoints/after_episode_0001.weights\"", "\"../../elsewhere.weights\"");
+  const auto curve_before = read(r.curve_path());
+  EXPECT_NE(
+      refusal([&] { TrainingCheckpoint::resume(again, config(1), 3); }).find("not a file under checkpoints/"),
+      std::string::npos);
+  EXPECT_EQ(read(r.curve_path()), curve_before);
 }
 
 }  // namespace
