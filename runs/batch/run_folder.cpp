@@ -195,13 +195,19 @@ void RunFolder::write_manifest(const ManifestInputs& inputs, std::size_t episode
     write_file_atomically(path, make_manifest(inputs).dump(2) + "\n");
     return;
   }
+  const auto renderer = [](const Json& gl) {
+    return gl.is_object() ? gl.value("gl_renderer", std::string("?")) : std::string("?");
+  };
   if (previous_manifest_.contains("gl") && previous_manifest_["gl"] != inputs.gl) {
-    throw ScenarioError("--resume " + final_.string() + ": this machine renders with " +
-                        inputs.gl.value("gl_renderer", std::string("?")) + ", the run was started with " +
-                        previous_manifest_["gl"].value("gl_renderer", std::string("?")) +
+    throw ScenarioError("--resume " + final_.string() + ": this machine renders with " + renderer(inputs.gl) +
+                        ", the run was started with " + renderer(previous_manifest_["gl"]) +
                         "; images and trajectories could differ: resume on a machine like the first");
   }
   Json m = previous_manifest_;
+  if (m.contains("resumes") && !m["resumes"].is_array())
+    throw ScenarioError("--resume " + final_.string() +
+                        ": its manifest.json's \"resumes\" is not a list (a "
+                        "damaged folder): start afresh with --overwrite");
   const Json fresh = make_manifest(inputs);
   Json start = {{"start_time", fresh["start_time"]},
                 {"command_line", fresh["command_line"]},

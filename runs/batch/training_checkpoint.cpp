@@ -61,18 +61,18 @@ TrainingCheckpoint TrainingCheckpoint::resume(const RunFolder& folder,
       throw ScenarioError("--resume: " + state_file.string() + ": next_episode " +
                           std::to_string(c.next_episode_) + " is outside 0.." + std::to_string(episodes) +
                           " (a damaged checkpoint)");
-    c.wall_s_ = st["wall_s"].get<double>();
+    c.wall_s_ = st.at("wall_s").get<double>();  // at(): a missing key throws, operator[] would not
     // the two files may hold a partly appended episode beyond the recorded lengths, never less
     for (const auto& [file, key] : {std::pair{kCurve, "curve_bytes"}, std::pair{kResults, "results_bytes"}}) {
-      const std::uintmax_t recorded = st[key].get<std::uintmax_t>();
+      const std::uintmax_t recorded = st.at(key).get<std::uintmax_t>();
       if (!fs::exists(c.dir_ / file) || fs::file_size(c.dir_ / file) < recorded)
         throw ScenarioError("--resume: " + (c.dir_ / file).string() +
                             " is shorter than the checkpoint recorded (" + std::to_string(recorded) +
                             " bytes): the checkpoint is damaged; start afresh with --overwrite");
     }
-    curve_bytes = st["curve_bytes"].get<std::uintmax_t>();
-    results_bytes = st["results_bytes"].get<std::uintmax_t>();
-    c.weights_file_ = st["weights_file"].get<std::string>();
+    curve_bytes = st.at("curve_bytes").get<std::uintmax_t>();
+    results_bytes = st.at("results_bytes").get<std::uintmax_t>();
+    c.weights_file_ = st.at("weights_file").get<std::string>();
   } catch (const nlohmann::ordered_json::exception& e) {
     throw damaged(std::string("a value is missing or of the wrong type: ") + e.what());
   }

@@ -69,12 +69,18 @@ void check_shards(const std::vector<ShardFolder>& shards) {
   std::map<int, std::string> seen;
   for (const auto& s : shards) {
     auto diffs = identity_differences(a.manifest["identity"], a.dir, s.manifest["identity"], s.dir);
-    if (a.manifest["summary_header"] != s.manifest["summary_header"])
-      diffs.push_back("summary header: " + a.manifest["summary_header"].dump() + " in " + a.dir + ", " +
-                      s.manifest["summary_header"].dump() + " in " + s.dir);
-    if (a.manifest["gl"] != s.manifest["gl"])
-      diffs.push_back("GL renderer: " + a.manifest["gl"].value("gl_renderer", std::string("?")) + " in " +
-                      a.dir + ", " + s.manifest["gl"].value("gl_renderer", std::string("?")) + " in " +
+    // value(), not operator[]: a key a damaged manifest lacks must not be looked up in a const object
+    const Json a_header = a.manifest.value("summary_header", Json()),
+               header = s.manifest.value("summary_header", Json());
+    if (a_header != header)
+      diffs.push_back("summary header: " + a_header.dump() + " in " + a.dir + ", " + header.dump() + " in " +
+                      s.dir);
+    const Json a_gl = a.manifest.value("gl", Json()), gl = s.manifest.value("gl", Json());
+    const auto renderer = [](const Json& g) {
+      return g.is_object() ? g.value("gl_renderer", std::string("?")) : std::string("?");
+    };
+    if (a_gl != gl)
+      diffs.push_back("GL renderer: " + renderer(a_gl) + " in " + a.dir + ", " + renderer(gl) + " in " +
                       s.dir + " (images and trajectories could differ)");
     if (s.count != a.count)
       diffs.push_back("shard count: " + std::to_string(a.count) + " in " + a.dir + ", " +
@@ -158,7 +164,7 @@ void merge_shards(const std::string& out_text, const std::vector<std::string>& d
     check_shards(shards);
     lines = merged_lines(shards);
     for (const auto& l : lines) parsed.push_back(Json::parse(l));
-    summary = summarise(shards.front().manifest["summary_header"], parsed);
+    summary = summarise(shards.front().manifest.value("summary_header", Json()), parsed);
   } catch (const Json::exception& e) {
     throw ScenarioError(
         std::string("merge: a shard's manifest.json or results.jsonl holds a value of the wrong "
