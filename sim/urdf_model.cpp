@@ -168,6 +168,27 @@ void check_tree(const std::map<std::string, int>& link_line, JointTree& tree, co
   }
 }
 
+// The offset of the first byte that does not continue a well-formed UTF-8 sequence, or npos. TinyXML
+// 2.6 (urdfdom's parser) steps over a multi-byte character by the length its lead byte announces, past
+// the end of the text when the text ends inside one: a heap read overflow (found by tests/fuzz/urdf).
+std::size_t first_invalid_utf8(const std::string& text) {
+  const auto* b = reinterpret_cast<const unsigned char*>(text.data());
+  const std::size_t n = text.size();
+  for (std::size_t i = 0; i < n;) {
+    const unsigned char c = b[i];
+    const std::size_t len = c < 0x80           ? 1
+                            : (c >> 5) == 0x6  ? 2
+                            : (c >> 4) == 0xE  ? 3
+                            : (c >> 3) == 0x1E ? 4
+                                               : 0;
+    if (len == 0 || i + len > n) return i;
+    for (std::size_t k = 1; k < len; ++k)
+      if ((b[i + k] & 0xC0) != 0x80) return i;
+    i += len;
+  }
+  return std::string::npos;
+}
+
 // Checks what urdfdom reports only through console_bridge (or not at all): XML syntax, joint limits,
 // tree structure, unsupported geometry. Returns the joint order of the file.
 Structure check_structure(const std::string& xml, const std::string& source) {
@@ -366,6 +387,10 @@ Eigen::Isometry3d RobotModel::parent_T_link(int link, double q) const {
 }
 
 RobotModel parse_urdf_string(const std::string& xml, const std::string& source) {
+  if (const std::size_t bad = first_invalid_utf8(xml); bad != std::string::npos)
+    fail(
+        source, static_cast<int>(std::count(xml.begin(), xml.begin() + static_cast<long>(bad), '\n')) + 1,
+        "byte " + std::to_string(bad) + " is not valid UTF-8 (a URDF is UTF-8 text: save the file as UTF-8)");
   const Structure st = check_structure(xml, source);
   const urdf::ModelInterfaceSharedPtr model = parse_with_urdfdom(xml, source);
   RobotModel out;

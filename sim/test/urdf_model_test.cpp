@@ -105,6 +105,16 @@ TEST_F(BadUrdf, MissingFile) {
   EXPECT_NE(msg.find("cannot open"), std::string::npos) << msg;
 }
 
+// TinyXML read past the end of a text that ends inside a multi-byte character (found by tests/fuzz/urdf)
+TEST_F(BadUrdf, TextThatIsNotUtf8IsRefusedNamingTheByte) {
+  const std::string good = "<robot name=\"r\">\n" + link("a") + "\n<!-- caf\xc3\xa9 -->\n</robot>\n";
+  EXPECT_NO_THROW(load_urdf(write("utf8.urdf", good)));
+  const std::string p = write("cut.urdf", good + "\xe7");
+  const std::string msg = error_of(p);
+  EXPECT_NE(msg.find("byte " + std::to_string(good.size()) + " is not valid UTF-8"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("line 5"), std::string::npos) << msg;
+}
+
 TEST_F(BadUrdf, MalformedXml) {
   const std::string p =
       write("bad_xml.urdf", "<robot name=\"r\">\n" + link("a") + "\n<link name=\"b\">\n</robot>");
