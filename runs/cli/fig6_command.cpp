@@ -23,12 +23,7 @@ void add_fig6_command(CLI::App& app) {
   fig6->add_option("--out", plot->second, "PNG to write")->required();
   fig6->add_option("--title", *title, "chart title")->capture_default_str();
   fig6->callback([plot, title] {
-    std::vector<CurveRow> rows;
-    try {
-      rows = read_learning_curve(plot->first);
-    } catch (const std::runtime_error& e) {
-      throw ScenarioError(e.what());
-    }
+    const std::vector<CurveRow> rows = read_learning_curve(plot->first);  // CurveFileError: exit 2
     if (rows.empty()) throw ScenarioError(plot->first + ": no learning steps in it");
     check_not_the_input(plot->second, "--out", plot->first, "--curve");
     prepare_output_file(plot->second, "--out");

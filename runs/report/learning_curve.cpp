@@ -49,12 +49,12 @@ std::string learning_curve_rows(const std::vector<CurveRow>& rows) {
 
 std::vector<CurveRow> read_learning_curve(const std::filesystem::path& path) {
   std::ifstream in(path);
-  if (!in) throw std::runtime_error(path.string() + ": cannot open the learning curve");
+  if (!in) throw CurveFileError(path.string() + ": cannot open the learning curve");
   std::string line;
   std::getline(in, line);
   if (!line.empty() && line.back() == '\r') line.pop_back();  // a CRLF file (edited on Windows)
   if (line + "\n" != learning_curve_header())
-    throw std::runtime_error(path.string() + ":1: not a learning_curve.csv header");
+    throw CurveFileError(path.string() + ":1: not a learning_curve.csv header");
   std::vector<CurveRow> rows;
   for (int no = 2; std::getline(in, line); ++no) {
     if (!line.empty() && line.back() == '\r') line.pop_back();
@@ -66,21 +66,21 @@ std::vector<CurveRow> read_learning_curve(const std::filesystem::path& path) {
       char* end = nullptr;
       const double x = std::strtod(cell.c_str(), &end);
       if (cell.empty() || *end != '\0' || !std::isfinite(x))
-        throw std::runtime_error(at + "'" + cell + "' is not a finite number (column " +
-                                 std::to_string(v.size() + 1) + ")");
+        throw CurveFileError(at + "'" + cell + "' is not a finite number (column " +
+                             std::to_string(v.size() + 1) + ")");
       v.push_back(x);
     }
-    if (v.size() != 8) throw std::runtime_error(at + "expected 8 values, got " + std::to_string(v.size()));
+    if (v.size() != 8) throw CurveFileError(at + "expected 8 values, got " + std::to_string(v.size()));
     for (const int k : {0, 1})
       if (v[k] < 0 || v[k] != std::floor(v[k]) || v[k] > (k ? 1e8 : 9007199254740992.0))  // 2^53 steps
-        throw std::runtime_error(at + (k ? "episode must be a whole number from 0 to 1e8"
-                                         : "step must be a whole number from 0 to 2^53"));
+        throw CurveFileError(at + (k ? "episode must be a whole number from 0 to 1e8"
+                                     : "step must be a whole number from 0 to 2^53"));
     for (const int k : {3, 6, 7})
-      if (v[k] < 0) throw std::runtime_error(at + "e, sigma and max |w| must be >= 0");
+      if (v[k] < 0) throw CurveFileError(at + "e, sigma and max |w| must be >= 0");
     if (!rows.empty() && v[1] < rows.back().episode)
-      throw std::runtime_error(at + "episode " + std::to_string(static_cast<long long>(v[1])) +
-                               " after episode " + std::to_string(rows.back().episode) +
-                               ": the rows are not in training order");
+      throw CurveFileError(at + "episode " + std::to_string(static_cast<long long>(v[1])) +
+                           " after episode " + std::to_string(rows.back().episode) +
+                           ": the rows are not in training order");
     CurveRow r;
     r.sample.step = static_cast<long long>(v[0]);
     r.episode = static_cast<int>(v[1]);

@@ -3,9 +3,11 @@
 #pragma once
 
 #include <filesystem>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "common/user_input_error.h"
 #include "learning/learning_sample.h"
 
 namespace vsgrasp::runs {
@@ -21,7 +23,13 @@ struct CurveRow {
 std::string learning_curve_header();
 /// The rows as CSV text (shortest round-trip numbers, so equal values give equal bytes).
 std::string learning_curve_rows(const std::vector<CurveRow>& rows);
-/// Reads a learning_curve.csv back (resume); throws std::runtime_error naming the file and line.
+/// A learning_curve.csv that cannot be read back (missing, damaged, edited); what() names the file and line.
+class CurveFileError : public std::runtime_error, public UserInputError {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Reads a learning_curve.csv back (resume, `fig6 --curve`); throws CurveFileError naming the file and line.
 std::vector<CurveRow> read_learning_curve(const std::filesystem::path& path);
 
 /// First-10 % / last-10 % figures of a curve (the ratio of the late to the early learning error).
