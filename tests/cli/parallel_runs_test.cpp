@@ -17,21 +17,8 @@ namespace vsgrasp::tests {
 namespace {
 namespace fs = std::filesystem;
 
-std::vector<std::string> ibvs_run(const std::string& out, std::vector<std::string> extra = {}) {
-  std::vector<std::string> a = {"run",
-                                "--controller",
-                                "ibvs",
-                                "--scenario",
-                                std::string(VSGRASP_ASSETS_DIR) + "/scenarios/paper.yaml",
-                                "--episodes",
-                                "4",
-                                "--seed",
-                                "5",
-                                "--quiet",
-                                "--out",
-                                out};
-  a.insert(a.end(), extra.begin(), extra.end());
-  return a;
+std::vector<std::string> ibvs_run(const std::string& out, const std::vector<std::string>& extra = {}) {
+  return paper_run_args("ibvs", out, extra);
 }
 
 class CliParallelRuns : public ::testing::Test {

@@ -125,4 +125,22 @@ bool reproducible_output(const std::filesystem::path& relative_path) {
   return name != "timing.json" && name != "manifest.json";
 }
 
+std::vector<std::string> paper_run_args(const std::string& controller, const std::string& out,
+                                        const std::vector<std::string>& extra) {
+  std::vector<std::string> a = {"run",
+                                "--controller",
+                                controller,
+                                "--scenario",
+                                std::string(VSGRASP_ASSETS_DIR) + "/scenarios/paper.yaml",
+                                "--episodes",
+                                "4",
+                                "--seed",
+                                "5",
+                                "--quiet",
+                                "--out",
+                                out};
+  a.insert(a.end(), extra.begin(), extra.end());
+  return a;
+}
+
 }  // namespace vsgrasp::tests

@@ -44,6 +44,11 @@ std::string cli_path();
 CliResult run_cli(const std::filesystem::path& cwd, const std::vector<std::string>& args,
                   const std::string& env_prefix = "", int timeout_s = 300);
 
+/// `run --controller CONTROLLER --scenario assets/scenarios/paper.yaml --episodes 4 --seed 5 --quiet --out
+/// OUT` followed by `extra`: the short run the run-folder tests interrupt, resume and compare.
+std::vector<std::string> paper_run_args(const std::string& controller, const std::string& out,
+                                        const std::vector<std::string>& extra = {});
+
 /// Whole file as bytes; throws std::runtime_error naming the file if it cannot be read.
 std::string read_file(const std::filesystem::path& path);
 
