@@ -277,14 +277,8 @@ void EpisodePool::stop(bool kill_them) {
     c.to_child = -1;
   }
   for (Child& c : children_) {
-    if (c.pid > 0) {
-      if (kill_them) ::kill(c.pid, SIGKILL);
-      int status = 0;
-      ::waitpid(c.pid, &status, 0);
-      c.pid = -1;
-    }
-    if (c.from_child >= 0) ::close(c.from_child);
-    c.from_child = -1;
+    if (kill_them && c.pid > 0) ::kill(c.pid, SIGKILL);
+    close_child(c);
   }
   children_.clear();
 }
