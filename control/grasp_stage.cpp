@@ -10,10 +10,8 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kPi = std::numbers::pi;
-constexpr int kFastFramesToIntercept = 10;
-constexpr double kUnseenClimbS =
-    0.3;  // interception: no full view this long before the last centimetre: climb  // the speed estimate
-          // above the threshold this many views in a row
+constexpr int kFastFramesToIntercept = 10;  // the speed estimate above the threshold this many views in a row
+constexpr double kUnseenClimbS = 0.3;       // interception: no full view this long before the last cm: climb
 
 void require(bool ok, const std::string& field, double value, const std::string& allowed) {
   if (!ok)
@@ -157,6 +155,13 @@ IkResult GraspStage::ik(const Eigen::Vector3d& tcp, const Vector5d& q) const {
 
 void GraspStage::observe_face(double t, const FaceEstimate& f) {
   if (!f.valid) return;
+  // a fast shuttle that the estimate says has turned at the band's edge since the last view: the track
+  // before the turn belongs to the other direction; start a new one, moving back along the line
+  if (cfg_.intercept && cfg_.reverses_at_reach_edge && have_face_ &&
+      velocity_mps_.head<2>().norm() >= cfg_.intercept_min_speed_mps && turned_since_last_view(t)) {
+    faces_.clear();
+    velocity_mps_ = -velocity_mps_;
+  }
   faces_.push_back({t, f.centre_m});
   while (!faces_.empty() && faces_.front().t < t - cfg_.velocity_window_s - 1e-9) faces_.pop_front();
   // a fast shuttle's reversal inside the window: the older half moves against the newer one; keep the newer
@@ -201,7 +206,8 @@ void GraspStage::observe_face(double t, const FaceEstimate& f) {
   // frames in a row on which the cube is surely faster than interception's threshold (2 sigma)
   const bool fast = velocity_fitted_ && velocity_mps_.head<2>().norm() - 2.0 * velocity_sigma_mps_ >=
                                             cfg_.intercept_min_speed_mps;
-  fast_frames_ = fast ? fast_frames_ + 1 : 0;
+  // (kept while the new track after a turn fills)
+  if (velocity_fitted_) fast_frames_ = fast ? fast_frames_ + 1 : 0;
   centre_t_s_ = t;
   top_z_m_ = f.top_z_m;
   // jaw yaw: along the face's first edge (the IK folds it by the cube's symmetry toward the current J5)
@@ -233,6 +239,14 @@ ServoCommand GraspStage::servo_command(const GraspStageOutput& out, double t) {
   ServoCommand c;
   c.qdot_radps = out.ibvs.qdot_radps;
   return c;
+}
+
+bool GraspStage::turned_since_last_view(double t) const {
+  const Eigen::Vector2d c = centre_m_.head<2>(), v = velocity_mps_.head<2>();
+  const double dt = t - centre_t_s_;
+  const auto now = shuttle_position(cfg_.reach_band, c, v, dt);
+  const auto later = shuttle_position(cfg_.reach_band, c, v, dt + 1e-3);
+  return now && later && (*later - *now).dot(v) < 0;
 }
 
 Eigen::Vector3d GraspStage::predicted_centre(double t) const {

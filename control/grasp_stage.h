@@ -164,6 +164,8 @@ class GraspStage {
   void enter(GraspStageStep s, double t);
   void observe_face(double t, const FaceEstimate& f);
   Eigen::Vector3d predicted_centre(double t) const;
+  /// True when the shuttle prediction from the last fit moves back along its line at t (a turn between).
+  bool turned_since_last_view(double t) const;
   IkResult ik(const Eigen::Vector3d& tcp, const Vector5d& q) const;
   /// Search: TCP target over the partial face blob (NaN vector when the ray misses the plane).
   Eigen::Vector3d blob_target(const perception::FaceBlob& blob, const Vector5d& q) const;

@@ -3,7 +3,8 @@
 # closed-loop ibvs runs of paper.yaml's motion (EPISODES episodes of SEED per cell) through `vsgrasp sweep`
 # over camera.pixel_noise_std, without and with the longest exposure (camera.exposure_s 0.02 at 50 Hz).
 # VSGRASP_CHECK_NOISE (a comma list of two or more) and VSGRASP_CHECK_EXPOSURES (a space list) change the grid.
-# Writes OUT/table.csv (look, detector, exposure, noise, grasped, episodes); the scenario warnings
+# Writes OUT/table.csv (look, detector, exposure, noise, grasped, episodes); a second call with the same OUT
+# keeps the cells the first one finished (an interrupted check goes on). The scenario warnings
 # (runs/scenario/scenario_warnings.cpp) name the cells that fail. docs/perception.md has the last table.
 #   bash scripts/detector_look_check.sh [OUT=out/detector_look_check] [EPISODES=10] [SEED=2026] [JOBS=2]
 set -euo pipefail
@@ -33,6 +34,7 @@ for entry in "${looks[@]}"; do
       for k in $keys; do sets+=(--set "$k"); done
       cell=$out/$look/$detector/exposure_$exposure
       mkdir -p "$(dirname "$cell")"
+      [ -f "$cell/sweep.csv" ] ||  # a finished cell of an earlier call is kept (remove OUT to measure afresh)
       "$cli" sweep --scenario "$root/assets/scenarios/paper.yaml" "${sets[@]}" --set "perception.method=$detector" \
         --set "camera.exposure_s=$exposure" --set "camera.pixel_noise_std=$noise" --controllers ibvs \
         --episodes "$episodes" --seed "$seed" --jobs "$jobs" --quiet --resume --out "$cell" >/dev/null 2>"$cell.log" ||

@@ -5,6 +5,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
+#include <functional>
+#include <numbers>
 
 #include <optional>
 
@@ -82,14 +85,13 @@ struct StageRun {
   std::vector<double> tcp_to_cube_xy_m;  // per frame
 };
 
-StageRun run_stage(const Eigen::Vector3d& top0, const Eigen::Vector3d& vel, double yaw, double seconds,
-                   IbvsVariant variant = IbvsVariant::kFeedForward, bool cube_present = true,
-                   double gain_per_s = 5.0, bool partial_views = true, bool intercept = true) {
+/// The stage on a cube whose top face centre is `top_at(t)`.
+StageRun run_stage_on(const std::function<Eigen::Vector3d(double)>& top_at, const GraspStageConfig& cfg,
+                      double yaw, double seconds, IbvsVariant variant = IbvsVariant::kFeedForward,
+                      bool cube_present = true, double gain_per_s = 5.0, bool partial_views = true) {
   const ArmKinematics& arm = test::arm();
   const render::Intrinsics k = test::camera_640x480();
   const CubeModel cube;
-  GraspStageConfig cfg;
-  cfg.intercept = intercept;
   IbvsConfig icfg;
   icfg.variant = variant;
   icfg.gain_per_s = gain_per_s;
@@ -102,7 +104,7 @@ StageRun run_stage(const Eigen::Vector3d& top0, const Eigen::Vector3d& vel, doub
   std::vector<double> errs;
   for (int n = 0; n < static_cast<int>(seconds / kTs); ++n) {
     const double t = n * kTs;
-    const Eigen::Vector3d top = top0 + vel * t;
+    const Eigen::Vector3d top = top_at(t);
     ControllerInput in;
     in.corners = test::observe(arm, k, cube, q, test::top_pose(top, yaw), t);
     if (partial_views && cube_present)
@@ -145,6 +147,15 @@ StageRun run_stage(const Eigen::Vector3d& top0, const Eigen::Vector3d& vel, doub
   return r;
 }
 
+StageRun run_stage(const Eigen::Vector3d& top0, const Eigen::Vector3d& vel, double yaw, double seconds,
+                   IbvsVariant variant = IbvsVariant::kFeedForward, bool cube_present = true,
+                   double gain_per_s = 5.0, bool partial_views = true, bool intercept = true) {
+  GraspStageConfig cfg;
+  cfg.intercept = intercept;
+  return run_stage_on([&](double t) { return Eigen::Vector3d(top0 + vel * t); }, cfg, yaw, seconds, variant,
+                      cube_present, gain_per_s, partial_views);
+}
+
 TEST(GraspStage, InterceptsAFastCubeAndTracksASlowOne) {
   // 100 mm/s along a near-tangential line through the front of the workspace: met by interception, the
   // jaws within their clearance at the close
@@ -171,6 +182,25 @@ TEST(GraspStage, InterceptsAFastCubeAndTracksASlowOne) {
   std::printf("intercepted: grasp at %.2f s, close xy err %.2f mm; tracking only: %s after %s\n",
               met.grasp_time_s, 1e3 * met.close_xy_err_m, to_string(off.failure).c_str(),
               to_string(off.last).c_str());
+}
+
+TEST(GraspStage, InterceptsAFastShuttleAcrossItsTurns) {
+  // 100 mm/s along y in front of the base, turning back at the band's azimuth edges (y = +-6 cm: strokes of
+  // 1.2 s, shorter than search, approach and descent together): the views after a turn start a new track
+  // moving back, and the jaws close within their clearance
+  GraspStageConfig cfg;
+  cfg.reach_band = {0.30, 0.60, std::atan2(0.06, 0.42) * 180.0 / std::numbers::pi};
+  cfg.reverses_at_reach_edge = true;
+  const auto shuttle = [](double t) {
+    const double w = std::fmod(0.10 * t + 0.06, 0.24);  // a triangle wave over [-0.06, 0.06], from 0 up
+    return Eigen::Vector3d(0.42, (w <= 0.12 ? w : 0.24 - w) - 0.06, 0.14);
+  };
+  const StageRun met = run_stage_on(shuttle, cfg, 0.3, 12.0);
+  EXPECT_EQ(met.failure, GraspFailure::kNone) << to_string(met.failure) << " after " << to_string(met.last);
+  EXPECT_EQ(met.last, GraspStageStep::kDone) << "ended in " << to_string(met.last);
+  EXPECT_NE(std::find(met.steps.begin(), met.steps.end(), GraspStageStep::kIntercept), met.steps.end());
+  EXPECT_LT(met.close_xy_err_m, 0.004);
+  std::printf("shuttle: grasp at %.2f s, close xy err %.2f mm\n", met.grasp_time_s, 1e3 * met.close_xy_err_m);
 }
 
 TEST(GraspStage, SearchesTracksDescendsAndClosesOnAMovingCube) {
