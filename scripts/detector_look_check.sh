@@ -15,13 +15,14 @@ cli=${VSGRASP_CLI:-$root/build/runs/vsgrasp}
 noise=${VSGRASP_CHECK_NOISE:-0,5,10,20,50}
 exposures=${VSGRASP_CHECK_EXPOSURES:-0 0.02}
 # look: the scene keys (paper.yaml has the green top, scene.cube_top_rgb [0.1, 0.8, 0.2]); the detectors it
-# can be given (model needs a one-colour cube: the scenario refuses it with a coloured top)
+# can be given (shading and model need a one-colour cube, top_colour a coloured top: the scenario refuses
+# the others)
 looks=(
-  "flat|scene.lighting=flat|top_colour shading"
+  "flat|scene.lighting=flat|top_colour"
   "flat_one_colour|scene.lighting=flat scene.cube_top_rgb=same|shading model"
-  "lit_shadows|scene.lighting=lit scene.shadows=true|top_colour shading"
+  "lit_shadows|scene.lighting=lit scene.shadows=true|top_colour"
   "lit_shadows_one_colour|scene.lighting=lit scene.shadows=true scene.cube_top_rgb=same|shading model"
-  "lit_no_shadows|scene.lighting=lit scene.shadows=false|top_colour shading"
+  "lit_no_shadows|scene.lighting=lit scene.shadows=false|top_colour"
   "lit_no_shadows_one_colour|scene.lighting=lit scene.shadows=false scene.cube_top_rgb=same|shading model"
 )
 mkdir -p "$out"

@@ -205,6 +205,14 @@ void validate_camera_and_scene(const Scenario& s, const std::string& where) {
     check_colour_apart(where, "scene.cube_top_rgb", sc.cube_top_rgb, "scene.tray_rgb", sc.tray_rgb, w);
     check_colour_apart(where, "scene.cube_top_rgb", sc.cube_top_rgb, "scene.table_rgb", sc.table_rgb, w);
   } else {
+    if (s.perception.method == "shading" && !sc.cube_top_rgb.empty())
+      throw ScenarioError(
+          where +
+          ": key 'perception.method' is 'shading', which finds the cube as the pixels of "
+          "scene.cube_rgb and its top as their brightest face, but 'scene.cube_top_rgb' "
+          "gives the top another colour, so the top is never found (closed loop, paper.yaml's "
+          "motion: no episode grasped in the flat or lit looks): set scene.cube_top_rgb: "
+          "same, or use perception.method: top_colour");
     if (s.perception.method == "model" && !sc.cube_top_rgb.empty())
       throw ScenarioError(where +
                           ": key 'perception.method' is 'model', which fits the cube to its one-colour "

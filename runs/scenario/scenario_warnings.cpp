@@ -47,6 +47,47 @@ std::vector<std::string> scenario_warnings(const Scenario& s) {
          "perception.method: model with scene.cube_top_rgb: same holds (20/20 at sigma 5)";
     out.push_back(w.str());
   }
+  // the top-colour detector under motion blur: paper.yaml, ibvs, grasped 10/10 and 20/20 (seeds 2026 and 7)
+  // at camera.exposure_s 0.01, 9/10 and 19/20 at 0.015, 7/10 and 18/20 at 0.02, every loss target_lost in the
+  // coarse approach, where the hand moves fastest; the model detector on a one-colour cube grasped 5/5 at
+  // 0.02
+  constexpr double kTopColourMaxExposureS = 0.01;
+  if (s.perception.method == "top_colour" && s.camera.exposure_s > kTopColourMaxExposureS + 1e-12) {
+    std::ostringstream w;
+    w << "'camera.exposure_s' " << s.camera.exposure_s
+      << " with perception.method top_colour: the motion blur frays the top colour's mask while the hand "
+         "moves and the face is lost (measured on paper.yaml, ibvs: all grasped at 0.01 s, 9/10 and 19/20 at "
+         "0.015 s, 7/10 and 18/20 at 0.02 s, seeds 2026 and 7; the rest target_lost). perception.method: "
+         "model with scene.cube_top_rgb: same holds (5/5 at 0.02 s)";
+    out.push_back(w.str());
+  }
+  // heavy pixel noise on the one-colour cube's detectors (paper.yaml's motion, ibvs, seed 2026): shading
+  // grasped 5/5 at sigma 20, 2/10 at 30, 0/10 at 40 (flat look); model in the lit look 5/5 at 20, 7/10 at 30,
+  // 1/10 at 40, 1/5 at 50, and 5/5 at 50 in the flat look
+  constexpr double kShadingMaxNoise = 20.0, kLitModelMaxNoise = 25.0;
+  if (s.perception.method == "shading" && s.camera.pixel_noise_std > kShadingMaxNoise) {
+    std::ostringstream w;
+    w << "'camera.pixel_noise_std' " << s.camera.pixel_noise_std
+      << " with perception.method shading: the shading detector loses the top's edges in the noise above "
+         "sigma "
+      << kShadingMaxNoise
+      << " (measured on paper.yaml's motion, ibvs, flat look, seed 2026: 5/5 grasped at sigma 20, 2/10 at "
+         "30, "
+         "0/10 at 40). perception.method: model holds (flat look: 5/5 at sigma 50; lit: 7/10 at 30)";
+    out.push_back(w.str());
+  }
+  if (s.perception.method == "model" && sc.lighting == "lit" &&
+      s.camera.pixel_noise_std > kLitModelMaxNoise) {
+    std::ostringstream w;
+    w << "'camera.pixel_noise_std' " << s.camera.pixel_noise_std
+      << " with perception.method model in a lit scene: the model detector's silhouette frays above sigma "
+      << kLitModelMaxNoise
+      << " (measured on paper.yaml's motion, ibvs, lit with shadows, seed 2026: 5/5 grasped at sigma 20, "
+         "7/10 at "
+         "30, 1/10 at 40, 1/5 at 50); no detector holds there in a lit scene, while in the flat look "
+         "(scene.lighting: flat) the model detector grasped 5/5 at sigma 50";
+    out.push_back(w.str());
+  }
   if (s.controller.depth_mode == "apparent_size")
     out.push_back(
         "'controller.depth_mode' apparent_size is the biased depth kept for comparison (docs/control.md: the "

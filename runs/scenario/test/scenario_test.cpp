@@ -218,6 +218,9 @@ TEST_F(ScenarioFile, SceneAndSensorValuesAreChecked) {
   msg = error_of("scene: {cube_top_rgb: [0.1, 0.8, 0.2]}\nperception: {method: model}\n");
   EXPECT_NE(msg.find("'perception.method' is 'model'"), std::string::npos) << msg;
   EXPECT_NE(msg.find("scene.cube_top_rgb: same"), std::string::npos) << msg;
+  msg = error_of("scene: {cube_top_rgb: [0.1, 0.8, 0.2]}\nperception: {method: shading}\n");
+  EXPECT_NE(msg.find("'perception.method' is 'shading'"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("scene.cube_top_rgb: same"), std::string::npos) << msg;
   msg = error_of("perception: {method: edges}\n");
   EXPECT_NE(msg.find("{top_colour, shading, model}"), std::string::npos) << msg;
   msg = error_of("scene: {tray_rgb: [0.7, 0.2, 0.1]}\n");  // the tray as red as the one-colour cube

@@ -43,6 +43,37 @@ TEST(ScenarioWarnings, NoiseTheTopColourDetectorCannotTakeIsNamedWithTheDetector
   EXPECT_FALSE(names(scenario_warnings(s), "'camera.pixel_noise_std'"));
 }
 
+TEST(ScenarioWarnings, BlurTheTopColourDetectorCannotTakeIsNamedWithTheDetectorThatWorks) {
+  Scenario s = default_scenario();
+  s.perception.method = "top_colour";
+  s.camera.exposure_s = 0.01;  // still grasps every episode
+  EXPECT_FALSE(names(scenario_warnings(s), "'camera.exposure_s'"));
+  s.camera.exposure_s = 0.02;
+  const auto w = scenario_warnings(s);
+  ASSERT_TRUE(names(w, "'camera.exposure_s' 0.02 with perception.method top_colour"));
+  EXPECT_TRUE(names(w, "perception.method: model with scene.cube_top_rgb: same"));
+  s.perception.method = "model";
+  EXPECT_FALSE(names(scenario_warnings(s), "'camera.exposure_s'"));
+}
+
+TEST(ScenarioWarnings, NoiseTheOneColourDetectorsCannotTakeIsNamed) {
+  Scenario s = default_scenario();  // lit, the model detector
+  s.camera.pixel_noise_std = 25.0;
+  EXPECT_FALSE(names(scenario_warnings(s), "'camera.pixel_noise_std'"));
+  s.camera.pixel_noise_std = 30.0;
+  EXPECT_TRUE(
+      names(scenario_warnings(s), "'camera.pixel_noise_std' 30 with perception.method model in a lit"));
+  s.scene.lighting = "flat";  // the model detector holds to sigma 50 there
+  EXPECT_FALSE(names(scenario_warnings(s), "'camera.pixel_noise_std'"));
+  s.perception.method = "shading";
+  s.camera.pixel_noise_std = 20.0;
+  EXPECT_FALSE(names(scenario_warnings(s), "'camera.pixel_noise_std'"));
+  s.camera.pixel_noise_std = 30.0;
+  const auto w = scenario_warnings(s);
+  ASSERT_TRUE(names(w, "'camera.pixel_noise_std' 30 with perception.method shading"));
+  EXPECT_TRUE(names(w, "perception.method: model holds"));
+}
+
 // Coulomb: the lift needs m (g + a_lift) <= 2 mu F_n, a_lift = 0.05 m/s within one 20.8 ms frame
 TEST(ScenarioWarnings, AGripThatCannotHoldTheCubeIsNamed) {
   Scenario s = default_scenario();
