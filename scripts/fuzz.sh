@@ -54,13 +54,14 @@ export ASAN_OPTIONS=detect_leaks=1
 export LSAN_OPTIONS=suppressions=$root/tests/sanitize/lsan.supp:print_suppressions=0
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 rc=0
+start=$SECONDS
 (cd "$build/fuzz" && "$binary" -max_total_time="$seconds" -max_len=65536 -timeout="${VSGRASP_FUZZ_TIMEOUT_S:-1}" -rss_limit_mb=2048 \
    -print_final_stats=1 -artifact_prefix="$findings/" "${dict[@]}" "$@" "$corpus" "${existing[@]}") >"$log" 2>&1 || rc=$?
 runs=$(grep -o 'stat::number_of_executed_units: [0-9]*' "$log" | awk '{s+=$2} END {print s+0}' || true)
 last=$(grep -E '^#[0-9]+' "$log" | tail -1 || true)
 edges=$(sed -n 's/.* cov: \([0-9]*\).*/\1/p' <<<"$last" || true)
 files=$(find "$corpus" -type f | wc -l)
-echo "fuzz $target: ${runs} executions in ${seconds} s, corpus ${files} inputs, coverage ${edges:-?} edges (log $log)"
+echo "fuzz $target: ${runs} executions in $((SECONDS - start)) s (limit ${seconds} s), corpus ${files} inputs, coverage ${edges:-?} edges (log $log)"
 if [ "$rc" -ne 0 ]; then
   echo "fuzz $target: FINDING (exit $rc); the input is in $findings/:" >&2
   grep -E 'ERROR|SUMMARY|escaped|Test unit written|timeout' "$log" | head -20 >&2
