@@ -9,6 +9,60 @@
 
 namespace vsgrasp::runs {
 
+namespace {
+
+/// A sensor value beyond what the scenario's detector takes (measured closed loop, docs/perception.md):
+/// "'KEY' VALUE with perception.method DETECTOR: WHY above LIMIT (MEASURED). WHAT HOLDS".
+void warn_beyond(std::vector<std::string>& out, const std::string& key, double value, double limit,
+                 const std::string& detector, const std::string& why, const std::string& limit_text,
+                 const std::string& measured_and_what_holds) {
+  if (!(value > limit + 1e-12)) return;
+  std::ostringstream w;
+  w << "'" << key << "' " << value << " with perception.method " << detector << ": " << why << " above "
+    << limit_text << " (" << measured_and_what_holds;
+  out.push_back(w.str());
+}
+
+/// Pixel noise and motion blur each detector cannot take. Measured on paper.yaml's motion with ibvs
+/// (scripts/detector_look_check.sh and its finer points, docs/perception.md):
+/// - top_colour: 20/20 grasped at sigma 4, 8/20 at 4.5, 0/20 at 5 (seed 2026; edge_residual, the stage never
+///   leaves the approach); 10/10 and 20/20 (seeds 2026, 7) at exposure 0.01 s, 9/10 and 19/20 at 0.015 s,
+///   7/10 and 18/20 at 0.02 s (target_lost in the coarse approach, where the hand moves fastest); the model
+///   detector on a one-colour cube grasped 20/20 at sigma 5 and 5/5 at 0.02 s
+/// - shading: 5/5 at sigma 20, 2/10 at 30, 0/10 at 40 (flat look, seed 2026)
+/// - model, lit: 5/5 at sigma 20, 7/10 at 30, 1/10 at 40, 1/5 at 50 (seed 2026); 5/5 at 50 in the flat look
+void sensor_warnings(const Scenario& s, std::vector<std::string>& out) {
+  const CameraSpec& c = s.camera;
+  const std::string& method = s.perception.method;
+  if (method == "top_colour") {
+    warn_beyond(out, "camera.pixel_noise_std", c.pixel_noise_std, 4.0, "top_colour",
+                "the top-colour detector refuses most noisy frames (edge_residual)", "sigma 4",
+                "measured on paper.yaml, ibvs, seed 2026: 20/20 grasped at sigma 4, 8/20 at 4.5, 0/20 at 5). "
+                "perception.method: model with scene.cube_top_rgb: same holds (20/20 at sigma 5)");
+    warn_beyond(out, "camera.exposure_s", c.exposure_s, 0.01, "top_colour",
+                "the motion blur frays the top colour's mask while the hand moves and the face is lost",
+                "0.01 s",
+                "measured on paper.yaml, ibvs: all grasped at 0.01 s, 9/10 and 19/20 at 0.015 s, 7/10 and "
+                "18/20 at 0.02 s, seeds 2026 and 7; the rest target_lost). perception.method: model with "
+                "scene.cube_top_rgb: same holds (5/5 at 0.02 s)");
+  }
+  if (method == "shading")
+    warn_beyond(
+        out, "camera.pixel_noise_std", c.pixel_noise_std, 20.0, "shading",
+        "the shading detector loses the top's edges in the noise", "sigma 20",
+        "measured on paper.yaml's motion, ibvs, flat look, seed 2026: 5/5 grasped at sigma 20, 2/10 at "
+        "30, 0/10 at 40). perception.method: model holds (flat look: 5/5 at sigma 50; lit: 7/10 at 30)");
+  if (method == "model" && s.scene.lighting == "lit")
+    warn_beyond(
+        out, "camera.pixel_noise_std", c.pixel_noise_std, 25.0, "model in a lit scene",
+        "the model detector's silhouette frays", "sigma 25",
+        "measured on paper.yaml's motion, ibvs, lit with shadows, seed 2026: 5/5 grasped at sigma 20, "
+        "7/10 at 30, 1/10 at 40, 1/5 at 50); no detector holds there in a lit scene, while in the flat "
+        "look (scene.lighting: flat) the model detector grasped 5/5 at sigma 50");
+}
+
+}  // namespace
+
 std::vector<std::string> scenario_warnings(const Scenario& s) {
   std::vector<std::string> out;
   const MotionSpec defaults;
@@ -33,61 +87,7 @@ std::vector<std::string> scenario_warnings(const Scenario& s) {
         "world light breaks it (docs/perception.md: 17 % of lit + shadows views found; measured: every "
         "closed-loop episode target_lost). scene.shadows: false, scene.light_mount: camera or "
         "perception.method: model avoid it");
-  // the top-colour detector's chroma mask frays under pixel noise: paper.yaml, ibvs, 20 episodes of seed
-  // 2026, grasped 20 at sigma 4, 8 at 4.5, 0 at 5 (edge_residual: the stage never leaves the approach); the
-  // model detector on a one-colour cube grasped 20 at sigma 5
-  constexpr double kTopColourMaxNoise = 4.0;
-  if (s.perception.method == "top_colour" && s.camera.pixel_noise_std > kTopColourMaxNoise) {
-    std::ostringstream w;
-    w << "'camera.pixel_noise_std' " << s.camera.pixel_noise_std
-      << " with perception.method top_colour: the top-colour detector refuses most noisy frames "
-         "(edge_residual) above sigma "
-      << kTopColourMaxNoise
-      << " (measured on paper.yaml, ibvs, seed 2026: 20/20 grasped at sigma 4, 8/20 at 4.5, 0/20 at 5). "
-         "perception.method: model with scene.cube_top_rgb: same holds (20/20 at sigma 5)";
-    out.push_back(w.str());
-  }
-  // the top-colour detector under motion blur: paper.yaml, ibvs, grasped 10/10 and 20/20 (seeds 2026 and 7)
-  // at camera.exposure_s 0.01, 9/10 and 19/20 at 0.015, 7/10 and 18/20 at 0.02, every loss target_lost in the
-  // coarse approach, where the hand moves fastest; the model detector on a one-colour cube grasped 5/5 at
-  // 0.02
-  constexpr double kTopColourMaxExposureS = 0.01;
-  if (s.perception.method == "top_colour" && s.camera.exposure_s > kTopColourMaxExposureS + 1e-12) {
-    std::ostringstream w;
-    w << "'camera.exposure_s' " << s.camera.exposure_s
-      << " with perception.method top_colour: the motion blur frays the top colour's mask while the hand "
-         "moves and the face is lost (measured on paper.yaml, ibvs: all grasped at 0.01 s, 9/10 and 19/20 at "
-         "0.015 s, 7/10 and 18/20 at 0.02 s, seeds 2026 and 7; the rest target_lost). perception.method: "
-         "model with scene.cube_top_rgb: same holds (5/5 at 0.02 s)";
-    out.push_back(w.str());
-  }
-  // heavy pixel noise on the one-colour cube's detectors (paper.yaml's motion, ibvs, seed 2026): shading
-  // grasped 5/5 at sigma 20, 2/10 at 30, 0/10 at 40 (flat look); model in the lit look 5/5 at 20, 7/10 at 30,
-  // 1/10 at 40, 1/5 at 50, and 5/5 at 50 in the flat look
-  constexpr double kShadingMaxNoise = 20.0, kLitModelMaxNoise = 25.0;
-  if (s.perception.method == "shading" && s.camera.pixel_noise_std > kShadingMaxNoise) {
-    std::ostringstream w;
-    w << "'camera.pixel_noise_std' " << s.camera.pixel_noise_std
-      << " with perception.method shading: the shading detector loses the top's edges in the noise above "
-         "sigma "
-      << kShadingMaxNoise
-      << " (measured on paper.yaml's motion, ibvs, flat look, seed 2026: 5/5 grasped at sigma 20, 2/10 at "
-         "30, "
-         "0/10 at 40). perception.method: model holds (flat look: 5/5 at sigma 50; lit: 7/10 at 30)";
-    out.push_back(w.str());
-  }
-  if (s.perception.method == "model" && sc.lighting == "lit" &&
-      s.camera.pixel_noise_std > kLitModelMaxNoise) {
-    std::ostringstream w;
-    w << "'camera.pixel_noise_std' " << s.camera.pixel_noise_std
-      << " with perception.method model in a lit scene: the model detector's silhouette frays above sigma "
-      << kLitModelMaxNoise
-      << " (measured on paper.yaml's motion, ibvs, lit with shadows, seed 2026: 5/5 grasped at sigma 20, "
-         "7/10 at "
-         "30, 1/10 at 40, 1/5 at 50); no detector holds there in a lit scene, while in the flat look "
-         "(scene.lighting: flat) the model detector grasped 5/5 at sigma 50";
-    out.push_back(w.str());
-  }
+  sensor_warnings(s, out);
   if (s.controller.depth_mode == "apparent_size")
     out.push_back(
         "'controller.depth_mode' apparent_size is the biased depth kept for comparison (docs/control.md: the "

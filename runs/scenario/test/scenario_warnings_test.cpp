@@ -30,30 +30,29 @@ TEST(ScenarioWarnings, KeysThatDoNothingOrCannotWorkAreNamed) {
   EXPECT_FALSE(names(scenario_warnings(s), "'perception.method'"));
 }
 
-TEST(ScenarioWarnings, NoiseTheTopColourDetectorCannotTakeIsNamedWithTheDetectorThatWorks) {
-  Scenario s = default_scenario();
-  s.perception.method = "top_colour";
-  s.camera.pixel_noise_std = 4.0;  // still grasps every episode
-  EXPECT_FALSE(names(scenario_warnings(s), "'camera.pixel_noise_std'"));
-  s.camera.pixel_noise_std = 5.0;
-  const auto w = scenario_warnings(s);
-  ASSERT_TRUE(names(w, "'camera.pixel_noise_std' 5 with perception.method top_colour"));
-  EXPECT_TRUE(names(w, "perception.method: model with scene.cube_top_rgb: same"));
-  s.perception.method = "model";  // the noise-robust detector: no warning
-  EXPECT_FALSE(names(scenario_warnings(s), "'camera.pixel_noise_std'"));
-}
-
-TEST(ScenarioWarnings, BlurTheTopColourDetectorCannotTakeIsNamedWithTheDetectorThatWorks) {
-  Scenario s = default_scenario();
-  s.perception.method = "top_colour";
-  s.camera.exposure_s = 0.01;  // still grasps every episode
-  EXPECT_FALSE(names(scenario_warnings(s), "'camera.exposure_s'"));
-  s.camera.exposure_s = 0.02;
-  const auto w = scenario_warnings(s);
-  ASSERT_TRUE(names(w, "'camera.exposure_s' 0.02 with perception.method top_colour"));
-  EXPECT_TRUE(names(w, "perception.method: model with scene.cube_top_rgb: same"));
-  s.perception.method = "model";
-  EXPECT_FALSE(names(scenario_warnings(s), "'camera.exposure_s'"));
+// noise and blur: the last value that still grasps every episode gets no warning, the next one does
+TEST(ScenarioWarnings, NoiseAndBlurTheTopColourDetectorCannotTakeAreNamedWithTheDetectorThatWorks) {
+  struct Case {
+    double CameraSpec::*key;
+    const char* name;
+    double holds, fails;
+    const char* warning;
+  };
+  for (const Case& k : {Case{&CameraSpec::pixel_noise_std, "'camera.pixel_noise_std'", 4.0, 5.0,
+                             "'camera.pixel_noise_std' 5 with perception.method top_colour"},
+                        Case{&CameraSpec::exposure_s, "'camera.exposure_s'", 0.01, 0.02,
+                             "'camera.exposure_s' 0.02 with perception.method top_colour"}}) {
+    Scenario s = default_scenario();
+    s.perception.method = "top_colour";
+    s.camera.*k.key = k.holds;
+    EXPECT_FALSE(names(scenario_warnings(s), k.name)) << k.name;
+    s.camera.*k.key = k.fails;
+    const auto w = scenario_warnings(s);
+    ASSERT_TRUE(names(w, k.warning)) << k.name;
+    EXPECT_TRUE(names(w, "perception.method: model with scene.cube_top_rgb: same")) << k.name;
+    s.perception.method = "model";  // the robust detector (in a lit scene up to sigma 25): no warning
+    EXPECT_FALSE(names(scenario_warnings(s), k.name)) << k.name;
+  }
 }
 
 TEST(ScenarioWarnings, NoiseTheOneColourDetectorsCannotTakeIsNamed) {
