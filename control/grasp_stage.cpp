@@ -327,6 +327,11 @@ void GraspStage::apply_servo(Frame& f, const ServoCommand& c) {
 
 bool GraspStage::step_search(Frame& f) {
   if (have_face_ && f.full_view) {  // a full view this frame: hand over to the coarse approach at once
+    if (cfg_.servo_from_first_view && f.out.ibvs.status == ControlStatus::kOk &&
+        f.out.measured_err_px < cfg_.coarse_to_track_px) {  // or to the servo, from this very frame
+      enter(GraspStageStep::kTrack, f.t);
+      return step_track(f);
+    }
     reapproach(f);
     return false;
   }

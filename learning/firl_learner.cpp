@@ -1,5 +1,6 @@
 #include "learning/firl_learner.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -25,6 +26,10 @@ void check_config(const FirlConfig& c) {
   if (!(c.max_update_norm > 0.0))
     fail("max_update_norm must be > 0, got " + std::to_string(c.max_update_norm));
   if (!(c.max_abs_weight > 0.0)) fail("max_abs_weight must be > 0, got " + std::to_string(c.max_abs_weight));
+  if (!(c.reinforcement_scale > 0.0))
+    fail("reinforcement_scale must be > 0, got " + std::to_string(c.reinforcement_scale));
+  if (c.credit_delay_steps < 1 || c.credit_delay_steps > 50)
+    fail("credit_delay_steps must be 1..50, got " + std::to_string(c.credit_delay_steps));
   if (!(c.initial_weight_stddev >= 0.0))
     fail("initial_weight_stddev must be >= 0, got " + std::to_string(c.initial_weight_stddev));
 }
@@ -56,6 +61,7 @@ void FirlLearner::begin_episode() {
   drnn_.reset_state();
   sigma_schedule_.reset();
   has_previous_action_ = false;
+  pending_.clear();
   last_sigma_ = 0.0;
 }
 
@@ -85,7 +91,10 @@ FirlStepResult FirlLearner::step(const Eigen::Ref<const Eigen::VectorXd>& x, dou
     result.status = status_;
     return result;
   }
-  const double r = external_reinforcement ? *external_reinforcement : critic_.evaluate(err_px, derr_px);
+  const double r =
+      external_reinforcement
+          ? *external_reinforcement
+          : std::clamp(config_.reinforcement_scale * critic_.evaluate(err_px, derr_px), -1.0, 1.0);
   result.reinforcement = r;
   if (!std::isfinite(r)) {
     diverge("non-finite reinforcement " + std::to_string(r) + " (does the critic's default fire?)");
@@ -93,9 +102,15 @@ FirlStepResult FirlLearner::step(const Eigen::Ref<const Eigen::VectorXd>& x, dou
     return result;
   }
 
-  // update: credit the previous action (its outputs y and sensitivities z are still in drnn_)
-  if (has_previous_action_ && !config_.frozen) {
-    if (config_.rule == LearningRule::kPaper) {
+  // update: credit the previous action (its outputs y and sensitivities z are still in drnn_), or the
+  // one emitted credit_delay_steps before
+  const bool delayed = config_.credit_delay_steps > 1;
+  const bool credit =
+      delayed ? static_cast<int>(pending_.size()) == config_.credit_delay_steps : has_previous_action_;
+  if (credit && !config_.frozen) {
+    if (delayed) {
+      delayed_weight_change(pending_.front(), r);
+    } else if (config_.rule == LearningRule::kPaper) {
       paper_weight_change(drnn_, r, config_.learning_rate, delta_w_);  // eq. (10), (13)
     } else if (last_sigma_ > 0.0) {
       // SRV: Δw = η (r − r̄) Σ_k (y_k − μ_k)/σ z^k
@@ -134,9 +149,8 @@ FirlStepResult FirlLearner::step(const Eigen::Ref<const Eigen::VectorXd>& x, dou
     }
   }
 
-  // σ(t): eq. (8), or constant for SRV
-  double sigma = (config_.rule == LearningRule::kPaper || config_.sigma_from_eq8) ? sigma_schedule_.update(r)
-                                                                                  : config_.constant_sigma;
+  // σ(t): eq. (8), or constant
+  double sigma = config_.sigma_from_eq8 ? sigma_schedule_.update(r) : config_.constant_sigma;
   if (config_.frozen) sigma = 0.0;
 
   // forward: eq. (7) and RTRL eq. (12)
@@ -148,9 +162,27 @@ FirlStepResult FirlLearner::step(const Eigen::Ref<const Eigen::VectorXd>& x, dou
   }
   last_sigma_ = sigma;
   has_previous_action_ = true;
+  if (delayed && !config_.frozen) {
+    if (static_cast<int>(pending_.size()) == config_.credit_delay_steps) pending_.pop_front();
+    const int k = drnn_.n_outputs();
+    pending_.push_back({drnn_.y().head(k), drnn_.mu().head(k), sigma, drnn_.sensitivities().topRows(k)});
+  }
   result.sigma = sigma;
   result.status = status_;
   return result;
+}
+
+void FirlLearner::delayed_weight_change(const PendingAction& a, double r) {
+  Eigen::Map<Eigen::VectorXd> flat(delta_w_.data(), delta_w_.size());
+  if (config_.rule == LearningRule::kPaper) {  // eq. (10), (13) with that action's y and z
+    flat.noalias() = a.z.transpose() * (std::abs(1.0 - r) * a.y);
+    flat *= config_.learning_rate * r;
+  } else if (a.sigma > 0.0) {
+    flat.noalias() = a.z.transpose() * ((a.y - a.mu) / a.sigma);
+    flat *= config_.learning_rate * (r - baseline_);
+  } else {
+    delta_w_.setZero();
+  }
 }
 
 FirlLearnerState FirlLearner::state() const {
@@ -178,6 +210,7 @@ void FirlLearner::restore(const FirlLearnerState& s) {
   baseline_ = s.baseline;
   last_sigma_ = s.last_sigma;
   has_previous_action_ = s.has_previous_action;
+  pending_.clear();
   step_count_ = s.step_count;
   status_ = s.status;
   divergence_reason_ = s.divergence_reason;

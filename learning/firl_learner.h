@@ -15,10 +15,11 @@
 ///    (eq. 10), y_k the unit's whole emitted output including the noise Λ; σ from eq. (8).
 ///  - LearningRule::kSrv — stochastic real-valued units (Gullapalli 1990), a REINFORCE-style rule:
 ///    Δw_pq = η · (r − r̄) · Σ_k (y_k − μ_k)/σ · z^k_pq, r̄ ← r̄ + β(r − r̄) after each update; σ is
-///    constant (or eq. 8 if asked). It correlates the reinforcement with the noise actually added.
+///    constant or eq. (8). It correlates the reinforcement with the noise actually added.
 /// Both can clip the update's Frobenius norm (‖ΔW‖ ≤ max_update_norm; off by default for kPaper).
 #include <Eigen/Dense>
 
+#include <deque>
 #include <limits>
 #include <optional>
 #include <random>
@@ -50,8 +51,8 @@ struct FirlConfig {
   LearningRule rule = LearningRule::kPaper;
   double learning_rate = 1e-3;         ///< η
   SigmaScheduleConfig sigma_schedule;  ///< eq. (8); defaults = verbatim
-  bool sigma_from_eq8 = true;          ///< kSrv only: false → constant_sigma
-  double constant_sigma = 0.15;        ///< kSrv with sigma_from_eq8 = false
+  bool sigma_from_eq8 = true;          ///< false → constant_sigma
+  double constant_sigma = 0.15;        ///< with sigma_from_eq8 = false
   bool noise_on_outputs_only = false;  ///< Λ on the K output units only (SRV recipe) instead of all N
   double baseline_rate = 0.05;         ///< β of the kSrv baseline r̄
   double max_update_norm = std::numeric_limits<double>::infinity();  ///< clip of ‖ΔW‖_F
@@ -59,6 +60,12 @@ struct FirlConfig {
   double initial_weight_stddev = 0.1;                                ///< W ~ N(0, s²) at construction
   bool zero_output_rows = false;                                     ///< output units' weights start at 0
   bool frozen = false;  ///< no weight updates and no exploration noise (σ = 0): the net's mean action
+  /// r(t) = clamp(scale · critic(e, Δe), −1, 1); an external reinforcement is used as given
+  double reinforcement_scale = 1.0;
+  /// r(t) credits the action emitted `credit_delay_steps` steps before (1: the previous step's). Above 1
+  /// the outputs and sensitivities of the pending actions are kept until their credit arrives (episode
+  /// state: begin_episode() and restore() drop them, and state() does not hold them).
+  int credit_delay_steps = 1;
 };
 
 struct FirlStepResult {
@@ -115,6 +122,13 @@ class FirlLearner {
 
  private:
   void diverge(const std::string& reason);
+  /// The update crediting a pending action (credit_delay_steps > 1) into delta_w_.
+  struct PendingAction {
+    Eigen::VectorXd y, mu;  // K outputs emitted and their means
+    double sigma = 0;
+    Eigen::MatrixXd z;  // K×(N·Q) sensitivities of the outputs
+  };
+  void delayed_weight_change(const PendingAction& a, double r);
 
   FirlConfig config_;
   FuzzyCritic critic_;
@@ -125,6 +139,7 @@ class FirlLearner {
   double baseline_ = 0.0;
   double last_sigma_ = 0.0;
   bool has_previous_action_ = false;
+  std::deque<PendingAction> pending_;  // credit_delay_steps > 1: the actions whose credit is still to come
   long long step_count_ = 0;
   LearnerStatus status_ = LearnerStatus::kOk;
   std::string divergence_reason_;

@@ -141,6 +141,56 @@ TEST(FirlLearner, PaperStepAppliesEq13ToThePreviousAction) {
   EXPECT_DOUBLE_EQ(s3.reinforcement, -1.0);
 }
 
+// credit_delay_steps 2: the r of step 3 credits the action of step 1 (its y and z), step 2 updates nothing,
+// and a new episode waits two steps again.
+TEST(FirlLearner, CreditDelayCreditsTheActionThatManyStepsBack) {
+  std::mt19937_64 rng(11);
+  FirlConfig c = small_paper_config();
+  c.credit_delay_steps = 2;
+  FirlLearner learner(c, FuzzyCritic::from_file(kAsset), rng);
+  FuzzyCritic critic = FuzzyCritic::from_file(kAsset);
+  Eigen::VectorXd x(1);
+  x << 0.4;
+  EXPECT_FALSE(learner.step(x, 10.0, 0.0, rng).updated);
+  const Eigen::VectorXd y1 = learner.drnn().y();
+  const Eigen::MatrixXd z1 = learner.drnn().sensitivities();
+  x << -0.2;
+  const Eigen::MatrixXd w1 = learner.drnn().weights();
+  EXPECT_FALSE(learner.step(x, 9.0, -1.0, rng).updated);
+  EXPECT_EQ(learner.drnn().weights(), w1);
+  x << 0.1;
+  const FirlStepResult s3 = learner.step(x, 7.0, -2.0, rng);
+  ASSERT_TRUE(s3.updated);
+  const double r3 = critic.evaluate(7.0, -2.0);
+  for (int p = 0; p < 3; ++p)
+    for (int q = 0; q < 4; ++q) {
+      double s = 0;
+      for (int k = 0; k < 2; ++k) s += std::abs(1 - r3) * y1(k) * z1(k, p + 3 * q);
+      EXPECT_NEAR(learner.drnn().weights()(p, q) - w1(p, q), 0.05 * r3 * s, 1e-15);
+    }
+  learner.begin_episode();
+  EXPECT_FALSE(learner.step(x, 7.0, 0.0, rng).updated);
+  EXPECT_FALSE(learner.step(x, 7.0, 0.0, rng).updated);
+  EXPECT_TRUE(learner.step(x, 7.0, 0.0, rng).updated);
+}
+
+// reinforcement_scale multiplies the critic's r and clips it to [-1, 1]; an external one is used as given.
+TEST(FirlLearner, ReinforcementScaleMultipliesAndClipsTheCriticsValue) {
+  std::mt19937_64 rng(11);
+  FirlConfig c = small_paper_config();
+  c.reinforcement_scale = 0.3;
+  FirlLearner learner(c, FuzzyCritic::from_file(kAsset), rng);
+  FuzzyCritic critic = FuzzyCritic::from_file(kAsset);
+  Eigen::VectorXd x(1);
+  x << 0.4;
+  EXPECT_DOUBLE_EQ(learner.step(x, 10.0, 0.0, rng).reinforcement, 0.3 * critic.evaluate(10.0, 0.0));
+  EXPECT_DOUBLE_EQ(learner.step(x, 9.0, -1.0, rng, -1.0).reinforcement, -1.0);
+  c.reinforcement_scale = 100;
+  FirlLearner loud(c, FuzzyCritic::from_file(kAsset), rng);
+  const double r = loud.step(x, 10.0, 0.0, rng).reinforcement;
+  EXPECT_EQ(std::abs(r), 1.0) << r;
+}
+
 TEST(FirlLearner, DivergenceIsReportedNotContinued) {
   std::mt19937_64 rng(3);
   FirlConfig c = small_paper_config();

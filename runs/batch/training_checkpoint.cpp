@@ -18,6 +18,7 @@ namespace {
 
 constexpr const char* kCurve = "learning_curve.csv";
 constexpr const char* kResults = "results.jsonl";
+constexpr const char* kHeldOut = "held_out.csv";
 
 void append_and_sync(const fs::path& path, const std::string& text) {
   errno = 0;
@@ -35,12 +36,15 @@ TrainingCheckpoint::TrainingCheckpoint(fs::path dir, const FolderConfiguration& 
     : dir_(std::move(dir)), identity_(configuration.identity), scenario_(configuration.scenario) {}
 
 TrainingCheckpoint TrainingCheckpoint::start(RunFolder& folder, const FolderConfiguration& configuration,
-                                             const std::string& curve_header) {
+                                             const std::string& curve_header,
+                                             const std::string& held_out_text) {
   folder.create();
   TrainingCheckpoint c(folder.staging_dir(), configuration);
   fs::create_directories(c.dir_ / "checkpoints");
   append_and_sync(c.dir_ / kCurve, curve_header);
   append_and_sync(c.dir_ / kResults, "");
+  c.held_out_ = !held_out_text.empty();
+  if (c.held_out_) append_and_sync(c.dir_ / kHeldOut, held_out_text);
   c.write_state();
   return c;
 }
@@ -53,7 +57,7 @@ TrainingCheckpoint TrainingCheckpoint::resume(const RunFolder& folder,
     return ScenarioError("--resume: " + state_file.string() + ": " + what +
                          " (a damaged checkpoint): start afresh with --overwrite");
   };
-  std::uintmax_t curve_bytes = 0, results_bytes = 0;
+  std::uintmax_t curve_bytes = 0, results_bytes = 0, held_out_bytes = 0;
   try {  // a state file edited or damaged by hand: its values are the folder's problem, named
     const auto st = nlohmann::ordered_json::parse(std::ifstream(state_file));
     c.next_episode_ = st.value("next_episode", -1);
@@ -72,6 +76,14 @@ TrainingCheckpoint TrainingCheckpoint::resume(const RunFolder& folder,
     }
     curve_bytes = st.at("curve_bytes").get<std::uintmax_t>();
     results_bytes = st.at("results_bytes").get<std::uintmax_t>();
+    c.held_out_ = st.contains("held_out_bytes");  // a training with held-out evaluation
+    if (c.held_out_) {
+      held_out_bytes = st.at("held_out_bytes").get<std::uintmax_t>();
+      if (!fs::exists(c.dir_ / kHeldOut) || fs::file_size(c.dir_ / kHeldOut) < held_out_bytes)
+        throw ScenarioError("--resume: " + (c.dir_ / kHeldOut).string() +
+                            " is shorter than the checkpoint recorded (" + std::to_string(held_out_bytes) +
+                            " bytes): the checkpoint is damaged; start afresh with --overwrite");
+    }
     c.weights_file_ = st.at("weights_file").get<std::string>();
   } catch (const nlohmann::ordered_json::exception& e) {
     throw damaged(std::string("a value is missing or of the wrong type: ") + e.what());
@@ -84,6 +96,7 @@ TrainingCheckpoint TrainingCheckpoint::resume(const RunFolder& folder,
   // all checked: cut the files back (a partly appended episode goes)
   fs::resize_file(c.dir_ / kCurve, curve_bytes);
   fs::resize_file(c.dir_ / kResults, results_bytes);
+  if (c.held_out_) fs::resize_file(c.dir_ / kHeldOut, held_out_bytes);
   return c;
 }
 
@@ -92,6 +105,8 @@ fs::path TrainingCheckpoint::weights_path() const {
 }
 
 fs::path TrainingCheckpoint::curve_path() const { return dir_ / kCurve; }
+
+fs::path TrainingCheckpoint::held_out_path() const { return held_out_ ? dir_ / kHeldOut : fs::path(); }
 
 void TrainingCheckpoint::record_episode(int episode, const std::string& curve_rows,
                                         const std::string& result_line,
@@ -110,6 +125,14 @@ void TrainingCheckpoint::record_episode(int episode, const std::string& curve_ro
   if (!previous.empty() && previous != weights_file_) fs::remove(dir_ / previous);
 }
 
+void TrainingCheckpoint::record_held_out(const std::string& rows, double wall_s) {
+  if (!held_out_)
+    throw std::logic_error("TrainingCheckpoint: held-out rows for a training without held_out.csv");
+  append_and_sync(dir_ / kHeldOut, rows);
+  wall_s_ = wall_s;
+  write_state();
+}
+
 void TrainingCheckpoint::finish() {
   fs::remove(dir_ / training_kind().record);
   fs::remove_all(dir_ / "checkpoints");
@@ -122,6 +145,7 @@ void TrainingCheckpoint::write_state() {
   st["next_episode"] = next_episode_;
   st["curve_bytes"] = fs::file_size(dir_ / kCurve);
   st["results_bytes"] = fs::file_size(dir_ / kResults);
+  if (held_out_) st["held_out_bytes"] = fs::file_size(dir_ / kHeldOut);
   st["weights_file"] = weights_file_;
   st["wall_s"] = wall_s_;
   write_file_atomically(dir_ / training_kind().record, st.dump(2) + "\n");

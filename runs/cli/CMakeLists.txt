@@ -1,6 +1,6 @@
 # cli: the vsgrasp program, one file per subcommand and main.cpp.
 vsgrasp_room(cli
-  SOURCES cli_main.cpp config_command.cpp critic_command.cpp fig6_command.cpp merge_command.cpp run_command.cpp
+  SOURCES cli_main.cpp config_command.cpp critic_command.cpp fig6_command.cpp fig6_episode_command.cpp held_out_evaluation.cpp merge_command.cpp run_command.cpp
           sweep_command.cpp train_command.cpp
   ROOMS batch episode controllers report scenario
   LIBS CLI11::CLI11)

@@ -13,6 +13,7 @@
 #include "runs/cli/config_command.h"
 #include "runs/cli/critic_command.h"
 #include "runs/cli/fig6_command.h"
+#include "runs/cli/fig6_episode_command.h"
 #include "runs/cli/merge_command.h"
 #include "runs/cli/run_command.h"
 #include "runs/cli/sweep_command.h"
@@ -34,6 +35,7 @@ int run_cli(int argc, char** argv, const std::string& program_name) {
   add_run_command(app);
   add_train_command(app);
   add_fig6_command(app);
+  add_fig6_episode_command(app);
   add_critic_command(app);
   add_config_command(app);
   add_merge_command(app);

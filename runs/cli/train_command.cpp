@@ -1,6 +1,8 @@
 #include "runs/cli/train_command.h"
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <iomanip>
 #include <iostream>
@@ -16,10 +18,12 @@
 #include "runs/batch/run_manifest.h"
 #include "runs/batch/training_checkpoint.h"
 #include "runs/cli/cli_checks.h"
+#include "runs/cli/held_out_evaluation.h"
 #include "runs/controllers/arm_checks.h"
 #include "runs/controllers/firl_episode_controller.h"
 #include "runs/controllers/firl_settings.h"
 #include "runs/episode/episode_runner.h"
+#include "runs/report/held_out_curve.h"
 #include "runs/report/learning_curve.h"
 #include "runs/scenario/episode_setup.h"
 #include "runs/scenario/scenario.h"
@@ -34,6 +38,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// the held-out episodes' default base seed: the same set for every training, so curves compare
+constexpr std::uint64_t kDefaultHeldOutSeed = 9000;
+
 struct TrainArgs {
   std::string scenario_file;
   std::vector<std::string> sets;  // --set KEY=VALUE, in order
@@ -44,6 +51,9 @@ struct TrainArgs {
   std::string init_weights;
   bool resume = false;
   bool overwrite = false;
+  int eval_every = -1;  // -1: a tenth of the episodes
+  int eval_episodes = 10;
+  std::uint64_t eval_seed = kDefaultHeldOutSeed;
 };
 
 /// A training with every input checked; nothing is written yet.
@@ -54,6 +64,8 @@ struct Training {
   std::unique_ptr<learning::FirlLearner> learner;  // the one learner of every episode
   std::string dir;                                 // the output folder
   FolderConfiguration configuration;               // what the run folder must hold to be continued
+  HeldOutSet held_out;
+  int held_out_done = -1;  // training episodes of the last held-out evaluation recorded (-1: none)
 };
 
 /// Wall time of the training: the checkpoint's, plus this process's.
@@ -66,7 +78,8 @@ struct TrainingClock {
 };
 
 /// What identifies a training: resuming with other settings would silently mix two configurations.
-nlohmann::ordered_json identity(const TrainArgs& a, const Scenario& s, const std::string& rule) {
+nlohmann::ordered_json identity(const TrainArgs& a, const Scenario& s, const std::string& rule,
+                                const HeldOutSet& held_out) {
   nlohmann::ordered_json id = {{"scenario_file", s.file}, {"scenario_hash", file_hash(s.file)}};
   // every key as trained (--set and defaults included): `--set k=6` and `k=6.0` are one training
   id["scenario_resolved_hash"] = scenario_hash(s);
@@ -76,6 +89,7 @@ nlohmann::ordered_json identity(const TrainArgs& a, const Scenario& s, const std
   id["init"] = a.init_weights;
   id["init_hash"] = file_hash(a.init_weights);
   id["critic_hash"] = file_hash(firl_critic_path());
+  id["held_out"] = {{"every", held_out.every}, {"episodes", held_out.episodes}, {"seed", held_out.seed}};
   id["binary_hash"] = binary_hash();  // a resume with another build would mix two programs' episodes
   return id;
 }
@@ -99,7 +113,15 @@ Training prepare_training(const TrainArgs& args) {
   t.rule = firl_rule(t.scenario, t.options);
   t.dir = output_folder_path(args.out_dir.empty() ? "out/train_" + t.rule : args.out_dir, "--out").string();
   check_inputs_outside(t.dir, {{"--scenario", args.scenario_file}, {"--init", args.init_weights}});
-  t.configuration = {identity(args, t.scenario, t.rule), Shard{}, t.scenario.resolved};
+  t.held_out.every = args.eval_every >= 0 ? args.eval_every : std::max(1, args.episodes / 10);
+  t.held_out.episodes = args.eval_episodes;
+  t.held_out.seed = args.eval_seed;
+  if (t.held_out.every > 0 && args.eval_seed == args.seed)
+    throw ScenarioError("--eval-seed " + std::to_string(args.eval_seed) +
+                        " is the training's --seed: the held-out episodes would be episodes it trains on; "
+                        "choose another --eval-seed (default " +
+                        std::to_string(kDefaultHeldOutSeed) + ")");
+  t.configuration = {identity(args, t.scenario, t.rule, t.held_out), Shard{}, t.scenario.resolved};
   t.learner = make_firl_learner(t.scenario, t.options, args.seed);
   if (!args.init_weights.empty()) {
     try {
@@ -111,6 +133,9 @@ Training prepare_training(const TrainArgs& args) {
     }
   }
   for (int i = 0; i < args.episodes; ++i) draw_episode_setup(t.scenario, episode_seed(args.seed, i));
+  if (t.held_out.every > 0)
+    for (int i = 0; i < t.held_out.episodes; ++i)
+      draw_episode_setup(t.scenario, episode_seed(t.held_out.seed, i));
   return t;
 }
 
@@ -122,6 +147,14 @@ TrainingCheckpoint resume_training(const RunFolder& folder, Training& t, int epi
   try {
     if (!weights.empty()) learning::apply_weights(learning::load_weights(weights), *t.learner, weights);
     curve = read_learning_curve(checkpoint.curve_path());
+    if (t.held_out.every > 0) {
+      if (checkpoint.held_out_path().empty())
+        throw CurveFileError(
+            "the checkpoint records no held_out.csv, although this training evaluates on "
+            "held-out episodes");
+      const auto rows = read_held_out(checkpoint.held_out_path());
+      t.held_out_done = rows.empty() ? -1 : rows.back().after_episodes;
+    }
   } catch (const std::runtime_error& e) {  // a weights file or learning curve cut short or overwritten
     throw ScenarioError(std::string("--resume: ") + e.what() + "\n  the checkpoint in " +
                         folder.staging_dir().string() +
@@ -145,6 +178,20 @@ void print_progress(const Training& t, int episode, int episodes, const EpisodeR
             << clock_text(per_episode_s * (episodes - episode - 1)) << std::defaultfloat << "\n";
 }
 
+/// The held-out evaluation after `done` training episodes, when it is due and not yet recorded.
+void evaluate_if_due(Training& t, int done, int episodes, TrainingCheckpoint& checkpoint,
+                     render::Renderer& renderer, const fs::path& dir, const TrainingClock& clock) {
+  if (!t.held_out.due(done, episodes) || done <= t.held_out_done) return;
+  const HeldOutRow row =
+      evaluate_held_out(t.scenario, t.options, *t.learner, t.held_out, renderer, done, dir / "scratch");
+  checkpoint.record_held_out(held_out_row_text(row), clock.wall_s());
+  t.held_out_done = done;
+  std::cerr << "train " << t.rule << " held-out after " << done << " episodes (" << row.learning_steps
+            << " steps): grasped " << row.grasped << "/" << row.episodes << ", mean e " << std::fixed
+            << std::setprecision(2) << row.mean_e_px << " px over " << row.servo_steps << " servoing frames"
+            << std::defaultfloat << "\n";
+}
+
 /// The episodes from the checkpoint's on, each continuing the one learner, with a checkpoint after each;
 /// returns the successes among them.
 int run_training_episodes(Training& t, const TrainArgs& args, const fs::path& dir,
@@ -160,6 +207,7 @@ int run_training_episodes(Training& t, const TrainArgs& args, const fs::path& di
   const int first = checkpoint.next_episode();
   int successes = 0;
   for (int ep = first; ep < args.episodes; ++ep) {
+    evaluate_if_due(t, ep, args.episodes, checkpoint, renderer, dir, clock);
     const learning::FirlWeights good = learning::weights_of(*t.learner);
     samples.clear();
     EpisodeResult r =
@@ -181,12 +229,14 @@ int run_training_episodes(Training& t, const TrainArgs& args, const fs::path& di
     const double wall = checkpoint.wall_s();
     print_progress(t, ep, args.episodes, r, samples, wall, (wall - clock.before_s) / (ep + 1 - first));
   }
+  evaluate_if_due(t, args.episodes, args.episodes, checkpoint, renderer, dir, clock);
   return successes;
 }
 
 /// summary.json: provenance, the identity, the scenario as trained and the learning curve's figures.
 nlohmann::ordered_json training_summary(const Training& t, const TrainArgs& args, const std::string& commit,
-                                        const CurveFigures& f, double wall_s, int successes) {
+                                        const CurveFigures& f, double wall_s, int successes,
+                                        const std::vector<HeldOutRow>& held_out) {
   nlohmann::ordered_json summary;
   summary["command"] = remembered_command_line();
   summary["commit"] = commit;
@@ -204,6 +254,25 @@ nlohmann::ordered_json training_summary(const Training& t, const TrainArgs& args
   summary["last_over_first"] = f.ratio;
   summary["final_max_abs_weight"] = t.learner->drnn().weights().cwiseAbs().maxCoeff();
   summary["successes_in_training_this_process"] = successes;
+  if (!held_out.empty()) {
+    const auto row_json = [](const HeldOutRow& r) {
+      return nlohmann::ordered_json{
+          {"after_episodes", r.after_episodes},
+          {"learning_steps", r.learning_steps},
+          {"grasped", r.grasped},
+          {"episodes", r.episodes},
+          {"mean_e_px",
+           std::isnan(r.mean_e_px) ? nlohmann::ordered_json() : nlohmann::ordered_json(r.mean_e_px)}};
+    };
+    const HeldOutRow &a = held_out.front(), &b = held_out.back();
+    summary["held_out"] = {{"seed", t.held_out.seed},
+                           {"every", t.held_out.every},
+                           {"episodes", t.held_out.episodes},
+                           {"initial", row_json(a)},
+                           {"final", row_json(b)}};
+    if (a.mean_e_px > 0 && !std::isnan(b.mean_e_px))
+      summary["held_out"]["final_over_initial_mean_e"] = b.mean_e_px / a.mean_e_px;
+  }
   return summary;
 }
 
@@ -216,10 +285,17 @@ void finish_training(const Training& t, const TrainArgs& args, RunFolder& folder
   write_fig6(curve, dir / "fig6.png",
              "FIRL-DRNN training, rule " + t.rule + ", " + t.scenario.name + ", seed " +
                  std::to_string(args.seed) + " (paper Fig. 6)");
+  std::vector<HeldOutRow> held_out;
+  if (t.held_out.every > 0) {
+    held_out = read_held_out(checkpoint.held_out_path());
+    write_learning_curve_png(
+        held_out, curve, dir / "learning_curve.png",
+        "rule " + t.rule + ", " + t.scenario.name + ", seed " + std::to_string(args.seed));
+  }
   const CurveFigures f = curve_figures(curve);
   const double wall = clock.wall_s();
   write_file_atomically(dir / "summary.json",
-                        training_summary(t, args, commit, f, wall, successes).dump(2) + "\n");
+                        training_summary(t, args, commit, f, wall, successes, held_out).dump(2) + "\n");
   checkpoint.finish();
   fs::remove_all(dir / "scratch");
   folder.commit();  // a DIR that appeared meanwhile is left alone: exit 1, the output stays in DIR.partial
@@ -246,7 +322,8 @@ void train(const TrainArgs& args) {
   const std::unique_ptr<render::Renderer> renderer = render::Renderer::create();  // no EGL: nothing written
   TrainingCheckpoint checkpoint =
       resumed ? std::move(*resumed)
-              : TrainingCheckpoint::start(folder, t.configuration, learning_curve_header());
+              : TrainingCheckpoint::start(folder, t.configuration, learning_curve_header(),
+                                          t.held_out.every > 0 ? held_out_header() : std::string());
   folder.write_manifest(
       {t.configuration.identity, nullptr, Shard{}, &t.scenario, 1, manifest_gl(renderer->info())},
       static_cast<std::size_t>(checkpoint.next_episode()));
@@ -286,6 +363,18 @@ void add_train_command(CLI::App& app) {
       "continue the unfinished training in OUT.partial (starts it when there is none; a finished OUT: "
       "nothing to do)");
   cmd->add_flag("--overwrite", args->overwrite, "replace an existing output folder");
+  cmd->add_option("--eval-every", args->eval_every,
+                  "evaluate the net, frozen, on the held-out episodes before the first episode, after every "
+                  "K episodes and at the end (held_out.csv, learning_curve.png); 0: never (default: a "
+                  "tenth of --episodes)")
+      ->check(CLI::Range(0, 100000));
+  cmd->add_option("--eval-episodes", args->eval_episodes, "held-out episodes per evaluation")
+      ->check(CLI::Range(1, 10000))
+      ->capture_default_str();
+  cmd->add_option("--eval-seed", args->eval_seed,
+                  "base seed of the held-out episodes (never trained on; must differ from --seed)")
+      ->check(kSeed)
+      ->capture_default_str();
   cmd->callback([args] { train(*args); });
 }
 

@@ -38,18 +38,21 @@ learning::FirlConfig firl_config(const Scenario& scenario, const RunOptions& opt
   c.zero_output_rows = true;  // outputs start at 0: an untrained net does not throw the cube out of view
   c.max_abs_weight = f.max_abs_weight;
   c.frozen = options.freeze;
+  c.reinforcement_scale = f.reinforcement_scale;
+  c.credit_delay_steps = f.credit_delay_steps;
+  c.sigma_from_eq8 = f.sigma_schedule == "eq8";
+  c.constant_sigma = f.sigma;
   if (c.rule == learning::LearningRule::kSrv) {
     // docs/design.md §8's recipe: noise on the output units, running baseline, clipped updates; sigma of
     // eq. (8) (shrinking as positive reinforcement accumulates in a servo segment) or constant
-    c.sigma_from_eq8 = f.sigma_schedule == "eq8";
-    c.constant_sigma = f.sigma;
     c.sigma_schedule.sigma_min = f.sigma_min;
     c.sigma_schedule.sigma_max = f.sigma_max;
     c.noise_on_outputs_only = true;
     c.baseline_rate = f.baseline_rate;
     c.max_update_norm = f.max_update_norm > 0 ? f.max_update_norm : 0.01;
   } else {
-    // eq. (8) on every unit (eq. 7), clipped to [sigma_min, sigma_max]; eq. (13) unclipped unless asked
+    // eq. (8) (or a constant sigma) on every unit (eq. 7), clipped to [sigma_min, sigma_max]; eq. (13)
+    // unclipped unless asked
     c.sigma_schedule.sigma_min = f.sigma_min;
     c.sigma_schedule.sigma_max = f.sigma_max;
     c.noise_on_outputs_only = false;

@@ -106,9 +106,6 @@ CurveFigures curve_figures(const std::vector<CurveRow>& rows) {
   return f;
 }
 
-namespace {
-
-/// e per learning step of rows [0, n) (thinned to ~4000 points) and its moving median over `window`.
 cv::Mat fig6_panel(const std::vector<CurveRow>& rows, std::size_t n, int window, const std::string& title) {
   Series raw{"e per learning step", {}, {}, cv::Scalar(200, 200, 200)};
   Series med{"moving median (" + std::to_string(window) + " steps)", {}, {}, cv::Scalar(160, 60, 0)};
@@ -134,8 +131,6 @@ cv::Mat fig6_panel(const std::vector<CurveRow>& rows, std::size_t n, int window,
   spec.height = 360;
   return draw_line_chart(spec, {raw, med}, {});
 }
-
-}  // namespace
 
 void write_fig6(const std::vector<CurveRow>& rows, const std::filesystem::path& png, const std::string& title,
                 int window) {

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <filesystem>
+#include <opencv2/core.hpp>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -38,6 +39,10 @@ struct CurveFigures {
   double first_mean_err_px = 0, last_mean_err_px = 0, ratio = 0;
 };
 CurveFigures curve_figures(const std::vector<CurveRow>& rows);
+
+/// A chart of e per learning step of rows [0, n) (thinned to ~4000 points) and its moving median over
+/// `window` steps.
+cv::Mat fig6_panel(const std::vector<CurveRow>& rows, std::size_t n, int window, const std::string& title);
 
 /// Draws e per learning step (light) and its moving median over `window` steps (dark) to `png`.
 void write_fig6(const std::vector<CurveRow>& rows, const std::filesystem::path& png, const std::string& title,

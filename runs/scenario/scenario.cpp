@@ -112,6 +112,7 @@ void read_controller(YamlMap m, ControllerSpec& c) {
   c.align_err_px = m.number("align_err_px", c.align_err_px, 0.1, 100.0);
   c.align_frames = m.integer("align_frames", c.align_frames, 1, 1000);
   c.coarse_to_track_px = m.number("coarse_to_track_px", c.coarse_to_track_px, 1.0, 1000.0);
+  c.servo_from_first_view = m.boolean("servo_from_first_view", c.servo_from_first_view);
   c.visual_min_height_m = m.number("visual_min_height_m", c.visual_min_height_m, 0.005, 0.25);
   c.target_lost_s = m.number("target_lost_s", c.target_lost_s, 0.02, 60.0);
   c.search_timeout_s = m.number("search_timeout_s", c.search_timeout_s, 0.1, 600.0);
@@ -144,6 +145,8 @@ void read_controller(YamlMap m, ControllerSpec& c) {
   l.max_abs_weight = f.number("max_abs_weight", l.max_abs_weight, 1e-3, 1e6);
   l.init_weight_std = f.number("init_weight_std", l.init_weight_std, 0.0, 10.0);
   l.fallback_err_px = f.number("fallback_err_px", l.fallback_err_px, 1.0, 1000.0);
+  l.reinforcement_scale = f.number("reinforcement_scale", l.reinforcement_scale, 0.01, 100.0);
+  l.credit_delay_steps = f.integer("credit_delay_steps", l.credit_delay_steps, 1, 50);
   f.finish();
   m.finish();
 }

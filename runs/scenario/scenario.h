@@ -137,14 +137,16 @@ struct FirlSpec {
   double output_speed_fraction = 0.25;  // output 1 = this fraction of each joint's Table 1 speed
   double learning_rate = 1e-3;          // eta of eq. (13) / the SRV update
   std::string sigma_schedule = "eq8";   // eq8: sigma of eq. (8), clipped to [sigma_min, sigma_max] | constant
-  double sigma = 0.1;                   // sigma_schedule constant (srv only): the noise sigma
+  double sigma = 0.1;                   // sigma_schedule constant: the noise sigma
   double sigma_min = 0.01;              // eq. (8) sigma clipped to [sigma_min, sigma_max] (output units)
   double sigma_max = 0.1;
-  double baseline_rate = 0.05;    // srv: rate of the reinforcement baseline
-  double max_update_norm = -1.0;  // clip of |dW|; -1: the rule's default (srv 0.01, paper none)
-  double max_abs_weight = 100.0;  // |w| above this: learner_diverged
-  double init_weight_std = 0.1;   // W ~ N(0, s^2), output rows 0 (`vsgrasp train` without --init)
-  double fallback_err_px = 60.0;  // eq. (14) above this while the net servoes: re-approach (coarse)
+  double baseline_rate = 0.05;       // srv: rate of the reinforcement baseline
+  double max_update_norm = -1.0;     // clip of |dW|; -1: the rule's default (srv 0.01, paper none)
+  double max_abs_weight = 100.0;     // |w| above this: learner_diverged
+  double init_weight_std = 0.1;      // W ~ N(0, s^2), output rows 0 (`vsgrasp train` without --init)
+  double fallback_err_px = 60.0;     // eq. (14) above this while the net servoes: re-approach (coarse)
+  double reinforcement_scale = 1.0;  // r = clamp(this * critic(e, de), -1, 1)
+  int credit_delay_steps = 1;        // r(t) credits the action of this many learning steps before
 };
 
 /// The closed-loop controllers' settings (`controller:`; IBVS and its grasp stage). The oracle ignores them.

@@ -4,6 +4,7 @@
 // naming the file or key with nothing written. Short episodes (episode_timeout_s 6) keep CI fast.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <fstream>
 #include <map>
@@ -23,23 +24,48 @@ fs::path short_scenario(const ScratchDir& dir, const std::string& extra = "") {
   return p;
 }
 
-std::vector<std::string> train_args(const fs::path& scenario, const std::string& out, int episodes) {
-  return {"train",  "--scenario", scenario.string(), "--rule", "srv", "--episodes", std::to_string(episodes),
-          "--seed", "3",          "--out",           out};
+/// A short srv training; `held_out`: evaluated on one held-out episode after every episode, else never.
+std::vector<std::string> train_args(const fs::path& scenario, const std::string& out, int episodes,
+                                    bool held_out = false) {
+  std::vector<std::string> a = {
+      "train",  "--scenario", scenario.string(), "--rule", "srv", "--episodes", std::to_string(episodes),
+      "--seed", "3",          "--out",           out};
+  if (held_out)
+    a.insert(a.end(), {"--eval-every", "1", "--eval-episodes", "1"});
+  else
+    a.insert(a.end(), {"--eval-every", "0"});
+  return a;
 }
 
 TEST(CliFirl, TrainIsReproducibleAndResumesAfterKillToTheSameWeights) {
   ScratchDir dir("firl_train");
   const fs::path scenario = short_scenario(dir);
   for (const char* out : {"a", "b"}) {
-    const CliResult r = run_cli(dir.path(), train_args(scenario, out, 3));
+    const CliResult r = run_cli(dir.path(), train_args(scenario, out, 3, true));
     ASSERT_EQ(r.exit_code, 0) << r.describe();
     EXPECT_NE(r.err.find("ETA"), std::string::npos) << "no progress with ETA on stderr\n" << r.err;
   }
-  for (const char* f : {"weights.ckpt", "learning_curve.csv", "results.jsonl", "fig6.png", "summary.json"})
+  for (const char* f : {"weights.ckpt", "learning_curve.csv", "results.jsonl", "fig6.png", "summary.json",
+                        "held_out.csv", "learning_curve.png"})
     ASSERT_TRUE(fs::exists(dir / "a" / f)) << f;
   EXPECT_EQ(read_file(dir / "a" / "weights.ckpt"), read_file(dir / "b" / "weights.ckpt"));
   EXPECT_EQ(read_file(dir / "a" / "learning_curve.csv"), read_file(dir / "b" / "learning_curve.csv"));
+  EXPECT_EQ(read_file(dir / "a" / "held_out.csv"), read_file(dir / "b" / "held_out.csv"));
+  // held-out evaluations before the first episode, after each and none twice; the frozen net's steps are
+  // not the training's: the learning steps of each row are the training's so far
+  const auto held_out = read_lines(dir / "a" / "held_out.csv");
+  ASSERT_EQ(held_out.size(), 5u) << read_file(dir / "a" / "held_out.csv");
+  EXPECT_EQ(held_out[0], "after_episodes,learning_steps,episodes,grasped,mean_e_px,servo_steps");
+  EXPECT_EQ(held_out[1].substr(0, 6), "0,0,1,");
+  const auto summary = nlohmann::json::parse(read_file(dir / "a" / "summary.json"));
+  EXPECT_EQ(summary["held_out"]["final"]["learning_steps"], summary["learning_steps"]) << summary.dump(2);
+  EXPECT_EQ(summary["held_out"]["seed"], 9000);
+  // the evaluation does not touch the training: the same weights and curve without it
+  const CliResult plain = run_cli(dir.path(), train_args(scenario, "no_eval", 3));
+  ASSERT_EQ(plain.exit_code, 0) << plain.describe();
+  EXPECT_EQ(read_file(dir / "a" / "weights.ckpt"), read_file(dir / "no_eval" / "weights.ckpt"));
+  EXPECT_EQ(read_file(dir / "a" / "learning_curve.csv"), read_file(dir / "no_eval" / "learning_curve.csv"));
+  EXPECT_FALSE(fs::exists(dir / "no_eval" / "held_out.csv"));
   const auto curve = read_lines(dir / "a" / "learning_curve.csv");
   EXPECT_EQ(curve.at(0), "step,episode,time_s,e_px,de_px,r,sigma,max_abs_w");
   EXPECT_GT(curve.size(), 50u);
@@ -71,7 +97,7 @@ TEST(CliFirl, TrainIsReproducibleAndResumesAfterKillToTheSameWeights) {
   cmd += shell_quote(dir.path().string());
   cmd += " && (";
   cmd += shell_quote(cli_path());
-  for (const auto& a : train_args(scenario, "c", 3)) {
+  for (const auto& a : train_args(scenario, "c", 3, true)) {
     cmd += ' ';
     cmd += shell_quote(a);
   }
@@ -83,11 +109,12 @@ TEST(CliFirl, TrainIsReproducibleAndResumesAfterKillToTheSameWeights) {
   ASSERT_FALSE(fs::exists(dir / "c")) << "the training finished before the kill";
   const auto state = nlohmann::json::parse(read_file(dir / "c.partial" / "train_state.json"));
   EXPECT_LT(state["next_episode"].get<int>(), 3);
-  std::vector<std::string> resume = train_args(scenario, "c", 3);
+  std::vector<std::string> resume = train_args(scenario, "c", 3, true);
   resume.push_back("--resume");
   const CliResult r = run_cli(dir.path(), resume);
   ASSERT_EQ(r.exit_code, 0) << r.describe();
   EXPECT_EQ(read_file(dir / "a" / "weights.ckpt"), read_file(dir / "c" / "weights.ckpt"));
+  EXPECT_EQ(read_file(dir / "a" / "held_out.csv"), read_file(dir / "c" / "held_out.csv"));
   EXPECT_EQ(read_file(dir / "a" / "learning_curve.csv"), read_file(dir / "c" / "learning_curve.csv"));
   EXPECT_EQ(read_file(dir / "a" / "results.jsonl"), read_file(dir / "c" / "results.jsonl"));
 
@@ -192,6 +219,56 @@ TEST(CliFirl, TrainResumeStartsANewTrainingAndLeavesAFinishedOneAlone) {
   }
 }
 
+// `vsgrasp fig6-episode`: one servo run from the first full view, learning on. The net's first learning
+// step is on the first camera frame with the whole face in view (no coarse approach before it), the curve
+// is the episode's learning steps, and the figure, Fig. 7 and summary.json are written; an existing folder
+// is refused without --overwrite.
+TEST(CliFirl, Fig6EpisodeServoesFromTheFirstFullView) {
+  ScratchDir dir("firl_fig6_episode");
+  const fs::path scenario = short_scenario(dir);
+  const std::vector<std::string> args = {"fig6-episode", "--scenario", scenario.string(), "--seed", "5",
+                                         "--out",        "f"};
+  const CliResult r = run_cli(dir.path(), args);
+  ASSERT_EQ(r.exit_code, 0) << r.describe();
+  for (const char* f : {"fig6_episode.png", "fig6_episode.csv", "summary.json", "episode_0000/fig7.png",
+                        "episode_0000/trajectory.csv"})
+    EXPECT_TRUE(fs::exists(dir / "f" / f)) << f;
+  const auto summary = nlohmann::json::parse(read_file(dir / "f" / "summary.json"));
+  const auto curve = read_lines(dir / "f" / "fig6_episode.csv");
+  ASSERT_GT(curve.size(), 10u);
+  EXPECT_EQ(summary["learning_steps"].get<std::size_t>(), curve.size() - 1);
+  // the first learning step's time is the first trajectory row with all four corners detected
+  const auto trajectory = read_lines(dir / "f" / "episode_0000" / "trajectory.csv");
+  std::vector<std::string> header;
+  {
+    std::istringstream h(trajectory.at(0));
+    for (std::string c; std::getline(h, c, ',');) header.push_back(c);
+  }
+  const auto column = [&](const std::string& name) {
+    return static_cast<std::size_t>(std::find(header.begin(), header.end(), name) - header.begin());
+  };
+  std::string first_full_view_t;
+  for (std::size_t i = 1; i < trajectory.size() && first_full_view_t.empty(); ++i) {
+    std::vector<std::string> cells;
+    std::istringstream row(trajectory[i]);
+    for (std::string c; std::getline(row, c, ',');) cells.push_back(c);
+    bool all = true;
+    for (const char* c : {"det_u0", "det_u1", "det_u2", "det_u3"}) all = all && cells.at(column(c)) != "nan";
+    if (all) first_full_view_t = cells.at(column("time_s"));
+  }
+  std::istringstream first_row(curve.at(1));
+  std::string step, episode, time;
+  std::getline(first_row, step, ',');
+  std::getline(first_row, episode, ',');
+  std::getline(first_row, time, ',');
+  EXPECT_NEAR(std::stod(time), std::stod(first_full_view_t), 1e-9) << curve.at(1);
+  EXPECT_GT(summary["first_e_px"].get<double>(), 20.0) << "the net did not start from the first view's error";
+  EXPECT_EQ(summary["protocol_sets"][0], "controller.servo_from_first_view=true");
+  const CliResult again = run_cli(dir.path(), args);
+  EXPECT_EQ(again.exit_code, 2) << again.describe();
+  EXPECT_NE(again.err.find("--overwrite"), std::string::npos) << again.describe();
+}
+
 struct BadFirl {
   std::string name;
   std::vector<std::string> args;  // after "run --controller firl --episodes 1" unless train
@@ -290,6 +367,19 @@ INSTANTIATE_TEST_SUITE_P(
                 {"controller.firl.bogus", "unknown key", "learning_rate"},
                 true},
         BadFirl{"TrainInitMissing", {"--init", "nope.weights"}, "", {"nope.weights"}, true},
+        BadFirl{"TrainEvalSeedIsTheSeed",
+                {"--seed", "4", "--eval-seed", "4"},
+                "",
+                {"--eval-seed 4", "--seed", "trains on"},
+                true},
+        BadFirl{"CreditDelayZero",
+                {"--weights", "untrained"},
+                "controller: {firl: {credit_delay_steps: 0}}\n",
+                {"controller.firl.credit_delay_steps", "0"}},
+        BadFirl{"ReinforcementScaleZero",
+                {"--weights", "untrained"},
+                "controller: {firl: {reinforcement_scale: 0}}\n",
+                {"controller.firl.reinforcement_scale"}},
         BadFirl{
             "TrainInitIsTheScenario", {"--init", "short.yaml"}, "", {"short.yaml", "weights file"}, true}));
 
