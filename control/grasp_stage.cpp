@@ -330,6 +330,7 @@ bool GraspStage::step_search(Frame& f) {
     if (cfg_.servo_from_first_view && f.out.ibvs.status == ControlStatus::kOk &&
         f.out.measured_err_px < cfg_.coarse_to_track_px) {  // or to the servo, from this very frame
       enter(GraspStageStep::kTrack, f.t);
+      f.out.servo_step = true;  // the servo acts on this frame
       return step_track(f);
     }
     reapproach(f);

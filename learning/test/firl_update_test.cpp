@@ -141,16 +141,27 @@ TEST(FirlLearner, PaperStepAppliesEq13ToThePreviousAction) {
   EXPECT_DOUBLE_EQ(s3.reinforcement, -1.0);
 }
 
+// A small paper-rule learner of `config`, its critic, noise stream and first input.
+struct SmallLearner {
+  explicit SmallLearner(const FirlConfig& config) : learner(config, FuzzyCritic::from_file(kAsset), rng) {}
+  std::mt19937_64 rng{11};
+  FirlLearner learner;
+  FuzzyCritic critic = FuzzyCritic::from_file(kAsset);
+  Eigen::VectorXd x = Eigen::VectorXd::Constant(1, 0.4);
+};
+
+FirlConfig small_paper_config_with(int credit_delay_steps, double reinforcement_scale) {
+  FirlConfig c = small_paper_config();
+  c.credit_delay_steps = credit_delay_steps;
+  c.reinforcement_scale = reinforcement_scale;
+  return c;
+}
+
 // credit_delay_steps 2: the r of step 3 credits the action of step 1 (its y and z), step 2 updates nothing,
 // and a new episode waits two steps again.
 TEST(FirlLearner, CreditDelayCreditsTheActionThatManyStepsBack) {
-  std::mt19937_64 rng(11);
-  FirlConfig c = small_paper_config();
-  c.credit_delay_steps = 2;
-  FirlLearner learner(c, FuzzyCritic::from_file(kAsset), rng);
-  FuzzyCritic critic = FuzzyCritic::from_file(kAsset);
-  Eigen::VectorXd x(1);
-  x << 0.4;
+  SmallLearner s(small_paper_config_with(2, 1.0));
+  auto& [rng, learner, critic, x] = s;
   EXPECT_FALSE(learner.step(x, 10.0, 0.0, rng).updated);
   const Eigen::VectorXd y1 = learner.drnn().y();
   const Eigen::MatrixXd z1 = learner.drnn().sensitivities();
@@ -176,18 +187,11 @@ TEST(FirlLearner, CreditDelayCreditsTheActionThatManyStepsBack) {
 
 // reinforcement_scale multiplies the critic's r and clips it to [-1, 1]; an external one is used as given.
 TEST(FirlLearner, ReinforcementScaleMultipliesAndClipsTheCriticsValue) {
-  std::mt19937_64 rng(11);
-  FirlConfig c = small_paper_config();
-  c.reinforcement_scale = 0.3;
-  FirlLearner learner(c, FuzzyCritic::from_file(kAsset), rng);
-  FuzzyCritic critic = FuzzyCritic::from_file(kAsset);
-  Eigen::VectorXd x(1);
-  x << 0.4;
-  EXPECT_DOUBLE_EQ(learner.step(x, 10.0, 0.0, rng).reinforcement, 0.3 * critic.evaluate(10.0, 0.0));
-  EXPECT_DOUBLE_EQ(learner.step(x, 9.0, -1.0, rng, -1.0).reinforcement, -1.0);
-  c.reinforcement_scale = 100;
-  FirlLearner loud(c, FuzzyCritic::from_file(kAsset), rng);
-  const double r = loud.step(x, 10.0, 0.0, rng).reinforcement;
+  SmallLearner s(small_paper_config_with(1, 0.3));
+  EXPECT_DOUBLE_EQ(s.learner.step(s.x, 10.0, 0.0, s.rng).reinforcement, 0.3 * s.critic.evaluate(10.0, 0.0));
+  EXPECT_DOUBLE_EQ(s.learner.step(s.x, 9.0, -1.0, s.rng, -1.0).reinforcement, -1.0);
+  SmallLearner loud(small_paper_config_with(1, 100.0));
+  const double r = loud.learner.step(loud.x, 10.0, 0.0, loud.rng).reinforcement;
   EXPECT_EQ(std::abs(r), 1.0) << r;
 }
 

@@ -79,13 +79,25 @@ void write_figure(const std::vector<LearningSample>& samples, const fs::path& fi
   }
   three.x = {1.0, static_cast<double>(samples.size())};
   three.y = {3.0, 3.0};
+  // frames between two learning steps: the stage left the servo (face lost, coarse approach)
+  std::vector<Band> away;
+  int away_frames = 0;
+  const double ts = samples.size() > 1 ? samples[1].time_s - samples[0].time_s : 0.0;
+  const double width = std::max(1.0, samples.size() / 150.0);  // visible at any length
+  for (std::size_t i = 1; i < samples.size(); ++i)
+    if (samples[i].time_s - samples[i - 1].time_s > 1.5 * ts) {
+      away_frames += static_cast<int>(std::lround((samples[i].time_s - samples[i - 1].time_s) / ts)) - 1;
+      away.push_back({i + 0.5 - width, i + 0.5 + width, "", cv::Scalar(120, 200, 250)});
+    }
   ChartSpec spec;
   spec.title = title;
-  spec.x_label = "learning step (one per camera frame of the servo run)";
+  spec.x_label = away.empty() ? "learning step (one per camera frame of the servo run)"
+                              : "learning step (orange: " + std::to_string(away_frames) +
+                                    " frames without a full view, coarse approach)";
   spec.y_label = "image error e [px]";
   spec.width = 1000;
   spec.height = 360;
-  cv::Mat chart = draw_line_chart(spec, {e, three}, {});
+  cv::Mat chart = draw_line_chart(spec, {e, three}, away);
   // the last steps at their own scale: the small errors the first panel cannot show
   const std::size_t tail =
       std::min<std::size_t>(samples.size(), std::max<std::size_t>(50, samples.size() / 2));
@@ -96,7 +108,7 @@ void write_figure(const std::vector<LearningSample>& samples, const fs::path& fi
   late_three.x = {late.x.front(), late.x.back()};
   spec.title = "the last " + std::to_string(tail) + " steps";
   cv::Mat panels;
-  cv::vconcat(chart, draw_line_chart(spec, {late, late_three}, {}), panels);
+  cv::vconcat(chart, draw_line_chart(spec, {late, late_three}, away), panels);
   const cv::Mat images = fs::exists(fig7) ? cv::imread(fig7.string()) : cv::Mat();
   if (!images.empty()) {
     cv::Mat scaled;

@@ -89,7 +89,10 @@ nlohmann::ordered_json identity(const TrainArgs& a, const Scenario& s, const std
   id["init"] = a.init_weights;
   id["init_hash"] = file_hash(a.init_weights);
   id["critic_hash"] = file_hash(firl_critic_path());
-  id["held_out"] = {{"every", held_out.every}, {"episodes", held_out.episodes}, {"seed", held_out.seed}};
+  id["held_out"] = held_out.every > 0 ? nlohmann::ordered_json{{"every", held_out.every},
+                                                               {"episodes", held_out.episodes},
+                                                               {"seed", held_out.seed}}
+                                      : nlohmann::ordered_json();  // none
   id["binary_hash"] = binary_hash();  // a resume with another build would mix two programs' episodes
   return id;
 }

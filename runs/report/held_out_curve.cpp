@@ -2,9 +2,7 @@
 
 #include <charconv>
 #include <cmath>
-#include <fstream>
 #include <limits>
-#include <sstream>
 
 #include "runs/report/line_chart.h"
 #include "runs/report/png_file.h"
@@ -58,28 +56,8 @@ std::string held_out_row_text(const HeldOutRow& r) {
 }
 
 std::vector<HeldOutRow> read_held_out(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  if (!in) throw CurveFileError(path.string() + ": cannot open the held-out curve");
-  std::string line;
-  std::getline(in, line);
-  if (!line.empty() && line.back() == '\r') line.pop_back();
-  if (line + "\n" != held_out_header()) throw CurveFileError(path.string() + ":1: not a held_out.csv header");
   std::vector<HeldOutRow> rows;
-  for (int no = 2; std::getline(in, line); ++no) {
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    const std::string at = path.string() + ":" + std::to_string(no) + ": ";
-    std::stringstream ss(line);
-    std::string cell;
-    std::vector<double> v;
-    while (std::getline(ss, cell, ',')) {
-      char* end = nullptr;
-      const double x = std::strtod(cell.c_str(), &end);
-      const bool mean_column = v.size() == 4;  // mean e is NaN when no servoing frame was run
-      if (cell.empty() || *end != '\0' || std::isinf(x) || (std::isnan(x) && !mean_column))
-        throw CurveFileError(at + "'" + cell + "' is not a number (column " + std::to_string(v.size() + 1) +
-                             ")");
-      v.push_back(x);
-    }
+  const auto row = [&](const std::vector<double>& v, const std::string& at) {
     if (v.size() != kColumns)
       throw CurveFileError(at + "expected " + std::to_string(kColumns) + " values, got " +
                            std::to_string(v.size()));
@@ -89,7 +67,8 @@ std::vector<HeldOutRow> read_held_out(const std::filesystem::path& path) {
     if (v[3] > v[2]) throw CurveFileError(at + "more episodes grasped than run");
     rows.push_back({static_cast<int>(v[0]), static_cast<long long>(v[1]), static_cast<int>(v[2]),
                     static_cast<int>(v[3]), v[4], static_cast<long long>(v[5])});
-  }
+  };
+  read_curve_file(path, held_out_header(), "held_out.csv", "held-out curve", row, 4);  // mean e NaN: no frame
   return rows;
 }
 

@@ -47,51 +47,63 @@ std::string learning_curve_rows(const std::vector<CurveRow>& rows) {
   return out;
 }
 
-std::vector<CurveRow> read_learning_curve(const std::filesystem::path& path) {
+void read_curve_file(const std::filesystem::path& path, const std::string& header, const std::string& kind,
+                     const std::string& what,
+                     const std::function<void(const std::vector<double>&, const std::string&)>& row,
+                     int nan_column) {
   std::ifstream in(path);
-  if (!in) throw CurveFileError(path.string() + ": cannot open the learning curve");
+  if (!in) throw CurveFileError(path.string() + ": cannot open the " + what);
   std::string line;
   std::getline(in, line);
   if (!line.empty() && line.back() == '\r') line.pop_back();  // a CRLF file (edited on Windows)
-  if (line + "\n" != learning_curve_header())
-    throw CurveFileError(path.string() + ":1: not a learning_curve.csv header");
-  std::vector<CurveRow> rows;
+  if (line + "\n" != header) throw CurveFileError(path.string() + ":1: not a " + kind + " header");
+  std::vector<double> v;
   for (int no = 2; std::getline(in, line); ++no) {
     if (!line.empty() && line.back() == '\r') line.pop_back();
     const std::string at = path.string() + ":" + std::to_string(no) + ": ";
     std::stringstream ss(line);
     std::string cell;
-    std::vector<double> v;
+    v.clear();
     while (std::getline(ss, cell, ',')) {
       char* end = nullptr;
       const double x = std::strtod(cell.c_str(), &end);
-      if (cell.empty() || *end != '\0' || !std::isfinite(x))
+      const bool nan_allowed = static_cast<int>(v.size()) == nan_column && std::isnan(x);
+      if (cell.empty() || *end != '\0' || !(std::isfinite(x) || nan_allowed))
         throw CurveFileError(at + "'" + cell + "' is not a finite number (column " +
                              std::to_string(v.size() + 1) + ")");
       v.push_back(x);
     }
-    if (v.size() != 8) throw CurveFileError(at + "expected 8 values, got " + std::to_string(v.size()));
-    for (const int k : {0, 1})
-      if (v[k] < 0 || v[k] != std::floor(v[k]) || v[k] > (k ? 1e8 : 9007199254740992.0))  // 2^53 steps
-        throw CurveFileError(at + (k ? "episode must be a whole number from 0 to 1e8"
-                                     : "step must be a whole number from 0 to 2^53"));
-    for (const int k : {3, 6, 7})
-      if (v[k] < 0) throw CurveFileError(at + "e, sigma and max |w| must be >= 0");
-    if (!rows.empty() && v[1] < rows.back().episode)
-      throw CurveFileError(at + "episode " + std::to_string(static_cast<long long>(v[1])) +
-                           " after episode " + std::to_string(rows.back().episode) +
-                           ": the rows are not in training order");
-    CurveRow r;
-    r.sample.step = static_cast<long long>(v[0]);
-    r.episode = static_cast<int>(v[1]);
-    r.sample.time_s = v[2];
-    r.sample.err_px = v[3];
-    r.sample.derr_px = v[4];
-    r.sample.reinforcement = v[5];
-    r.sample.sigma = v[6];
-    r.sample.max_abs_weight = v[7];
-    rows.push_back(r);
+    row(v, at);
   }
+}
+
+std::vector<CurveRow> read_learning_curve(const std::filesystem::path& path) {
+  std::vector<CurveRow> rows;
+  read_curve_file(
+      path, learning_curve_header(), "learning_curve.csv", "learning curve",
+      [&](const std::vector<double>& v, const std::string& at) {
+        if (v.size() != 8) throw CurveFileError(at + "expected 8 values, got " + std::to_string(v.size()));
+        for (const int k : {0, 1})
+          if (v[k] < 0 || v[k] != std::floor(v[k]) || v[k] > (k ? 1e8 : 9007199254740992.0))  // 2^53 steps
+            throw CurveFileError(at + (k ? "episode must be a whole number from 0 to 1e8"
+                                         : "step must be a whole number from 0 to 2^53"));
+        for (const int k : {3, 6, 7})
+          if (v[k] < 0) throw CurveFileError(at + "e, sigma and max |w| must be >= 0");
+        if (!rows.empty() && v[1] < rows.back().episode)
+          throw CurveFileError(at + "episode " + std::to_string(static_cast<long long>(v[1])) +
+                               " after episode " + std::to_string(rows.back().episode) +
+                               ": the rows are not in training order");
+        CurveRow r;
+        r.sample.step = static_cast<long long>(v[0]);
+        r.episode = static_cast<int>(v[1]);
+        r.sample.time_s = v[2];
+        r.sample.err_px = v[3];
+        r.sample.derr_px = v[4];
+        r.sample.reinforcement = v[5];
+        r.sample.sigma = v[6];
+        r.sample.max_abs_weight = v[7];
+        rows.push_back(r);
+      });
   return rows;
 }
 

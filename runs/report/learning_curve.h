@@ -3,6 +3,7 @@
 #pragma once
 
 #include <filesystem>
+#include <functional>
 #include <opencv2/core.hpp>
 #include <stdexcept>
 #include <string>
@@ -29,6 +30,15 @@ class CurveFileError : public std::runtime_error, public UserInputError {
  public:
   using std::runtime_error::runtime_error;
 };
+
+/// Reads a curve CSV (learning_curve.csv, held_out.csv): refuses a file that cannot be opened ("cannot open
+/// the `what`") or whose first line is not `header` ("not a `kind` header"; CRLF line ends accepted), then
+/// hands each data line's numbers to `row` with "FILE:LINE: " for its messages. Every cell must be a finite
+/// number, except in column `nan_column` (0-based; -1: none), which may be NaN. Throws CurveFileError.
+void read_curve_file(const std::filesystem::path& path, const std::string& header, const std::string& kind,
+                     const std::string& what,
+                     const std::function<void(const std::vector<double>&, const std::string&)>& row,
+                     int nan_column = -1);
 
 /// Reads a learning_curve.csv back (resume, `fig6 --curve`); throws CurveFileError naming the file and line.
 std::vector<CurveRow> read_learning_curve(const std::filesystem::path& path);
