@@ -34,7 +34,7 @@ add_subdirectory(api)
 vsgrasp_add_unit_tests(runs_tests LIBS vsgrasp_cli SOURCES
   scenario/test/scenario_test.cpp scenario/test/seeding_test.cpp scenario/test/episode_setup_test.cpp
   scenario/test/scenario_yaml_test.cpp scenario/test/scenario_warnings_test.cpp
-  controllers/test/firl_servo_test.cpp controllers/test/arm_checks_test.cpp
+  controllers/test/firl_servo_test.cpp controllers/test/firl_settings_test.cpp controllers/test/arm_checks_test.cpp
   episode/test/judge_test.cpp episode/test/judge_decides_test.cpp
   batch/test/run_summary_test.cpp batch/test/shard_test.cpp batch/test/run_folder_test.cpp
   cli/test/critic_command_test.cpp)

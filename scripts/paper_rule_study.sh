@@ -19,19 +19,26 @@ eval_every=$(( episodes / 2 > 0 ? episodes / 2 : 1 ))
 eval_episodes=8
 mkdir -p "$root"
 
-# name|rule|--set overrides (space separated KEY=VALUE)
+# name|rule|--set overrides (space separated KEY=VALUE). The first round credits the previous frame's action
+# (credit_delay_steps 1, the paper rule's default before this study; its default is now 5)
+d1="controller.firl.credit_delay_steps=1"
 settings=(
-  "base|paper|"
-  "eta_3e-4|paper|controller.firl.learning_rate=3e-4"
-  "eta_3e-3|paper|controller.firl.learning_rate=3e-3"
-  "clip_0.01|paper|controller.firl.max_update_norm=0.01"
-  "sigma_max_0.3|paper|controller.firl.sigma_max=0.3"
-  "sigma_const_0.05|paper|controller.firl.sigma_schedule=constant controller.firl.sigma=0.05"
-  "input_scale_10|paper|controller.firl.input_scale_px=10"
-  "output_0.1|paper|controller.firl.output_speed_fraction=0.1"
-  "r_scale_0.3|paper|controller.firl.reinforcement_scale=0.3"
+  "base|paper|$d1"
+  "eta_3e-4|paper|controller.firl.learning_rate=3e-4 $d1"
+  "eta_3e-3|paper|controller.firl.learning_rate=3e-3 $d1"
+  "clip_0.01|paper|controller.firl.max_update_norm=0.01 $d1"
+  "sigma_max_0.3|paper|controller.firl.sigma_max=0.3 $d1"
+  "sigma_const_0.05|paper|controller.firl.sigma_schedule=constant controller.firl.sigma=0.05 $d1"
+  "input_scale_10|paper|controller.firl.input_scale_px=10 $d1"
+  "output_0.1|paper|controller.firl.output_speed_fraction=0.1 $d1"
+  "r_scale_0.3|paper|controller.firl.reinforcement_scale=0.3 $d1"
   "delay_3|paper|controller.firl.credit_delay_steps=3"
   "srv_reference|srv|"
+  # second round, around the first round's best (delay_3)
+  "delay_2|paper|controller.firl.credit_delay_steps=2"
+  "delay_5|paper|controller.firl.credit_delay_steps=5"
+  "delay_3_sigma_max_0.3|paper|controller.firl.credit_delay_steps=3 controller.firl.sigma_max=0.3"
+  "delay_3_eta_3e-3|paper|controller.firl.credit_delay_steps=3 controller.firl.learning_rate=3e-3"
 )
 
 commands="$root/commands.txt"

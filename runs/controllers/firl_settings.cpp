@@ -39,7 +39,11 @@ learning::FirlConfig firl_config(const Scenario& scenario, const RunOptions& opt
   c.max_abs_weight = f.max_abs_weight;
   c.frozen = options.freeze;
   c.reinforcement_scale = f.reinforcement_scale;
-  c.credit_delay_steps = f.credit_delay_steps;
+  // unset: the rule's own. The paper rule learns with a delay of 5 frames and not with 1 (docs/firl.md,
+  // "The paper rule, studied"); srv learns with 1
+  c.credit_delay_steps = f.credit_delay_steps > 0                   ? f.credit_delay_steps
+                         : c.rule == learning::LearningRule::kPaper ? 5
+                                                                    : 1;
   c.sigma_from_eq8 = f.sigma_schedule == "eq8";
   c.constant_sigma = f.sigma;
   if (c.rule == learning::LearningRule::kSrv) {

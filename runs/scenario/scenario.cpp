@@ -146,7 +146,8 @@ void read_controller(YamlMap m, ControllerSpec& c) {
   l.init_weight_std = f.number("init_weight_std", l.init_weight_std, 0.0, 10.0);
   l.fallback_err_px = f.number("fallback_err_px", l.fallback_err_px, 1.0, 1000.0);
   l.reinforcement_scale = f.number("reinforcement_scale", l.reinforcement_scale, 0.01, 100.0);
-  l.credit_delay_steps = f.integer("credit_delay_steps", l.credit_delay_steps, 1, 50);
+  if (f.has("credit_delay_steps"))
+    l.credit_delay_steps = f.integer("credit_delay_steps", l.credit_delay_steps, 1, 50);
   f.finish();
   m.finish();
 }

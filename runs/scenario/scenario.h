@@ -146,7 +146,8 @@ struct FirlSpec {
   double init_weight_std = 0.1;      // W ~ N(0, s^2), output rows 0 (`vsgrasp train` without --init)
   double fallback_err_px = 60.0;     // eq. (14) above this while the net servoes: re-approach (coarse)
   double reinforcement_scale = 1.0;  // r = clamp(this * critic(e, de), -1, 1)
-  int credit_delay_steps = 1;        // r(t) credits the action of this many learning steps before
+  int credit_delay_steps =
+      -1;  // r(t) credits the action this many steps before; -1: the rule's (srv 1, paper 5)
 };
 
 /// The closed-loop controllers' settings (`controller:`; IBVS and its grasp stage). The oracle ignores them.
