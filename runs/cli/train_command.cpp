@@ -51,7 +51,7 @@ struct TrainArgs {
   std::string init_weights;
   bool resume = false;
   bool overwrite = false;
-  int eval_every = -1;  // -1: a tenth of the episodes
+  int eval_every = -1;  // -1: a tenth of the episodes (none below 20 episodes)
   int eval_episodes = 10;
   std::uint64_t eval_seed = kDefaultHeldOutSeed;
 };
@@ -116,7 +116,8 @@ Training prepare_training(const TrainArgs& args) {
   t.rule = firl_rule(t.scenario, t.options);
   t.dir = output_folder_path(args.out_dir.empty() ? "out/train_" + t.rule : args.out_dir, "--out").string();
   check_inputs_outside(t.dir, {{"--scenario", args.scenario_file}, {"--init", args.init_weights}});
-  t.held_out.every = args.eval_every >= 0 ? args.eval_every : std::max(1, args.episodes / 10);
+  // default: ten evaluations over a training of 20 episodes or more; none for a shorter (smoke) run
+  t.held_out.every = args.eval_every >= 0 ? args.eval_every : (args.episodes >= 20 ? args.episodes / 10 : 0);
   t.held_out.episodes = args.eval_episodes;
   t.held_out.seed = args.eval_seed;
   if (t.held_out.every > 0 && args.eval_seed == args.seed)
@@ -369,7 +370,7 @@ void add_train_command(CLI::App& app) {
   cmd->add_option("--eval-every", args->eval_every,
                   "evaluate the net, frozen, on the held-out episodes before the first episode, after every "
                   "K episodes and at the end (held_out.csv, learning_curve.png); 0: never (default: a "
-                  "tenth of --episodes)")
+                  "tenth of --episodes, none for fewer than 20)")
       ->check(CLI::Range(0, 100000));
   cmd->add_option("--eval-episodes", args->eval_episodes, "held-out episodes per evaluation")
       ->check(CLI::Range(1, 10000))

@@ -8,6 +8,9 @@
 #include <signal.h>
 #include <unistd.h>
 
+#include <chrono>
+#include <thread>
+
 #include <nlohmann/json.hpp>
 
 #include "tests/support/background_run.h"
@@ -205,8 +208,17 @@ TEST_F(CliFaults, ATrainingWhoseCheckpointWeightsAreCutShortIsRefusedAndARerunIs
   // while it runs: the checkpoint's weights are cut to half, then the training is killed
   BackgroundRun run(dir.path(), train("b"));
   ASSERT_TRUE(run.wait_for_lines(dir / "b.partial" / "results.jsonl", 1)) << run.wait().describe();
-  ::kill(run.pid(), SIGSTOP);  // between two checkpoints: the state and its weights stay as they are
-  const auto state = nlohmann::json::parse(read_file(dir / "b.partial" / "train_state.json"));
+  // the results line is appended before the checkpoint that counts it: stopped, the state may still be
+  // the one before the first episode (no weights file yet); let it run on until a checkpoint has weights
+  nlohmann::json state;
+  for (int tries = 0; tries < 600; ++tries) {
+    ::kill(run.pid(), SIGSTOP);  // between two checkpoints: the state and its weights stay as they are
+    state = nlohmann::json::parse(read_file(dir / "b.partial" / "train_state.json"));
+    if (!state["weights_file"].get<std::string>().empty()) break;
+    ::kill(run.pid(), SIGCONT);
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  ASSERT_FALSE(state["weights_file"].get<std::string>().empty()) << state.dump();
   const fs::path weights = dir / "b.partial" / state["weights_file"].get<std::string>();
   ASSERT_TRUE(fs::exists(weights)) << weights;
   fs::resize_file(weights, fs::file_size(weights) / 2);

@@ -368,7 +368,7 @@ INSTANTIATE_TEST_SUITE_P(
                 true},
         BadFirl{"TrainInitMissing", {"--init", "nope.weights"}, "", {"nope.weights"}, true},
         BadFirl{"TrainEvalSeedIsTheSeed",
-                {"--seed", "4", "--eval-seed", "4"},
+                {"--seed", "4", "--eval-every", "1", "--eval-seed", "4"},
                 "",
                 {"--eval-seed 4", "--seed", "trains on"},
                 true},
