@@ -12,6 +12,11 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kPi = std::numbers::pi;
 constexpr int kFastFramesToIntercept = 10;  // the speed estimate above the threshold this many views in a row
 constexpr double kUnseenClimbS = 0.3;       // interception: no full view this long before the last cm: climb
+// interception's aim: the integral of the TCP's lag (per frame gain), integrated within this distance of the
+// cube, bounded to this much
+constexpr double kAimIntegralGain = 0.5;
+constexpr double kAimIntegrateWithinM = 0.02;
+constexpr double kAimOffsetMaxM = 0.01;
 
 void require(bool ok, const std::string& field, double value, const std::string& allowed) {
   if (!ok)
@@ -396,6 +401,7 @@ bool GraspStage::step_coarse(Frame& f) {
     const Meeting m = plan_meeting(f);
     if (m.found && m.sigma_m <= cfg_.intercept_max_sigma_m) {
       z_cmd_m_ = top_z_m_ + cfg_.approach_height_m;
+      aim_offset_m_.setZero();
       enter(GraspStageStep::kIntercept, f.t);
       return step_intercept(f, m);
     }
@@ -505,6 +511,18 @@ GraspStage::Meeting GraspStage::plan_meeting(const Frame& f) const {
   return m;
 }
 
+// the joint reference reaches each target at the end of the frame interval: aim at the cube's predicted
+// position one frame ahead, plus an integral of the TCP's lag behind it (the joint motors' own lag),
+// integrated once the TCP is near and bounded (no wind-up while the arm runs at its speed limits)
+Eigen::Vector2d GraspStage::intercept_aim(const Frame& f, const Eigen::Vector3d& now) {
+  const double dt = std::max(1e-3, ibvs_.config().kalman.ts_s);
+  if ((f.tcp.head<2>() - now.head<2>()).norm() < kAimIntegrateWithinM) {
+    aim_offset_m_ += kAimIntegralGain * (now.head<2>() - f.tcp.head<2>());
+    if (aim_offset_m_.norm() > kAimOffsetMaxM) aim_offset_m_ *= kAimOffsetMaxM / aim_offset_m_.norm();
+  }
+  return predicted_centre(f.t + dt).head<2>() + aim_offset_m_;
+}
+
 bool GraspStage::step_intercept(Frame& f, const Meeting& m) {
   if (!m.found || m.sigma_m > cfg_.intercept_max_sigma_m) {  // no meeting the arm can make: track instead
     aligned_frames_ = 0;
@@ -543,9 +561,7 @@ bool GraspStage::step_intercept(Frame& f, const Meeting& m) {
     z_cmd_m_ = std::max(floor_z, z_cmd_m_ - cfg_.intercept_descend_speed_mps * dt);
   else if (z_cmd_m_ < floor_z)
     z_cmd_m_ = std::min(floor_z, z_cmd_m_ + cfg_.intercept_descend_speed_mps * dt);  // back over the face
-  // the position servo lags a moving target: aim ahead by the lag the TCP shows now
-  const Eigen::Vector2d lag = now.head<2>() - f.tcp.head<2>();
-  const Eigen::Vector2d aim = f.ahead.head<2>() + lag;
+  const Eigen::Vector2d aim = intercept_aim(f, now);
   const IkResult r = position(f, Eigen::Vector3d(aim.x(), aim.y(), z_cmd_m_));
   if (!r.ok()) {  // the aim left the reach: the coarse approach (and its unreachable timer) decides
     reapproach(f);
@@ -554,13 +570,20 @@ bool GraspStage::step_intercept(Frame& f, const Meeting& m) {
   const bool there = z_cmd_m_ == f.grasp_z && std::abs(f.tcp.z() - f.grasp_z) < cfg_.settle_tolerance_m &&
                      (f.tcp.head<2>() - now.head<2>()).norm() < cfg_.blind_xy_tolerance_m;
   settled_frames_ = there ? settled_frames_ + 1 : 0;
-  if (settled_frames_ >= cfg_.blind_settle_frames) enter(GraspStageStep::kClose, f.t);
+  if (settled_frames_ >= cfg_.blind_settle_frames) {
+    enter(GraspStageStep::kClose, f.t);
+    closing_on_intercept_ = true;
+  }
   return false;
 }
 
 bool GraspStage::step_close(Frame& f) {
   f.out.close_gripper = true;
-  position(f, Eigen::Vector3d(f.ahead.x(), f.ahead.y(), z_cmd_m_));
+  // after an interception the jaws keep to the intercepting aim while they close (the cube's motion is fast
+  // against their closing time); after the visual descent, to the estimated cube lead_s ahead
+  const Eigen::Vector2d xy =
+      closing_on_intercept_ ? intercept_aim(f, predicted_centre(f.t)) : f.ahead.head<2>();
+  position(f, Eigen::Vector3d(xy.x(), xy.y(), z_cmd_m_));
   if (f.t - step_start_s_ >= cfg_.close_time_s) {
     grasp_time_s_ = f.t;
     hold_xy_m_ = f.tcp.head<2>();
@@ -604,13 +627,12 @@ GraspStageOutput GraspStage::update(const ControllerInput& in) {
   const bool full_view = all_visible(in.corners);
   const bool before_close = step_ < GraspStageStep::kClose;
   if (full_view && before_close) {
-    FaceEstimate f = out.ibvs.face;
-    if (!f.valid) {
-      Corners2d px;
-      for (int i = 0; i < kNumCorners; ++i) px[i] = in.corners.px[i];
-      f = estimate_horizontal_face(arm_.base_T_camera(q), k_, px, cube_);
-    }
-    observe_face(t, f);
+    // the face from this frame's measured corners, not the servo's filtered ones: the image-plane filter
+    // lags while the camera itself moves fast (its ego-motion model is first order), by up to 1 cm in the
+    // base frame; the face track's line fit below smooths where the tray's motion is a straight line
+    Corners2d px;
+    for (int i = 0; i < kNumCorners; ++i) px[i] = in.corners.px[i];
+    observe_face(t, estimate_horizontal_face(arm_.base_T_camera(q), k_, px, cube_));
   }
   const Eigen::Vector3d tcp = arm_.base_T_tcp(q).translation();
   const double grasp_z =

@@ -194,6 +194,8 @@ class GraspStage {
   bool step_descend_visual(Frame& f);
   bool step_descend_blind(Frame& f);
   bool step_intercept(Frame& f, const Meeting& m);  // m: this frame's plan_meeting
+  /// Interception's xy position target: the TCP over the cube's predicted position `now` (this frame's).
+  Eigen::Vector2d intercept_aim(const Frame& f, const Eigen::Vector3d& now);
   /// The meeting point: the earliest time the arm (at intercept speed) can be at the grasp pose over the
   /// cube's predicted position then; its uncertainty from the velocity fit.
   Meeting plan_meeting(const Frame& f) const;
@@ -235,8 +237,10 @@ class GraspStage {
   double jaw_yaw_rad_ = 0.0;
   bool have_face_ = false;
   // descent / close / lift state
-  double h_ref_m_ = 0.0;  // current s* height (visual descent)
-  double z_cmd_m_ = 0.0;  // commanded TCP height (position stages)
+  double h_ref_m_ = 0.0;                                    // current s* height (visual descent)
+  double z_cmd_m_ = 0.0;                                    // commanded TCP height (position stages)
+  Eigen::Vector2d aim_offset_m_ = Eigen::Vector2d::Zero();  // interception: the integrated lag of the TCP
+  bool closing_on_intercept_ = false;                       // the close began at the end of an interception
   Eigen::Vector2d hold_xy_m_ = Eigen::Vector2d::Zero();
   double lift_from_z_m_ = 0.0;
   int settled_frames_ = 0;

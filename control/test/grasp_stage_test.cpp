@@ -184,23 +184,37 @@ TEST(GraspStage, InterceptsAFastCubeAndTracksASlowOne) {
               to_string(off.last).c_str());
 }
 
-TEST(GraspStage, InterceptsAFastShuttleAcrossItsTurns) {
-  // 100 mm/s along y in front of the base, turning back at the band's azimuth edges (y = +-6 cm: strokes of
-  // 1.2 s, shorter than search, approach and descent together): the views after a turn start a new track
-  // moving back, and the jaws close within their clearance
+/// The stage on a shuttle along y in front of the base (x = 0.42 m) at speed_mps, turning back at the
+/// band's azimuth edges y = +-half_stroke_m, starting at y = 0 moving up.
+StageRun run_shuttle(double speed_mps, double half_stroke_m) {
   GraspStageConfig cfg;
-  cfg.reach_band = {0.30, 0.60, std::atan2(0.06, 0.42) * 180.0 / std::numbers::pi};
+  cfg.reach_band = {0.30, 0.60, std::atan2(half_stroke_m, 0.42) * 180.0 / std::numbers::pi};
   cfg.reverses_at_reach_edge = true;
-  const auto shuttle = [](double t) {
-    const double w = std::fmod(0.10 * t + 0.06, 0.24);  // a triangle wave over [-0.06, 0.06], from 0 up
-    return Eigen::Vector3d(0.42, (w <= 0.12 ? w : 0.24 - w) - 0.06, 0.14);
+  const auto shuttle = [=](double t) {
+    const double w =
+        std::fmod(speed_mps * t + half_stroke_m, 4 * half_stroke_m);  // a triangle wave, from 0 up
+    return Eigen::Vector3d(0.42, (w <= 2 * half_stroke_m ? w : 4 * half_stroke_m - w) - half_stroke_m, 0.14);
   };
-  const StageRun met = run_stage_on(shuttle, cfg, 0.3, 12.0);
-  EXPECT_EQ(met.failure, GraspFailure::kNone) << to_string(met.failure) << " after " << to_string(met.last);
-  EXPECT_EQ(met.last, GraspStageStep::kDone) << "ended in " << to_string(met.last);
-  EXPECT_NE(std::find(met.steps.begin(), met.steps.end(), GraspStageStep::kIntercept), met.steps.end());
-  EXPECT_LT(met.close_xy_err_m, 0.004);
-  std::printf("shuttle: grasp at %.2f s, close xy err %.2f mm\n", met.grasp_time_s, 1e3 * met.close_xy_err_m);
+  return run_stage_on(shuttle, cfg, 0.3, 12.0);
+}
+
+TEST(GraspStage, InterceptsAFastShuttleAcrossItsTurns) {
+  // 100 mm/s, turning at y = +-6 cm: strokes of 1.2 s, shorter than search, approach and descent together.
+  // The views after a turn start a new track moving back, and the jaws close within their clearance.
+  // 200 mm/s with strokes of 1.2 s (+-12 cm): the hand moves fast while it closes in, and its aim must
+  // neither lag (the face from the measured corners; the servo's image-plane filter trails a fast camera)
+  // nor swing about the cube (the TCP's lag integrated, not fed back whole each frame)
+  for (const auto& [speed, half] : {std::pair{0.10, 0.06}, std::pair{0.20, 0.12}}) {
+    const StageRun met = run_shuttle(speed, half);
+    const std::string what = std::to_string(speed) + " m/s";
+    EXPECT_EQ(met.failure, GraspFailure::kNone)
+        << what << to_string(met.failure) << " after " << to_string(met.last);
+    EXPECT_EQ(met.last, GraspStageStep::kDone) << what << " ended in " << to_string(met.last);
+    EXPECT_NE(std::find(met.steps.begin(), met.steps.end(), GraspStageStep::kIntercept), met.steps.end());
+    EXPECT_LT(met.close_xy_err_m, 0.004) << what;
+    std::printf("shuttle at %s: grasp at %.2f s, close xy err %.2f mm\n", what.c_str(), met.grasp_time_s,
+                1e3 * met.close_xy_err_m);
+  }
 }
 
 TEST(GraspStage, SearchesTracksDescendsAndClosesOnAMovingCube) {
