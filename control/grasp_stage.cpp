@@ -455,7 +455,7 @@ bool GraspStage::step_descend_visual(Frame& f) {
   apply_servo(f, c);
   f.out.tracking_sample = f.full_view;
   // next frame's reference: s*(h) at the height the descent will have reached, with its image velocity
-  const double dt = std::max(1e-3, ibvs_.config().kalman.ts_s);
+  const double dt = frame_period_s();
   const double h_next = std::max(cfg_.visual_min_height_m, h_ref_m_ - cfg_.descend_speed_mps * dt);
   const ReferenceFeatures prev = reference_features(arm_, k_, cube_, h_ref_m_);
   const ReferenceFeatures next = reference_features(arm_, k_, cube_, h_next);
@@ -472,7 +472,7 @@ bool GraspStage::step_descend_visual(Frame& f) {
 }
 
 bool GraspStage::step_descend_blind(Frame& f) {
-  const double dt = std::max(1e-3, ibvs_.config().kalman.ts_s);
+  const double dt = frame_period_s();
   z_cmd_m_ = std::max(f.grasp_z, z_cmd_m_ - cfg_.descend_speed_mps * dt);
   const IkResult r = position(f, Eigen::Vector3d(f.ahead.x(), f.ahead.y(), z_cmd_m_));
   if (!r.ok()) return fail(f, failure_of(r.status), "descent target: " + r.message);
@@ -515,7 +515,7 @@ GraspStage::Meeting GraspStage::plan_meeting(const Frame& f) const {
 // position one frame ahead, plus an integral of the TCP's lag behind it (the joint motors' own lag),
 // integrated once the TCP is near and bounded (no wind-up while the arm runs at its speed limits)
 Eigen::Vector2d GraspStage::intercept_aim(const Frame& f, const Eigen::Vector3d& now) {
-  const double dt = std::max(1e-3, ibvs_.config().kalman.ts_s);
+  const double dt = frame_period_s();
   if ((f.tcp.head<2>() - now.head<2>()).norm() < kAimIntegrateWithinM) {
     aim_offset_m_ += kAimIntegralGain * (now.head<2>() - f.tcp.head<2>());
     if (aim_offset_m_.norm() > kAimOffsetMaxM) aim_offset_m_ *= kAimOffsetMaxM / aim_offset_m_.norm();
@@ -541,7 +541,7 @@ bool GraspStage::step_intercept(Frame& f, const Meeting& m) {
   f.out.meeting_sigma_m = m.sigma_m;
   // over the cube's predicted position; down while the TCP is over it (a gate that narrows with height),
   // the fingertips kept above the face until the TCP is within the jaws' clearance of the centre
-  const double dt = std::max(1e-3, ibvs_.config().kalman.ts_s);
+  const double dt = frame_period_s();
   const Eigen::Vector3d now = predicted_centre(f.t);
   const double height = std::max(0.0, f.tcp.z() - f.grasp_z);
   const double xy_err = (f.tcp.head<2>() - now.head<2>()).norm();
@@ -596,7 +596,7 @@ bool GraspStage::step_close(Frame& f) {
 
 bool GraspStage::step_lift(Frame& f) {
   f.out.close_gripper = true;
-  const double dt = std::max(1e-3, ibvs_.config().kalman.ts_s);
+  const double dt = frame_period_s();
   z_cmd_m_ = std::min(lift_from_z_m_ + cfg_.lift_m, z_cmd_m_ + cfg_.lift_speed_mps * dt);
   const IkResult r = position(f, Eigen::Vector3d(hold_xy_m_.x(), hold_xy_m_.y(), z_cmd_m_));
   if (!r.ok()) return fail(f, failure_of(r.status), "lift target: " + r.message);

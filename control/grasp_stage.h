@@ -27,6 +27,7 @@
 // top-down IK solution for unreachable_s, or a joint sits at its range limit while servoing).
 #pragma once
 
+#include <algorithm>
 #include <deque>
 #include <string>
 
@@ -167,6 +168,8 @@ class GraspStage {
   /// True when the shuttle prediction from the last fit moves back along its line at t (a turn between).
   bool turned_since_last_view(double t) const;
   IkResult ik(const Eigen::Vector3d& tcp, const Vector5d& q) const;
+  /// The camera's frame period (the servo filter's Ts), the step of the stage's per-frame motions.
+  double frame_period_s() const { return std::max(1e-3, ibvs_.config().kalman.ts_s); }
   /// Search: TCP target over the partial face blob (NaN vector when the ray misses the plane).
   Eigen::Vector3d blob_target(const perception::FaceBlob& blob, const Vector5d& q) const;
 
