@@ -202,7 +202,7 @@ IbvsOutput IbvsController::step(const ControllerInput& in) {
   const int n = f.count();
   out.used = f.use;
   out.features_px = f.s;
-  out.target_velocity_pxps = f.target_vel;
+  out.feature_velocity_pxps = f.target_vel;
   // s* matched to the corners, the depth estimate per corner
   match_reference(f, n, out);
   out.corner_depth_m = corner_depths(f, n, q, out);

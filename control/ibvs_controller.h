@@ -84,7 +84,7 @@ struct IbvsOutput {
   Corners2d reference_px{};                            // s* matched to the detector's indices
   // the Kalman estimate of each corner's own image velocity (0 plain), and ds*/dt matched to the
   // detector's indices (set with status kOk); zero, not Eigen's uninitialised default, until set
-  Corners2d target_velocity_pxps = zero_corners();
+  Corners2d feature_velocity_pxps = zero_corners();
   Corners2d reference_velocity_pxps = zero_corners();
   std::array<int, kNumCorners> reference_order{};  // detector index matched to s* corner k
   bool order_valid = false;                        // reference_px / reference_order are set

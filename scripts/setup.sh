@@ -12,7 +12,7 @@ packages=(
   libegl-dev libgl-dev libopengl-dev libegl-mesa0 libgl1-mesa-dri libglx-mesa0
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libfuzzylite-dev libtinyxml-dev
   libgtest-dev
-  python3 python3-dev pybind11-dev python3-numpy python3-pytest  # the Python module and its tests
+  python3 python3-dev pybind11-dev python3-numpy python3-pytest mypy  # the Python module, its tests and type check
   ffmpeg  # `vsgrasp run --video` (libx264) and ffprobe for its tests
 )
 bash scripts/install_missing.sh "${packages[@]}"

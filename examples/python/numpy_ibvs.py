@@ -58,9 +58,9 @@ def main():
     p.add_argument("--jobs", type=int, default=1)
     p.add_argument("--out", default="out/numpy_ibvs")
     a = p.parse_args()
-    summary = vsgrasp.run(a.scenario, controller=NumpyIbvs(), episodes=a.episodes, seed=a.seed, jobs=a.jobs,
-                          out=a.out, overwrite=True, quiet=True)
-    print(f"numpy_ibvs: {summary['successes']}/{summary['episodes']} grasped -> {a.out}")
+    result = vsgrasp.run(a.scenario, controller=NumpyIbvs(), episodes=a.episodes, seed=a.seed, jobs=a.jobs,
+                         out=a.out, overwrite=True, quiet=True)
+    print(f"numpy_ibvs: {result.successes}/{result.episodes} grasped -> {result.folder}")
 
 
 if __name__ == "__main__":

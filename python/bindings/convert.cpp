@@ -40,7 +40,7 @@ py::dict servo_frame(const control::IbvsOutput& o, double t_s) {
   d["t_s"] = t_s;
   d["features_px"] = corners_array(o.features_px);
   d["reference_px"] = corners_array(o.reference_px);
-  d["feature_velocity_pxps"] = corners_array(o.target_velocity_pxps);
+  d["feature_velocity_pxps"] = corners_array(o.feature_velocity_pxps);
   d["reference_velocity_pxps"] = corners_array(o.reference_velocity_pxps);
   d["used"] = flags_array(o.used);
   d["corner_depth_m"] = to_array(

@@ -19,7 +19,8 @@ PYBIND11_MODULE(_vsgrasp, m) {
   m.def("controller_names", &vsgrasp::runs::controller_names);
   m.def("register_controller", &vsgrasp::python::register_python_controller, py::arg("name"),
         py::arg("version"), py::arg("kind"), py::arg("description"), py::arg("controller"));
-  m.def("run_flags", &vsgrasp::python::run_flags, py::arg("flags"));
+  m.def("run_request", &vsgrasp::python::run_request, py::arg("fields"));
+  m.def("train_request", &vsgrasp::python::train_request, py::arg("fields"));
   vsgrasp::python::bind_env(m);
   vsgrasp::python::install_fork_hooks();
 }

@@ -1,19 +1,22 @@
-// vsgrasp.run's engine: `vsgrasp run`'s flags parsed as the command line would, the batch run in this
-// process (with --jobs: forked workers, CPython's fork protocol around each fork), the summary back.
+// vsgrasp.run's and vsgrasp.train's engine: a dict of typed fields (python/vsgrasp/batches.py checks their
+// names and types) mapped onto the library's RunRequest / TrainRequest, the batch or training run in this
+// process (with jobs > 1: forked workers, CPython's fork protocol around each fork), and its summary and
+// folder back.
 #pragma once
 
 #include <pybind11/pybind11.h>
-
-#include <string>
-#include <vector>
 
 namespace vsgrasp::python {
 
 namespace py = pybind11;
 
-/// Runs the batch the flags describe; returns summary.json as a dict. Raises ValueError for bad input
-/// (naming the flag, key or value), RuntimeError for a failure, KeyboardInterrupt when interrupted.
-py::object run_flags(const std::vector<std::string>& flags);
+/// Runs the batch; returns (summary.json as a dict, the run folder). Raises ValueError for bad input
+/// (naming the field, key or value), RuntimeError for a failure, KeyboardInterrupt when interrupted.
+py::tuple run_request(const py::dict& fields);
+
+/// Runs (or resumes) the training; returns (summary.json as a dict, the training's folder), raising as
+/// run_request does.
+py::tuple train_request(const py::dict& fields);
 
 /// The fork protocol of the host interpreter around each worker's fork.
 void install_fork_hooks();

@@ -3,13 +3,15 @@ OpenCV), from Python. See docs/api.md.
 
     vsgrasp.Env(scenario, seed=..., **overrides)   Gymnasium-style stepping: camera image, corners, joints
     vsgrasp.run(scenario, controller=..., ...)     a batch with your servo law or controller, the same run
-                                                   folder as `vsgrasp run`
+                                                   folder as `vsgrasp run`; a RunResult
+    vsgrasp.train(scenario, rule=..., ...)         a FIRL training, as `vsgrasp train`; a TrainResult
     vsgrasp.load_results(folder)                   a run folder's episodes
     vsgrasp.ServoLaw, vsgrasp.Controller           the two controller interfaces
 """
 
 from . import _vsgrasp
-from .controllers import Controller, ControllerError, ServoLaw, run
+from .batches import RunResult, TrainResult, run, train
+from .controllers import Controller, ControllerError, ServoLaw
 from .env import Env
 from .results import load_results, load_summary, load_trajectory
 from . import spaces
@@ -18,10 +20,10 @@ __version__ = _vsgrasp.__version__
 build_commit = _vsgrasp.build_commit
 
 
-def version():
+def version() -> str:
     """'vsgrasp X.Y.Z (commit ...)', as `vsgrasp --version` prints it."""
     return _vsgrasp.version_line()
 
 
-__all__ = ["Env", "run", "load_results", "load_summary", "load_trajectory", "ServoLaw", "Controller",
-           "ControllerError", "spaces", "version", "__version__"]
+__all__ = ["Env", "run", "train", "RunResult", "TrainResult", "load_results", "load_summary",
+           "load_trajectory", "ServoLaw", "Controller", "ControllerError", "spaces", "version", "__version__"]

@@ -1,7 +1,11 @@
 """vsgrasp.Env: one camera frame per step, following Gymnasium's Env API (reset, step, render, close,
 observation_space, action_space)."""
 
+from __future__ import annotations
+
 import json
+import os
+from typing import Any, Optional, Tuple, Union
 
 import numpy as np
 
@@ -11,7 +15,11 @@ from .spaces import Box, Dict
 JOINTS = ("joint1_waist", "joint2_shoulder", "joint3_elbow", "joint4_wrist_pitch", "joint5_wrist_roll")
 
 
-def _override(key, value):
+Observation = dict[str, Any]
+Info = dict[str, Any]
+
+
+def _override(key: str, value: Any) -> str:
     key = key.replace("__", ".")
     return f"{key}={value if isinstance(value, str) else json.dumps(value)}"
 
@@ -35,13 +43,16 @@ class Env:
     has ended outcome, reason and result (its results.jsonl line); info["ground_truth"] is the simulator's
     truth (cube pose and velocity, TCP, finger forces, true corners), for logging and evaluation only."""
 
-    metadata = {"render_modes": ["rgb_array"]}
+    metadata: dict[str, Any] = {"render_modes": ["rgb_array"]}
 
-    def __init__(self, scenario=None, seed=None, render_mode=None, urdf=None, **overrides):
+    def __init__(self, scenario: Union[str, "os.PathLike[str]", None] = None, seed: Optional[int] = None,
+                 render_mode: Optional[str] = None, urdf: Union[str, "os.PathLike[str]", None] = None,
+                 **overrides: Any) -> None:
         if render_mode not in (None, "rgb_array"):
             raise ValueError(f"render_mode {render_mode!r}: one of None, 'rgb_array'")
         sets = [_override(k, v) for k, v in overrides.items()]
-        self._core = _vsgrasp.EnvCore("" if scenario is None else str(scenario), sets, urdf or "")
+        self._core = _vsgrasp.EnvCore("" if scenario is None else os.fspath(scenario), sets,
+                                      os.fspath(urdf) if urdf else "")
         self.render_mode = render_mode
         self._seed = seed
         self.metadata = dict(self.metadata, render_fps=round(1.0 / self._core.frame_period_s))
@@ -63,18 +74,35 @@ class Env:
         self.action_space = Box(np.append(-c.max_speed_radps, 0.0), np.append(c.max_speed_radps, 1.0), (6,),
                                 np.float64)
         self._ended = False
+        self._np_random: Optional[np.random.Generator] = None
 
-    def reset(self, seed=None, options=None):
+    @property
+    def np_random(self) -> np.random.Generator:
+        """A numpy Generator for the caller's own randomness (as Gymnasium's Env.np_random): seeded by
+        reset(seed=S), unseeded until then. The episodes' draws do not use it."""
+        if self._np_random is None:
+            self._np_random = np.random.default_rng()
+        return self._np_random
+
+    def reset(self, seed: Optional[int] = None, options: Optional[dict[str, Any]] = None
+              ) -> Tuple[Observation, Info]:
+        """Starts an episode; returns (observation, info). With seed=S: episode 0 of base seed S (and the
+        spaces and np_random seeded with S); without: the next episode of the current base seed. options
+        is accepted for Gymnasium's signature and unused."""
         seed = self._seed if seed is None else seed
         self._seed = None  # the constructor's seed applies to the first reset only
         if seed is not None:
             self.action_space.seed(seed)
             self.observation_space.seed(seed)
+            self._np_random = np.random.default_rng(seed)
         result = self._core.reset(seed)
         self._ended = result is not None
         return self._observation(), self._info(result)
 
-    def step(self, action):
+    def step(self, action: Any) -> Tuple[Observation, float, bool, bool, Info]:
+        """Applies the action for one camera frame; returns (observation, reward, terminated, truncated,
+        info) as the class docstring describes. Raises ValueError for an action of the wrong shape, type or
+        gripper value, RuntimeError after the episode ended (call reset()) or after close()."""
         if self._core.closed:
             raise RuntimeError("Env.step: the environment is closed")
         if self._ended:
@@ -90,25 +118,26 @@ class Env:
         self._ended = result is not None
         return self._observation(), reward, terminated, truncated, self._info(result)
 
-    def render(self):
+    def render(self) -> Optional[np.ndarray]:
         """The current eye-in-hand frame, (H, W, 3) uint8 (render_mode 'rgb_array'); None otherwise."""
         return self._core.image() if self.render_mode == "rgb_array" else None
 
-    def close(self):
+    def close(self) -> None:
         """Frees the episode and the EGL context (another Env may be made afterwards)."""
         self._core.close()
 
     @property
-    def unwrapped(self):
+    def unwrapped(self) -> "Env":
+        """The environment itself (no wrappers), as Gymnasium's Env.unwrapped."""
         return self
 
-    def __enter__(self):
+    def __enter__(self) -> "Env":
         return self
 
-    def __exit__(self, *exc):
+    def __exit__(self, *exc: Any) -> None:
         self.close()
 
-    def _observation(self):
+    def _observation(self) -> Observation:
         o = self._core.observation()
         visible = o["corners_visible"].astype(np.int8)
         return {
@@ -121,7 +150,7 @@ class Env:
             "time_s": np.float64(o["time_s"]),
         }
 
-    def _info(self, result):
+    def _info(self, result: Optional[dict[str, Any]]) -> Info:
         o = self._core.observation()
         info = {"phase": self._core.phase(), "face_status": o["face_status"], "episode": self._core.episode,
                 "seed": self._core.base_seed, "ground_truth": self._core.truth()}

@@ -1,15 +1,21 @@
 """Reading a run folder: its episodes (results.jsonl), its summary and an episode's trajectory."""
 
+from __future__ import annotations
+
 import json
 import os
+from typing import Any, Dict, List, Tuple, Union
 
 import numpy as np
 
+PathLike = Union[str, "os.PathLike[str]"]
 
-def load_results(folder, as_array=False):
+
+def load_results(folder: PathLike, as_array: bool = False) -> Union[List[Dict[str, Any]], np.ndarray]:
     """The episodes of a run folder, in run order: a list of dicts (one results.jsonl line each), or with
     as_array=True a numpy structured array of the fields every episode has that are numbers, booleans or
-    strings (lists and nested objects left out)."""
+    strings (lists and nested objects left out). Raises FileNotFoundError when the folder has no
+    results.jsonl."""
     path = os.path.join(os.fspath(folder), "results.jsonl")
     if not os.path.exists(path):
         raise FileNotFoundError(f"{path}: no results.jsonl; is {folder} a vsgrasp run folder?")
@@ -19,7 +25,7 @@ def load_results(folder, as_array=False):
         return episodes
     if not episodes:
         return np.zeros(0)
-    fields = []
+    fields: List[Tuple[str, Any]] = []
     for key, value in episodes[0].items():
         if not all(key in e for e in episodes):
             continue
@@ -40,13 +46,13 @@ def load_results(folder, as_array=False):
     return out
 
 
-def load_summary(folder):
+def load_summary(folder: PathLike) -> Dict[str, Any]:
     """summary.json of a run folder as a dict."""
     with open(os.path.join(os.fspath(folder), "summary.json")) as f:
         return json.load(f)
 
 
-def load_trajectory(folder, episode=0):
+def load_trajectory(folder: PathLike, episode: int = 0) -> np.ndarray:
     """episode_NNNN/trajectory.csv as a numpy structured array (one field per column)."""
     path = os.path.join(os.fspath(folder), f"episode_{episode:04d}", "trajectory.csv")
     return np.genfromtxt(path, delimiter=",", names=True, dtype=None, encoding="utf-8")

@@ -3,8 +3,11 @@
 // (docs/api.md).
 //
 //   controllers   register_servo_law / register_controller / register_action_controller
-//                 (runs/api/user_controllers.h), then run_cli(argc, argv) for the whole command line with
-//                 `--controller NAME`, or run_batch(RunRequest) for one batch from code
+//                 (runs/api/user_controllers.h), then run_batch(RunRequest) for one batch from code, or
+//                 run_cli(argc, argv) (runs/cli/cli_main.h, a header of its own) for the whole command line
+//                 with `--controller NAME`
+//   batches       RunRequest, run_batch, check_run_request (runs/study/run_batch.h), merge_shards
+//                 (runs/study/merge_shards.h), TrainRequest and train (runs/study/training.h)
 //   interfaces    control::ServoLaw and control::IbvsOutput (control/servo_law.h), EpisodeController and
 //                 ControlCommand (runs/controllers/episode_controller.h), control::ControllerInput
 //   stepping      Env: one camera frame per step, Gymnasium-style (runs/api/env.h)
@@ -17,13 +20,16 @@
 #include "runs/api/action_controller.h"
 #include "runs/api/env.h"
 #include "runs/api/user_controllers.h"
-#include "runs/cli/cli_main.h"
-#include "runs/cli/run_request.h"
 #include "runs/controllers/episode_controller.h"
+#include "runs/study/merge_shards.h"
+#include "runs/study/run_batch.h"
+#include "runs/study/training.h"
 
 namespace vsgrasp {
 
 using runs::Action;
+using runs::BatchResult;
+using runs::check_run_request;
 using runs::ControlCommand;
 using runs::ControllerContext;
 using runs::ControllerError;
@@ -32,11 +38,14 @@ using runs::Env;
 using runs::EnvConfig;
 using runs::EnvStep;
 using runs::EpisodeController;
+using runs::merge_shards;
 using runs::register_action_controller;
 using runs::register_controller;
 using runs::register_servo_law;
 using runs::run_batch;
-using runs::run_cli;
 using runs::RunRequest;
+using runs::train;
+using runs::TrainRequest;
+using runs::TrainResult;
 
 }  // namespace vsgrasp

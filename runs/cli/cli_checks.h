@@ -1,14 +1,11 @@
 // CLI11 validators shared by the subcommands.
 #pragma once
 
-#include <sys/stat.h>
-#include <unistd.h>
-
 #include <CLI/CLI.hpp>
-#include <cerrno>
 #include <cmath>
-#include <cstring>
 #include <string>
+
+#include "runs/study/run_request.h"
 
 namespace vsgrasp::runs {
 
@@ -29,20 +26,6 @@ inline const CLI::Validator kFiniteNumber(
 inline const CLI::Validator kNonEmpty(
     [](std::string& text) -> std::string { return text.empty() ? "an empty value is not allowed here" : ""; },
     "NONEMPTY");
-
-/// Why `path` cannot be an input file ("" when it is a readable regular file). A folder, a FIFO (which would
-/// block the read until someone writes it), a device or a socket is refused, so is a pipe such as
-/// `<(cat x.yaml)`: input files are read more than once (content, then its hash).
-inline std::string input_file_problem(const std::string& path) {
-  struct stat st {};
-  if (::stat(path.c_str(), &st) != 0)
-    return "'" + path + "': not found (cannot open it: " + std::strerror(errno) + ")";
-  if (S_ISDIR(st.st_mode)) return "'" + path + "' is a folder, not a file";
-  if (!S_ISREG(st.st_mode))
-    return "'" + path + "' is not a regular file (a FIFO, pipe, device or socket): give a file";
-  if (::access(path.c_str(), R_OK) != 0) return "'" + path + "': cannot read it: " + std::strerror(errno);
-  return "";
-}
 
 /// An input file (scenario, weights, URDF, learning curve, rules): see input_file_problem().
 inline const CLI::Validator kInputFile([](std::string& path) { return input_file_problem(path); }, "FILE");

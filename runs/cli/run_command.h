@@ -1,11 +1,11 @@
 // `vsgrasp run`: runs a batch of episodes (over --jobs worker processes, one --shard of a run, or the
 // rest of an interrupted run with --resume) and writes manifest.json, results.jsonl, summary.json,
-// timing.json and the per-episode logs. `vsgrasp sweep` runs one batch per point through run_batch.
+// timing.json and the per-episode logs (runs/study/run_batch.h). `vsgrasp sweep` shares its flags.
 #pragma once
 
 #include <CLI/CLI.hpp>
 
-#include "runs/cli/run_request.h"
+#include "runs/study/run_request.h"
 
 namespace vsgrasp::runs {
 

@@ -21,6 +21,7 @@
 #include "runs/report/line_chart.h"
 #include "runs/scenario/scenario_error.h"
 #include "runs/scenario/scenario_overrides.h"
+#include "runs/study/run_batch.h"
 
 namespace vsgrasp::runs {
 namespace fs = std::filesystem;
@@ -138,11 +139,8 @@ void write_outputs(const SweepArgs& a, const std::string& key, const std::vector
                         std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
 }
 
-void sweep(const SweepArgs& a) {
-  std::vector<std::string> fixed, values;
-  ScenarioOverride swept;
-  split_sets(a, fixed, swept, values);
-  const auto controllers = split_list(a.controllers);
+/// The controllers of the sweep exist, and the learner flags have a point they act on.
+void check_controllers(const SweepArgs& a, const std::vector<std::string>& controllers) {
   check_list(controllers, "--controllers " + a.controllers);
   bool any_learner = false;
   for (const auto& c : controllers) {
@@ -156,7 +154,10 @@ void sweep(const SweepArgs& a) {
   if (learner_flags && !any_learner)
     throw ScenarioError("sweep: --weights, --freeze and --rule apply to the " + kinds_taking_learner_flags() +
                         " points only, and --controllers " + a.controllers + " has none");
-  const fs::path out = output_folder_path(a.out, "--out");
+}
+
+/// --out is new, or a sweep folder of this very sweep (continued with --resume or replaced).
+void check_sweep_folder(const SweepArgs& a, const fs::path& out, const Json& definition) {
   if (fs::exists(out) && !fs::is_directory(out))
     throw ScenarioError("sweep: --out " + a.out + " exists and is not a folder");
   if (fs::exists(out) && !a.resume && !a.run.overwrite)
@@ -168,7 +169,6 @@ void sweep(const SweepArgs& a) {
         "sweep: --out " + a.out +
         " is not a vsgrasp sweep folder (no sweep.json): vsgrasp writes a sweep only into a new "
         "folder or one of its own sweeps; choose another --out");
-  const Json definition = {{"key", swept.key}, {"values", values}, {"controllers", controllers}};
   if (fs::exists(out / "sweep.json")) {  // our folder, but is it this sweep?
     Json theirs = Json::parse(std::ifstream(out / "sweep.json"), nullptr, false);
     if (!theirs.is_discarded()) theirs.erase("command_line");
@@ -178,11 +178,20 @@ void sweep(const SweepArgs& a) {
                           "; this command: " + definition.dump() +
                           "): its results would be mixed or replaced; choose another --out");
   }
-  const Shard shard = a.shard.empty() ? shard_from_environment() : parse_shard(a.shard);
-  // every point is checked as its run would check it (scenario, flags, weights, folder) before the first
-  // one runs; two values that give one scenario are the same point
+}
+
+/// The sweep's points, controller by controller, value by value.
+struct SweepPlan {
   std::vector<Point> points;
   std::vector<RunRequest> requests;
+};
+
+/// Every point is checked as its run would check it (scenario, flags, weights, and the folder of the points
+/// this shard runs) before the first one runs; two values that give one scenario are the same point.
+SweepPlan plan_points(const SweepArgs& a, const std::vector<std::string>& fixed,
+                      const ScenarioOverride& swept, const std::vector<std::string>& values,
+                      const std::vector<std::string>& controllers, const fs::path& out, const Shard& shard) {
+  SweepPlan plan;
   std::map<std::string, std::string> value_of_hash;  // controller + scenario hash -> the value giving it
   for (const auto& c : controllers) {
     for (const auto& v : values) {
@@ -196,7 +205,7 @@ void sweep(const SweepArgs& a) {
       r.out_dir = p.dir;
       r.resume_dir = a.resume ? p.dir : "";
       r.shard = "0/1";
-      const std::size_t index = points.size();
+      const std::size_t index = plan.points.size();
       const bool ours =
           index % static_cast<std::size_t>(shard.count) == static_cast<std::size_t>(shard.index);
       const std::string hash = check_run_request(r, ours);
@@ -204,10 +213,24 @@ void sweep(const SweepArgs& a) {
       if (!fresh)
         throw ScenarioError("sweep: --set " + swept.key + "=" + swept.value + ": '" + it->second + "' and '" +
                             v + "' give the same scenario (one point twice)");
-      points.push_back(p);
-      requests.push_back(r);
+      plan.points.push_back(p);
+      plan.requests.push_back(r);
     }
   }
+  return plan;
+}
+
+void sweep(const SweepArgs& a) {
+  std::vector<std::string> fixed, values;
+  ScenarioOverride swept;
+  split_sets(a, fixed, swept, values);
+  const auto controllers = split_list(a.controllers);
+  check_controllers(a, controllers);
+  const fs::path out = output_folder_path(a.out, "--out");
+  const Json definition = {{"key", swept.key}, {"values", values}, {"controllers", controllers}};
+  check_sweep_folder(a, out, definition);
+  const Shard shard = a.shard.empty() ? shard_from_environment() : parse_shard(a.shard);
+  const SweepPlan plan = plan_points(a, fixed, swept, values, controllers, out, shard);
   std::error_code ec;
   fs::create_directories(out, ec);
   if (ec)
@@ -218,11 +241,11 @@ void sweep(const SweepArgs& a) {
     marker.update(definition);
     write_file_atomically(out / "sweep.json", marker.dump(2) + "\n");
   }
+  const std::vector<Point>& points = plan.points;
   for (std::size_t k = static_cast<std::size_t>(shard.index); k < points.size(); k += shard.count) {
-    const Point& p = points[k];
-    std::cerr << "vsgrasp sweep: point " << k + 1 << "/" << points.size() << ": --controller " << p.controller
-              << " --set " << swept.key << "=" << p.value << "\n";
-    run_batch(requests[k]);
+    std::cerr << "vsgrasp sweep: point " << k + 1 << "/" << points.size() << ": --controller "
+              << points[k].controller << " --set " << swept.key << "=" << points[k].value << "\n";
+    run_batch(plan.requests[k]);
   }
   std::size_t complete = 0;
   for (const auto& p : points) complete += fs::exists(fs::path(p.dir) / "summary.json");

@@ -30,7 +30,7 @@ control::ServoCommand FirlServo::command(const control::IbvsOutput& ibvs, double
     x_(2 * k + 1) = d.y();
     if (settings_.velocity_inputs) {
       const Eigen::Vector2d v =
-          (ibvs.target_velocity_pxps[i] - ibvs.reference_velocity_pxps[i]) / settings_.velocity_scale_pxps;
+          (ibvs.feature_velocity_pxps[i] - ibvs.reference_velocity_pxps[i]) / settings_.velocity_scale_pxps;
       x_(2 * control::kNumCorners + 2 * k) = v.x();
       x_(2 * control::kNumCorners + 2 * k + 1) = v.y();
     }

@@ -1,7 +1,7 @@
 // Two shard folders as `vsgrasp merge OUT SHARD0 SHARD1` reads them: each one's manifest.json and
 // results.jsonl (parts 1–2 and 3–4 of the input; summary.json and the episode folders 0–3 are there), then
 // the merged run folder written from them. The seed is shards 0/2 and 1/2 of a real 4-episode run.
-#include "runs/cli/merge_command.h"
+#include "runs/study/merge_shards.h"
 #include "tests/fuzz/fuzz_support.h"
 
 using namespace vsgrasp;

@@ -49,7 +49,7 @@ control::IbvsOutput frame(const std::array<int, 4>& perm, double offset_px) {
     o.features_px[i] = ref[k] + offset_px * err[k];
     o.used[i] = true;
     o.reference_order[k] = i;
-    o.target_velocity_pxps[i] = Eigen::Vector2d(10.0 * k, -5.0);  // the cube's image motion, per s* corner
+    o.feature_velocity_pxps[i] = Eigen::Vector2d(10.0 * k, -5.0);  // the cube's image motion, per s* corner
     o.reference_velocity_pxps[i] = Eigen::Vector2d(2.0, 1.0 * k);
     sum += (offset_px * err[k]).norm();
   }
@@ -74,7 +74,7 @@ TEST(FirlServo, VelocityInputsFollowTheReferenceOrderAndReachTheNetOnlyWhenAsked
   FirlServoSettings with_velocity;
   with_velocity.velocity_inputs = true;
   const auto faster = [](control::IbvsOutput o) {
-    for (auto& v : o.target_velocity_pxps) v *= 3.0;
+    for (auto& v : o.feature_velocity_pxps) v *= 3.0;
     return o;
   };
   {  // 16 inputs: the detector order does not matter, the velocities do

@@ -1,4 +1,4 @@
-#include "runs/cli/held_out_evaluation.h"
+#include "runs/study/held_out_evaluation.h"
 
 #include <cmath>
 

@@ -1,4 +1,4 @@
-"""vsgrasp.run with Python controllers: the same run folder as the program, errors as outcomes, --jobs."""
+"""vsgrasp.run and vsgrasp.train: typed keywords, the same run folder as the program, Python controllers,\nerrors as outcomes, jobs."""
 
 import filecmp
 import json
@@ -79,13 +79,13 @@ def test_a_failing_servo_law_ends_the_episode_with_a_named_outcome(paper, tmp_pa
 
 
 def test_a_full_python_controller_runs_to_the_judge(paper, tmp_path):
-    summary = vsgrasp.run(paper, controller=Still, episodes=1, seed=2, out=tmp_path / "o", quiet=True,
-                          set=["episode_timeout_s=2"])
-    assert summary["outcomes"] == {"timeout": 1}
+    result = vsgrasp.run(paper, controller=Still, episodes=1, seed=2, out=tmp_path / "o", quiet=True,
+                         sets=["episode_timeout_s=2"])
+    assert result.summary["outcomes"] == {"timeout": 1}
 
 
 def test_bad_flags_and_names_are_value_errors(paper, tmp_path):
-    with pytest.raises(ValueError, match="--episodes"):
+    with pytest.raises(ValueError, match="episodes = 0: must be from 1 to 100000"):
         vsgrasp.run(paper, controller="ibvs", episodes=0, out=tmp_path / "o")
     with pytest.raises(ValueError, match="shipped controller"):
         class Clash(vsgrasp.ServoLaw):
@@ -98,9 +98,36 @@ def test_bad_flags_and_names_are_value_errors(paper, tmp_path):
         vsgrasp.run(paper, controller=object(), episodes=1, out=tmp_path / "o")
 
 
+def test_an_unknown_keyword_or_a_wrong_type_is_a_type_error_naming_it(paper, tmp_path):
+    with pytest.raises(TypeError, match=r"run\(\): got an unexpected keyword argument 'bogus'; it takes: "
+                                        r"scenario, controller, episodes, seed, out, jobs, sets, .*freeze"):
+        vsgrasp.run(paper, controller="ibvs", episodes=2, seed=3, jobs=2, bogus=1)
+    with pytest.raises(TypeError, match=r"run\(\): episodes must be int, not str \('2'\)"):
+        vsgrasp.run(paper, episodes="2", out=tmp_path / "o")
+    with pytest.raises(TypeError, match=r"run\(\): quiet must be bool, not int"):
+        vsgrasp.run(paper, quiet=1, out=tmp_path / "o")
+    with pytest.raises(TypeError, match=r"run\(\): sets must be a list of str"):
+        vsgrasp.run(paper, sets="motion.speed_mps=0.02", out=tmp_path / "o")
+    with pytest.raises(ValueError, match=r"seed = -1: a seed is a whole number"):
+        vsgrasp.run(paper, seed=-1, out=tmp_path / "o")
+    with pytest.raises(TypeError, match=r"train\(\): got an unexpected keyword argument 'epochs'; it takes: "):
+        vsgrasp.train(paper, epochs=3)
+    assert not (tmp_path / "o").exists()
+
+
+def test_a_typed_run_writes_what_the_program_writes(paper, tmp_path):
+    subprocess.run([CLI, "run", "--controller", "ibvs", "--scenario", paper, "--episodes", "2", "--seed", "3",
+                    "--jobs", "2", "--out", str(tmp_path / "cli"), "--quiet"], check=True, capture_output=True)
+    result = vsgrasp.run(paper, controller="ibvs", episodes=2, seed=3, jobs=2, out=tmp_path / "py", quiet=True)
+    assert (tmp_path / "cli" / "results.jsonl").read_bytes() == (tmp_path / "py" / "results.jsonl").read_bytes()
+    assert result.folder == tmp_path / "py" and isinstance(result, vsgrasp.RunResult)
+    assert result.results == vsgrasp.load_results(tmp_path / "py")
+    assert result.summary == vsgrasp.load_summary(tmp_path / "py") and result.episodes == 2
+
+
 def test_load_results_as_array(paper, tmp_path):
     vsgrasp.run(paper, controller="still", episodes=2, seed=1, out=tmp_path / "o", quiet=True,
-                set=["episode_timeout_s=1"])
+                sets=["episode_timeout_s=1"])
     rows = vsgrasp.load_results(tmp_path / "o", as_array=True)
     assert rows.shape == (2,) and list(rows["episode"]) == [0, 1]
     assert rows["outcome"].dtype.kind == "U" and not rows["success"].any()
@@ -112,8 +139,17 @@ def test_load_results_as_array(paper, tmp_path):
 def test_python_servo_law_under_jobs_gives_the_same_results(paper, tmp_path):
     one = vsgrasp.run(paper, controller=ShippedIbvs, episodes=3, seed=5, out=tmp_path / "j1", quiet=True)
     two = vsgrasp.run(paper, controller=ShippedIbvs, episodes=3, seed=5, out=tmp_path / "j2", jobs=2, quiet=True)
-    assert one["successes"] == two["successes"] == 3
+    assert one.successes == two.successes == 3
     assert (tmp_path / "j1" / "results.jsonl").read_bytes() == (tmp_path / "j2" / "results.jsonl").read_bytes()
+
+
+@pytest.mark.slow
+def test_a_typed_training_writes_its_weights(paper, tmp_path):
+    result = vsgrasp.train(paper, rule="srv", episodes=1, seed=4, out=tmp_path / "t")
+    assert isinstance(result, vsgrasp.TrainResult) and result.folder == tmp_path / "t"
+    assert result.weights.is_file() and result.summary["identity"]["episodes"] == 1
+    again = vsgrasp.train(paper, rule="srv", episodes=1, seed=4, out=tmp_path / "t", resume=True)  # complete
+    assert again.summary == result.summary
 
 
 @pytest.mark.slow

@@ -32,6 +32,24 @@ def test_reset_step_follow_gymnasium(paper):
         assert not any("cube" in k or "true" in k for k in obs)
 
 
+def test_np_random_and_unwrapped_as_gymnasium_has_them(paper):
+    with vsgrasp.Env(paper) as env:
+        assert env.unwrapped is env
+        env.reset(seed=7)
+        a = env.np_random.uniform(size=3)
+        env.reset(seed=7)
+        assert np.array_equal(a, env.np_random.uniform(size=3))  # reset(seed=S) seeds it
+        assert isinstance(env.np_random, np.random.Generator)
+    assert all(f.__doc__ for f in (vsgrasp.Env.reset, vsgrasp.Env.step, vsgrasp.Env.render, vsgrasp.Env.close,
+                                   vsgrasp.run, vsgrasp.train, vsgrasp.load_results))
+
+
+def test_the_package_ships_its_type_hints():
+    import pathlib
+    package = pathlib.Path(vsgrasp.__file__).parent
+    assert (package / "py.typed").is_file() and (package / "_vsgrasp.pyi").is_file()
+
+
 def test_same_seed_same_observations(paper):
     with vsgrasp.Env(paper) as env:
         a = rollout(env, 7, 30)
