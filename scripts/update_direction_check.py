@@ -71,7 +71,7 @@ def closed_loop_error(weights, out, a):
     return total / frames if frames else float("nan")
 
 
-def main():
+def parse_args():
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("base")
     p.add_argument("out")
@@ -80,19 +80,25 @@ def main():
     p.add_argument("--learn-seed", type=int, default=7200, help="the update episode's draw and noise")
     p.add_argument("--random", type=int, default=12)
     p.add_argument("--eps", type=float, default=0.05)
-    a = p.parse_args()
-    os.makedirs(a.out, exist_ok=True)
-    if a.base == "untrained":
-        header, w, _ = read_weights(os.path.join(ROOT, "assets", "firl", "srv.weights"))
-        draw = random.Random(a.seed + 1)
-        outputs = int(next(l for l in header if l.startswith("n_outputs ")).split()[1])
-        w = [[0.0 if r < outputs else draw.gauss(0, 0.1) for _ in row] for r, row in enumerate(w)]
-        header = [("step_count 0" if l.startswith("step_count ") else
-                   "baseline 0x0.0p+0" if l.startswith("baseline ") else l) for l in header]
-    else:
+    return p.parse_args()
+
+
+def base_weights(a):
+    """The base net W: a weights file, or 'untrained' (srv.weights' shape, small random hidden rows)."""
+    if a.base != "untrained":
         header, w, _ = read_weights(a.base)
-    base = flat(w)
-    n = len(base)
+        return header, w
+    header, w, _ = read_weights(os.path.join(ROOT, "assets", "firl", "srv.weights"))
+    draw = random.Random(a.seed + 1)
+    outputs = int(next(l for l in header if l.startswith("n_outputs ")).split()[1])
+    w = [[0.0 if r < outputs else draw.gauss(0, 0.1) for _ in row] for r, row in enumerate(w)]
+    header = [("step_count 0" if l.startswith("step_count ") else
+               "baseline 0x0.0p+0" if l.startswith("baseline ") else l) for l in header]
+    return header, w
+
+
+def update_directions(a, header, w, base):
+    """Each rule's one-episode update d = W1 - W, and a.random random directions."""
     directions = {}
     for rule in ("srv", "paper"):
         init = os.path.join(a.out, f"base_{rule}.weights")
@@ -104,8 +110,29 @@ def main():
         directions[rule] = [x - y for x, y in zip(flat(w1), base)]
     rng = random.Random(a.seed)
     for k in range(a.random):
-        v = [rng.gauss(0, 1) for _ in range(n)]
-        directions[f"random_{k}"] = v
+        directions[f"random_{k}"] = [rng.gauss(0, 1) for _ in range(len(base))]
+    return directions
+
+
+def print_table(j0, grad_norm, g_random, rows):
+    print(f"J(W) = {j0:.3f} px over the frozen net's servoing frames; |grad J| ~ {grad_norm:.3g} px per unit "
+          f"weight norm (from {len(g_random)} random directions, |g| median "
+          f"{sorted(abs(g) for g in g_random)[len(g_random) // 2]:.3g})")
+    print("| update | norm of d | dJ/d(step along d), px per unit | cosine with -grad J | J after the update |")
+    print("|---|---|---|---|---|")
+    for rule in ("srv", "paper"):
+        r = rows[rule]
+        print(f"| {rule} | {r['norm']:.3g} | {r['g']:.3g} | {r['cos_with_minus_grad']:.3f} | "
+              f"{r['j_after_update']:.3f} px |")
+
+
+def main():
+    a = parse_args()
+    os.makedirs(a.out, exist_ok=True)
+    header, w = base_weights(a)
+    base = flat(w)
+    n = len(base)
+    directions = update_directions(a, header, w, base)
 
     def j_at(v, name):
         path = os.path.join(a.out, name + ".weights")
@@ -131,16 +158,7 @@ def main():
         rows[rule]["cos_with_minus_grad"] = -rows[rule]["g"] / grad_norm if grad_norm > 0 else float("nan")
     with open(os.path.join(a.out, "update_direction.json"), "w") as f:
         json.dump(result, f, indent=2)
-    print(f"J(W) = {j0:.3f} px over the frozen net's servoing frames; |grad J| ~ {grad_norm:.3g} px per unit "
-          f"weight norm (from {len(g_random)} random directions, |g| median "
-          f"{sorted(abs(g) for g in g_random)[len(g_random) // 2]:.3g})")
-    print("| update | norm of d | dJ/d(step along d), px per unit | cosine with -grad J | J after the update |")
-    print("|---|---|---|---|---|")
-    for rule in ("srv", "paper"):
-        r = rows[rule]
-        print(f"| {rule} | {r['norm']:.3g} | {r['g']:.3g} | {r['cos_with_minus_grad']:.3f} | "
-              f"{r['j_after_update']:.3f} px |")
-
+    print_table(j0, grad_norm, g_random, rows)
 
 if __name__ == "__main__":
     main()

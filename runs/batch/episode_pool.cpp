@@ -138,34 +138,40 @@ void EpisodePool::start_children(const EpisodeJob& job, int jobs) {
   }
   ::signal(SIGPIPE, SIG_IGN);  // a dead worker shows as EPIPE / EOF, not as a killed parent
   const pid_t parent = ::getpid();
-  for (int w = 0; w < jobs; ++w) {
-    int down[2], up[2];
-    if (::pipe(down) != 0 || ::pipe(up) != 0)
-      throw std::runtime_error(std::string("cannot create worker pipes: ") + std::strerror(errno));
-    std::cout.flush();
-    std::cerr.flush();
-    std::fflush(nullptr);
-    const ForkHooks& hooks = fork_hooks();
-    if (hooks.before) hooks.before();
-    const pid_t pid = ::fork();
-    if (pid != 0 && hooks.in_parent) hooks.in_parent();
-    if (pid < 0) throw std::runtime_error(std::string("cannot fork a worker: ") + std::strerror(errno));
-    if (pid == 0) {
-      if (hooks.in_child) hooks.in_child();
-      ::prctl(PR_SET_PDEATHSIG, SIGKILL);  // a killed run takes its workers with it
-      if (::getppid() != parent) std::_Exit(1);
-      for (const Child& c : children_) {
-        ::close(c.to_child);
-        ::close(c.from_child);
-      }
-      ::close(down[1]);
-      ::close(up[0]);
-      worker_main(job, down[0], up[1]);
+  for (int w = 0; w < jobs; ++w) fork_worker(job, parent);
+  keep_started_workers();
+}
+
+void EpisodePool::fork_worker(const EpisodeJob& job, pid_t parent) {
+  int down[2], up[2];
+  if (::pipe(down) != 0 || ::pipe(up) != 0)
+    throw std::runtime_error(std::string("cannot create worker pipes: ") + std::strerror(errno));
+  std::cout.flush();
+  std::cerr.flush();
+  std::fflush(nullptr);
+  const ForkHooks& hooks = fork_hooks();
+  if (hooks.before) hooks.before();
+  const pid_t pid = ::fork();
+  if (pid != 0 && hooks.in_parent) hooks.in_parent();
+  if (pid < 0) throw std::runtime_error(std::string("cannot fork a worker: ") + std::strerror(errno));
+  if (pid == 0) {
+    if (hooks.in_child) hooks.in_child();
+    ::prctl(PR_SET_PDEATHSIG, SIGKILL);  // a killed run takes its workers with it
+    if (::getppid() != parent) std::_Exit(1);
+    for (const Child& c : children_) {
+      ::close(c.to_child);
+      ::close(c.from_child);
     }
-    ::close(down[0]);
-    ::close(up[1]);
-    children_.push_back({pid, down[1], up[0], "", -1});
+    ::close(down[1]);
+    ::close(up[0]);
+    worker_main(job, down[0], up[1]);
   }
+  ::close(down[0]);
+  ::close(up[1]);
+  children_.push_back({pid, down[1], up[0], "", -1});
+}
+
+void EpisodePool::keep_started_workers() {
   // a worker that cannot start (its EGL context, say) leaves the run to the others: results do not
   // depend on the number of workers; bad input fails every worker alike and stops the run
   std::vector<Child> started;

@@ -87,6 +87,8 @@ class EpisodePool {
     int busy_with = -1;  // the episode it is running, -1: idle
   };
   void start_children(const EpisodeJob& job, int jobs);
+  void fork_worker(const EpisodeJob& job, pid_t parent);  // one worker process and its two pipes
+  void keep_started_workers();  // waits for each worker's hello; drops those that could not start
   nlohmann::ordered_json receive(Child& child);  // the next message; throws on EOF
   void stop(bool kill_them);
   static void close_child(Child& child);  // closes its pipes and waits for it

@@ -118,6 +118,36 @@ void write_figure(const std::vector<LearningSample>& samples, const fs::path& fi
   write_png_atomically(png, panels);
 }
 
+/// summary.json of the servo run: provenance, the protocol, the weights and the step figures.
+nlohmann::ordered_json fig6_summary(const Fig6EpisodeArgs& args, const Scenario& scenario,
+                                    const RunOptions& options, const std::string& weights,
+                                    const EpisodeResult& r, const std::vector<LearningSample>& samples,
+                                    const StepFigures& f) {
+  const auto number = [](double v) {
+    return std::isnan(v) ? nlohmann::ordered_json() : nlohmann::ordered_json(v);
+  };
+  nlohmann::ordered_json summary;
+  summary["command"] = remembered_command_line();
+  summary["commit"] = source_commit();
+  summary["scenario"] = scenario.name;
+  summary["scenario_resolved_hash"] = scenario_hash(scenario);
+  summary["protocol_sets"] = kPaperProtocol;
+  summary["sets"] = args.sets;
+  summary["rule"] = firl_rule(scenario, options);
+  summary["weights"] = weights;
+  summary["seed"] = args.seed;
+  summary["outcome"] = to_string(r.outcome);
+  summary["learning_steps"] = samples.size();
+  summary["first_e_px"] = number(f.first_e);
+  summary["min_e_px"] = number(f.min_e);
+  summary["final_e_px"] = number(f.final_e);
+  summary["first_step_at_or_below_3px"] =
+      f.first_below_3px < 0 ? nlohmann::ordered_json() : nlohmann::ordered_json(f.first_below_3px);
+  summary["first_time_at_or_below_3px_s"] = number(f.first_below_3px_s);
+  summary["episode"] = to_json(r);
+  return summary;
+}
+
 void run_fig6_episode(const Fig6EpisodeArgs& args) {
   std::vector<ScenarioOverride> overrides;
   for (const auto& s : kPaperProtocol) overrides.push_back(parse_override(s));
@@ -162,28 +192,7 @@ void run_fig6_episode(const Fig6EpisodeArgs& args) {
                    fs::path(weights).filename().string() + ", learning on, " + scenario.name + ", seed " +
                    std::to_string(args.seed) + ", a step every " + ts + " s");
   const StepFigures f = step_figures(samples);
-  const auto number = [](double v) {
-    return std::isnan(v) ? nlohmann::ordered_json() : nlohmann::ordered_json(v);
-  };
-  nlohmann::ordered_json summary;
-  summary["command"] = remembered_command_line();
-  summary["commit"] = source_commit();
-  summary["scenario"] = scenario.name;
-  summary["scenario_resolved_hash"] = scenario_hash(scenario);
-  summary["protocol_sets"] = kPaperProtocol;
-  summary["sets"] = args.sets;
-  summary["rule"] = firl_rule(scenario, options);
-  summary["weights"] = weights;
-  summary["seed"] = args.seed;
-  summary["outcome"] = to_string(r.outcome);
-  summary["learning_steps"] = samples.size();
-  summary["first_e_px"] = number(f.first_e);
-  summary["min_e_px"] = number(f.min_e);
-  summary["final_e_px"] = number(f.final_e);
-  summary["first_step_at_or_below_3px"] =
-      f.first_below_3px < 0 ? nlohmann::ordered_json() : nlohmann::ordered_json(f.first_below_3px);
-  summary["first_time_at_or_below_3px_s"] = number(f.first_below_3px_s);
-  summary["episode"] = to_json(r);
+  const nlohmann::ordered_json summary = fig6_summary(args, scenario, options, weights, r, samples, f);
   write_file_atomically(dir / "summary.json", summary.dump(2) + "\n");
   folder.commit();
   std::cerr << "vsgrasp fig6-episode: " << samples.size() << " learning steps, e " << f.first_e

@@ -46,7 +46,20 @@ class OracleController {
   static constexpr double kLiftSpeed_mps = kGraspLiftSpeedMps;
 
  private:
+  /// What one frame's targets are computed from: the time, the true cube, the TCP, the two heights.
+  struct Sight {
+    double t = 0;
+    Eigen::Vector3d cube, tcp;
+    Eigen::Vector2d cube_xy_ahead;  // the cube kLead_s ahead
+    double grasp_z = 0, approach_z = 0;
+  };
   void enter(GraspPhase phase, double t);
+  // each phase's TCP target on this frame; each may move on to the next phase
+  Eigen::Vector3d approach(const Sight& s);
+  Eigen::Vector3d descend(const Sight& s, const OracleObservation& obs, double dt_s);
+  Eigen::Vector3d close(const Sight& s, const OracleObservation& obs);
+  Eigen::Vector3d lift(const Sight& s, double dt_s);
+  Eigen::Vector3d hold(const Sight& s);
 
   const control::ArmKinematics& arm_;
   control::TopDownIk ik_;

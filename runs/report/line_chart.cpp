@@ -30,14 +30,16 @@ void put(cv::Mat& img, const std::string& text, cv::Point at, double scale = 0.4
   cv::putText(img, text, at, cv::FONT_HERSHEY_SIMPLEX, scale, colour, 1, cv::LINE_AA);
 }
 
-}  // namespace
+/// The data ranges mapped onto the plot rectangle.
+struct Axes {
+  cv::Rect plot;
+  double x0 = 0, x1 = 1, y0 = 0, y1 = 1;
+  double px(double x) const { return plot.x + (x - x0) / (x1 - x0) * plot.width; }
+  double py(double y) const { return plot.y + plot.height - (y - y0) / (y1 - y0) * plot.height; }
+};
 
-cv::Mat draw_line_chart(const ChartSpec& spec, const std::vector<Series>& series,
-                        const std::vector<Band>& bands) {
-  cv::Mat img(spec.height, spec.width, CV_8UC3, cv::Scalar(255, 255, 255));
-  const int left = 70, right = 20, top = 50, bottom = 45;
-  const cv::Rect plot(left, top, spec.width - left - right, spec.height - top - bottom);
-
+/// x over every series' points, y over values and error bars, from 0 up, with a little room above.
+Axes fit_axes(const cv::Rect& plot, const std::vector<Series>& series) {
   double x0 = std::numeric_limits<double>::infinity(), x1 = -x0, y0 = x0, y1 = -x0;
   for (const auto& s : series) {
     for (size_t i = 0; i < s.x.size(); ++i) {
@@ -61,46 +63,62 @@ cv::Mat draw_line_chart(const ChartSpec& spec, const std::vector<Series>& series
   y0 = std::min(y0, 0.0);
   if (y1 <= y0) y1 = y0 + 1;
   y1 += 0.05 * (y1 - y0);
-  const auto px = [&](double x) { return plot.x + (x - x0) / (x1 - x0) * plot.width; };
-  const auto py = [&](double y) { return plot.y + plot.height - (y - y0) / (y1 - y0) * plot.height; };
+  return {plot, x0, x1, y0, y1};
+}
 
-  // bands (phases), labelled at their top
+/// Bands (phases), labelled at their top; the grid with its ticks; the frame.
+void draw_background(cv::Mat& img, const Axes& a, const std::vector<Band>& bands) {
+  const cv::Rect& plot = a.plot;
   for (const auto& b : bands) {
-    const int a = static_cast<int>(px(std::max(b.x0, x0))), e = static_cast<int>(px(std::min(b.x1, x1)));
-    if (e <= a) continue;
-    cv::rectangle(img, cv::Rect(a, plot.y, e - a, plot.height), b.bgr, cv::FILLED);
-    if (e - a > 40) put(img, b.label, cv::Point(a + 3, plot.y + 14), 0.4, cv::Scalar(110, 110, 110));
+    const int l = static_cast<int>(a.px(std::max(b.x0, a.x0))),
+              r = static_cast<int>(a.px(std::min(b.x1, a.x1)));
+    if (r <= l) continue;
+    cv::rectangle(img, cv::Rect(l, plot.y, r - l, plot.height), b.bgr, cv::FILLED);
+    if (r - l > 40) put(img, b.label, cv::Point(l + 3, plot.y + 14), 0.4, cv::Scalar(110, 110, 110));
   }
-  // grid and ticks
-  const double xs = tick_step(x1 - x0, 10), ys = tick_step(y1 - y0, 5);
-  for (double x = std::ceil(x0 / xs) * xs; x <= x1 + 1e-9; x += xs) {
-    const int u = static_cast<int>(px(x));
+  const double xs = tick_step(a.x1 - a.x0, 10), ys = tick_step(a.y1 - a.y0, 5);
+  for (double x = std::ceil(a.x0 / xs) * xs; x <= a.x1 + 1e-9; x += xs) {
+    const int u = static_cast<int>(a.px(x));
     cv::line(img, {u, plot.y}, {u, plot.y + plot.height}, cv::Scalar(215, 215, 215));
     put(img, format_tick(x), {u - 8, plot.y + plot.height + 16});
   }
-  for (double y = std::ceil(y0 / ys) * ys; y <= y1 + 1e-9; y += ys) {
-    const int v = static_cast<int>(py(y));
+  for (double y = std::ceil(a.y0 / ys) * ys; y <= a.y1 + 1e-9; y += ys) {
+    const int v = static_cast<int>(a.py(y));
     cv::line(img, {plot.x, v}, {plot.x + plot.width, v}, cv::Scalar(215, 215, 215));
     put(img, format_tick(y), {8, v + 4});
   }
   cv::rectangle(img, plot, cv::Scalar(90, 90, 90), 1);
-  // series
-  for (const auto& s : series) {
-    for (size_t i = 1; i < s.x.size(); ++i) {
-      if (!std::isfinite(s.y[i - 1]) || !std::isfinite(s.y[i])) continue;
-      cv::line(img, cv::Point2d(px(s.x[i - 1]), py(s.y[i - 1])), cv::Point2d(px(s.x[i]), py(s.y[i])), s.bgr,
-               2, cv::LINE_AA);
-    }
-    for (size_t i = 0; i < s.x.size(); ++i) {
-      const cv::Point2d at(px(s.x[i]), py(s.y[i]));
-      if (s.markers && std::isfinite(s.y[i])) cv::circle(img, at, 4, s.bgr, cv::FILLED, cv::LINE_AA);
-      if (i >= s.y_low.size() || i >= s.y_high.size()) continue;
-      const cv::Point2d lo(at.x, py(s.y_low[i])), hi(at.x, py(s.y_high[i]));
-      cv::line(img, lo, hi, s.bgr, 1, cv::LINE_AA);
-      cv::line(img, lo - cv::Point2d(5, 0), lo + cv::Point2d(5, 0), s.bgr, 1, cv::LINE_AA);
-      cv::line(img, hi - cv::Point2d(5, 0), hi + cv::Point2d(5, 0), s.bgr, 1, cv::LINE_AA);
-    }
+}
+
+/// A series' line, its markers and its error bars.
+void draw_series(cv::Mat& img, const Axes& a, const Series& s) {
+  for (size_t i = 1; i < s.x.size(); ++i) {
+    if (!std::isfinite(s.y[i - 1]) || !std::isfinite(s.y[i])) continue;
+    cv::line(img, cv::Point2d(a.px(s.x[i - 1]), a.py(s.y[i - 1])), cv::Point2d(a.px(s.x[i]), a.py(s.y[i])),
+             s.bgr, 2, cv::LINE_AA);
   }
+  for (size_t i = 0; i < s.x.size(); ++i) {
+    const cv::Point2d at(a.px(s.x[i]), a.py(s.y[i]));
+    if (s.markers && std::isfinite(s.y[i])) cv::circle(img, at, 4, s.bgr, cv::FILLED, cv::LINE_AA);
+    if (i >= s.y_low.size() || i >= s.y_high.size()) continue;
+    const cv::Point2d lo(at.x, a.py(s.y_low[i])), hi(at.x, a.py(s.y_high[i]));
+    cv::line(img, lo, hi, s.bgr, 1, cv::LINE_AA);
+    cv::line(img, lo - cv::Point2d(5, 0), lo + cv::Point2d(5, 0), s.bgr, 1, cv::LINE_AA);
+    cv::line(img, hi - cv::Point2d(5, 0), hi + cv::Point2d(5, 0), s.bgr, 1, cv::LINE_AA);
+  }
+}
+
+}  // namespace
+
+cv::Mat draw_line_chart(const ChartSpec& spec, const std::vector<Series>& series,
+                        const std::vector<Band>& bands) {
+  cv::Mat img(spec.height, spec.width, CV_8UC3, cv::Scalar(255, 255, 255));
+  const int left = 70, right = 20, top = 50, bottom = 45;
+  const Axes axes =
+      fit_axes(cv::Rect(left, top, spec.width - left - right, spec.height - top - bottom), series);
+  const cv::Rect& plot = axes.plot;
+  draw_background(img, axes, bands);
+  for (const auto& s : series) draw_series(img, axes, s);
   // labels and legend
   put(img, spec.title, {left, 20}, 0.55, cv::Scalar(0, 0, 0));
   put(img, spec.x_label, {plot.x + plot.width / 2 - 20, spec.height - 8});

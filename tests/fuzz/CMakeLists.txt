@@ -48,4 +48,4 @@ vsgrasp_fuzz_target(checkpoint LIBS vsgrasp_controllers SOURCES paper_learner.cp
 vsgrasp_fuzz_target(critic_fll LIBS vsgrasp_learning SEEDS ${assets}/critic)
 vsgrasp_fuzz_target(resume LIBS vsgrasp_batch)
 vsgrasp_fuzz_target(train_state LIBS vsgrasp_batch)
-vsgrasp_fuzz_target(merge LIBS vsgrasp_cli)
+vsgrasp_fuzz_target(merge LIBS vsgrasp_study)
