@@ -3,26 +3,20 @@
 
 #include <string>
 
+#include "common/enum_names.h"
+
 namespace vsgrasp::control {
 
 enum class GraspPhase { kApproach, kDescend, kClose, kLift, kHold, kDone };
 
-inline std::string to_string(GraspPhase phase) {
-  switch (phase) {
-    case GraspPhase::kApproach:
-      return "approach";
-    case GraspPhase::kDescend:
-      return "descend";
-    case GraspPhase::kClose:
-      return "close";
-    case GraspPhase::kLift:
-      return "lift";
-    case GraspPhase::kHold:
-      return "hold";
-    case GraspPhase::kDone:
-      return "done";
-  }
-  return "unknown";
-}
+inline constexpr EnumNames<GraspPhase, 6> kGraspPhaseNames{"grasp phase",
+                                                           {{{GraspPhase::kApproach, "approach"},
+                                                             {GraspPhase::kDescend, "descend"},
+                                                             {GraspPhase::kClose, "close"},
+                                                             {GraspPhase::kLift, "lift"},
+                                                             {GraspPhase::kHold, "hold"},
+                                                             {GraspPhase::kDone, "done"}}}};
+
+inline std::string to_string(GraspPhase phase) { return to_name(kGraspPhaseNames, phase); }
 
 }  // namespace vsgrasp::control

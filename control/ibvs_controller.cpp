@@ -8,19 +8,9 @@
 
 namespace vsgrasp::control {
 
-std::string to_string(IbvsVariant v) {
-  switch (v) {
-    case IbvsVariant::kPlain:
-      return "plain";
-    case IbvsVariant::kKalmanPrediction:
-      return "kalman";
-    case IbvsVariant::kFeedForward:
-      return "feedforward";
-  }
-  return "?";
-}
+std::string to_string(IbvsVariant v) { return to_name(kIbvsVariantNames, v); }
 
-std::string to_string(ControlStatus s) { return s == ControlStatus::kOk ? "ok" : "target_lost"; }
+std::string to_string(ControlStatus s) { return to_name(kControlStatusNames, s); }
 
 IbvsController::IbvsController(const ArmKinematics& arm, const PinholeIntrinsics& intrinsics,
                                const CubeModel& cube, const ReferenceFeatures& reference,

@@ -23,6 +23,7 @@
 #include <limits>
 #include <memory>
 
+#include "common/enum_names.h"
 #include "control/arm_kinematics.h"
 #include "control/controller_input.h"
 #include "control/face_geometry.h"
@@ -49,6 +50,18 @@ enum class ControlStatus {
   kOk,
   kTargetLost,  // fewer than min_corners usable corners: the command is zero
 };
+
+/// The names a scenario (controller.variant, controller.depth_mode) and the logs use.
+inline constexpr EnumNames<IbvsVariant, 3> kIbvsVariantNames{"IBVS variant",
+                                                             {{{IbvsVariant::kPlain, "plain"},
+                                                               {IbvsVariant::kKalmanPrediction, "kalman"},
+                                                               {IbvsVariant::kFeedForward, "feedforward"}}}};
+inline constexpr EnumNames<DepthMode, 3> kDepthModeNames{"depth mode",
+                                                         {{{DepthMode::kHorizontalPlane, "plane"},
+                                                           {DepthMode::kApparentSize, "apparent_size"},
+                                                           {DepthMode::kReference, "reference"}}}};
+inline constexpr EnumNames<ControlStatus, 2> kControlStatusNames{
+    "control status", {{{ControlStatus::kOk, "ok"}, {ControlStatus::kTargetLost, "target_lost"}}}};
 
 std::string to_string(IbvsVariant v);
 std::string to_string(ControlStatus s);

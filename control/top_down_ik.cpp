@@ -13,17 +13,7 @@ std::string deg(double rad) { return std::to_string(rad * 180.0 / std::numbers::
 
 }  // namespace
 
-std::string to_string(IkStatus s) {
-  switch (s) {
-    case IkStatus::kOk:
-      return "ok";
-    case IkStatus::kUnreachable:
-      return "unreachable";
-    case IkStatus::kJointLimit:
-      return "joint_limit";
-  }
-  return "?";
-}
+std::string to_string(IkStatus s) { return to_name(kIkStatusNames, s); }
 
 TopDownIk::TopDownIk(const ArmKinematics& arm) : lower_(arm.lower_rad()), upper_(arm.upper_rad()) {
   // zero-pose origins of J2..J5 and the TCP, in the base frame

@@ -7,6 +7,7 @@
 #include <numbers>
 #include <string>
 
+#include "common/enum_names.h"
 #include "control/arm_kinematics.h"
 
 namespace vsgrasp::control {
@@ -16,6 +17,11 @@ enum class IkStatus {
   kUnreachable,  // the wrist point is out of the arm's reach (or on the J1 axis)
   kJointLimit,   // the elbow-up solution exists but a joint is outside its range
 };
+
+inline constexpr EnumNames<IkStatus, 3> kIkStatusNames{"IK status",
+                                                       {{{IkStatus::kOk, "ok"},
+                                                         {IkStatus::kUnreachable, "unreachable"},
+                                                         {IkStatus::kJointLimit, "joint_limit"}}}};
 
 std::string to_string(IkStatus status);
 

@@ -35,7 +35,7 @@ void save_checkpoint(const FirlLearner& learner, const std::string& path) {
       << "n_inputs " << net.n_inputs << '\n'
       << "n_outputs " << net.n_outputs << '\n'
       << "step_count " << s.step_count << '\n'
-      << "status " << (s.status == LearnerStatus::kOk ? "ok" : "diverged") << '\n';
+      << "status " << to_name(kLearnerStatusNames, s.status) << '\n';
   std::string reason = s.divergence_reason;
   for (char& c : reason)
     if (c == '\n' || c == '\r') c = ' ';
@@ -87,9 +87,11 @@ void load_checkpoint(FirlLearner& learner, const std::string& path) {
 
     s.step_count = rd.integer("step_count");
     const std::string status = rd.field("status");
-    if (status != "ok" && status != "diverged")
-      rd.fail("status must be ok or diverged, got '" + status + "'");
-    s.status = status == "ok" ? LearnerStatus::kOk : LearnerStatus::kDiverged;
+    try {
+      s.status = from_name(kLearnerStatusNames, status);
+    } catch (const std::invalid_argument&) {
+      rd.fail("status must be " + names_text(kLearnerStatusNames) + ", got '" + status + "'");
+    }
     s.divergence_reason = rd.field("divergence_reason");
     s.has_previous_action = rd.integer("has_previous_action") != 0;
     s.positive_sum = rd.number("positive_sum");

@@ -23,20 +23,12 @@ void check_dims(const char* what, Eigen::Index r, Eigen::Index c, Eigen::Index e
 
 }  // namespace
 
-const char* to_string(Activation a) { return a == Activation::kTanh ? "tanh" : "logistic"; }
-const char* to_string(InputCoupling c) { return c == InputCoupling::kWeighted ? "weighted" : "direct"; }
+const char* to_string(Activation a) { return to_name(kActivationNames, a); }
+const char* to_string(InputCoupling c) { return to_name(kInputCouplingNames, c); }
 
-Activation activation_from_string(const std::string& s) {
-  if (s == "tanh") return Activation::kTanh;
-  if (s == "logistic") return Activation::kLogistic;
-  throw std::invalid_argument("unknown activation '" + s + "' (expected tanh or logistic)");
-}
+Activation activation_from_string(const std::string& s) { return from_name(kActivationNames, s); }
 
-InputCoupling input_coupling_from_string(const std::string& s) {
-  if (s == "weighted") return InputCoupling::kWeighted;
-  if (s == "direct") return InputCoupling::kDirect;
-  throw std::invalid_argument("unknown input coupling '" + s + "' (expected weighted or direct)");
-}
+InputCoupling input_coupling_from_string(const std::string& s) { return from_name(kInputCouplingNames, s); }
 
 Drnn::Drnn(const DrnnConfig& config) : config_(config) {
   const int n = config.n_units, m = config.n_inputs, k = config.n_outputs;

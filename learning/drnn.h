@@ -23,6 +23,8 @@
 #include <random>
 #include <string>
 
+#include "common/enum_names.h"
+
 namespace vsgrasp::learning {
 
 /// f of eq. (7).
@@ -34,9 +36,14 @@ enum class InputCoupling {
   kDirect,    ///< h = W y + x on units 0..M−1, unweighted: eq. (7) read literally (needs M ≤ N).
 };
 
+inline constexpr EnumNames<Activation, 2> kActivationNames{
+    "activation", {{{Activation::kTanh, "tanh"}, {Activation::kLogistic, "logistic"}}}};
+inline constexpr EnumNames<InputCoupling, 2> kInputCouplingNames{
+    "input coupling", {{{InputCoupling::kWeighted, "weighted"}, {InputCoupling::kDirect, "direct"}}}};
+
 const char* to_string(Activation a);
 const char* to_string(InputCoupling c);
-/// Inverse of to_string; throws std::invalid_argument naming the text.
+/// Inverse of to_string; throws std::invalid_argument naming the text and the allowed names.
 Activation activation_from_string(const std::string& s);
 InputCoupling input_coupling_from_string(const std::string& s);
 

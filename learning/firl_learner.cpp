@@ -6,13 +6,9 @@
 
 namespace vsgrasp::learning {
 
-const char* to_string(LearningRule rule) { return rule == LearningRule::kPaper ? "paper" : "srv"; }
+const char* to_string(LearningRule rule) { return to_name(kLearningRuleNames, rule); }
 
-LearningRule learning_rule_from_string(const std::string& s) {
-  if (s == "paper") return LearningRule::kPaper;
-  if (s == "srv") return LearningRule::kSrv;
-  throw std::invalid_argument("unknown learning rule '" + s + "' (expected paper or srv)");
-}
+LearningRule learning_rule_from_string(const std::string& s) { return from_name(kLearningRuleNames, s); }
 
 namespace {
 

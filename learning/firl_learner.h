@@ -26,6 +26,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "common/enum_names.h"
 #include "learning/drnn.h"
 #include "learning/fuzzy_critic.h"
 #include "learning/sigma_schedule.h"
@@ -33,12 +34,16 @@
 namespace vsgrasp::learning {
 
 enum class LearningRule { kPaper, kSrv };
+inline constexpr EnumNames<LearningRule, 2> kLearningRuleNames{
+    "learning rule", {{{LearningRule::kPaper, "paper"}, {LearningRule::kSrv, "srv"}}}};
 const char* to_string(LearningRule rule);
 /// "paper" or "srv"; throws std::invalid_argument otherwise.
 LearningRule learning_rule_from_string(const std::string& s);
 
 /// Expected outcome of a step (misuse is an exception).
 enum class LearnerStatus { kOk, kDiverged };
+inline constexpr EnumNames<LearnerStatus, 2> kLearnerStatusNames{
+    "learner status", {{{LearnerStatus::kOk, "ok"}, {LearnerStatus::kDiverged, "diverged"}}}};
 
 /// Thrown by FirlLearner::step when called after the learner diverged.
 class LearnerDivergedError : public std::runtime_error {

@@ -7,6 +7,8 @@
 #include <string_view>
 #include <vector>
 
+#include "common/enum_names.h"
+
 namespace vsgrasp::perception {
 
 enum class FaceStatus {
@@ -16,6 +18,13 @@ enum class FaceStatus {
   kOccluded,     // the face's outline is not a clean quad (something in front: a finger), or it has holes
   kNotAQuad,     // too small or degenerate to fit four edges
 };
+
+inline constexpr EnumNames<FaceStatus, 5> kFaceStatusNames{"face status",
+                                                           {{{FaceStatus::kFound, "found"},
+                                                             {FaceStatus::kNotFound, "not_found"},
+                                                             {FaceStatus::kCutByBorder, "cut_by_border"},
+                                                             {FaceStatus::kOccluded, "occluded"},
+                                                             {FaceStatus::kNotAQuad, "not_a_quad"}}}};
 
 std::string_view to_string(FaceStatus status);
 

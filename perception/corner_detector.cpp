@@ -201,21 +201,7 @@ double edge_quality(const EdgeFit& f) {
 
 }  // namespace
 
-std::string_view to_string(FaceStatus status) {
-  switch (status) {
-    case FaceStatus::kFound:
-      return "found";
-    case FaceStatus::kNotFound:
-      return "not_found";
-    case FaceStatus::kCutByBorder:
-      return "cut_by_border";
-    case FaceStatus::kOccluded:
-      return "occluded";
-    case FaceStatus::kNotAQuad:
-      return "not_a_quad";
-  }
-  return "unknown";
-}
+std::string_view to_string(FaceStatus status) { return to_name(kFaceStatusNames, status); }
 
 CornerDetector::CornerDetector(const CornerDetectorOptions& options)
     : options_(options), lut_(32 * 32 * 32, 0) {

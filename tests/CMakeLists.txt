@@ -81,6 +81,20 @@ if(TARGET vsgrasp_cli AND TARGET vsgrasp_program)
   target_compile_definitions(golden_tests PRIVATE VSGRASP_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
                              VSGRASP_GOLDEN_COMPILER="${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}")
   add_dependencies(golden_tests vsgrasp_program)
+
+  # docs/: the key reference of docs/scenarios.md is what the scenario key table generates (rewrite it with
+  # scripts/generate_scenario_docs.sh), and the check refuses a stale block
+  set(docs_check -DVSGRASP=$<TARGET_FILE:vsgrasp_program> -DASSETS=${CMAKE_SOURCE_DIR}/assets
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_scenario_docs.cmake)
+  add_test(NAME Docs.ScenarioKeyReferenceIsTheTables
+           COMMAND ${CMAKE_COMMAND} -DDOC=${CMAKE_SOURCE_DIR}/docs/scenarios.md
+                   -DWORK=${CMAKE_CURRENT_BINARY_DIR}/docs_check ${docs_check})
+  add_test(NAME Docs.ScenarioKeyCheckRefusesAStaleReference
+           COMMAND ${CMAKE_COMMAND} -DDOC=${CMAKE_CURRENT_SOURCE_DIR}/docs/stale_scenarios.md
+                   -DWORK=${CMAKE_CURRENT_BINARY_DIR}/docs_check_stale ${docs_check})
+  set_tests_properties(Docs.ScenarioKeyReferenceIsTheTables PROPERTIES LABELS fast)
+  set_tests_properties(Docs.ScenarioKeyCheckRefusesAStaleReference PROPERTIES LABELS fast PASS_REGULAR_EXPRESSION
+    "controller.firl.n_units.*5, 300.*then rewrite the doc: scripts/generate_scenario_docs.sh")
 endif()
 
 # package/: cmake --install into a fresh prefix, examples/cpp_servo built against it with

@@ -27,14 +27,10 @@ control::GraspStage make_stage(const Scenario& s, const RunOptions& o, const con
 control::IbvsConfig ibvs_config(const Scenario& s, const RunOptions& o, double frame_period_s) {
   const ControllerSpec& c = s.controller;
   control::IbvsConfig cfg;
-  cfg.variant = o.predictor == "none"   ? control::IbvsVariant::kPlain
-                : c.variant == "plain"  ? control::IbvsVariant::kPlain
-                : c.variant == "kalman" ? control::IbvsVariant::kKalmanPrediction
-                                        : control::IbvsVariant::kFeedForward;
+  cfg.variant =
+      o.predictor == "none" ? control::IbvsVariant::kPlain : from_name(control::kIbvsVariantNames, c.variant);
   cfg.gain_per_s = c.gain_per_s;
-  cfg.depth_mode = c.depth_mode == "reference"       ? control::DepthMode::kReference
-                   : c.depth_mode == "apparent_size" ? control::DepthMode::kApparentSize
-                                                     : control::DepthMode::kHorizontalPlane;
+  cfg.depth_mode = from_name(control::kDepthModeNames, c.depth_mode);
   cfg.speed_fraction = c.speed_fraction;
   cfg.kalman.ts_s = frame_period_s;
   cfg.kalman.process_std_pxps2 = c.kalman_process_std_pxps2;

@@ -3,6 +3,8 @@
 
 #include <string>
 
+#include "common/enum_names.h"
+
 namespace vsgrasp::runs {
 
 enum class EpisodeOutcome {
@@ -20,6 +22,22 @@ enum class EpisodeOutcome {
   kRenderFailed,     // the renderer failed mid-episode
   kControllerError,  // a user's controller threw, or gave a command that is not finite or beyond Table 1
 };
+
+inline constexpr EnumNames<EpisodeOutcome, 13> kEpisodeOutcomeNames{
+    "episode outcome",
+    {{{EpisodeOutcome::kSuccess, "success"},
+      {EpisodeOutcome::kTimeout, "timeout"},
+      {EpisodeOutcome::kTargetLost, "target_lost"},
+      {EpisodeOutcome::kUnreachable, "unreachable"},
+      {EpisodeOutcome::kMissed, "missed"},
+      {EpisodeOutcome::kDropped, "dropped"},
+      {EpisodeOutcome::kSlipped, "slipped"},
+      {EpisodeOutcome::kCollision, "collision"},
+      {EpisodeOutcome::kJointLimit, "joint_limit"},
+      {EpisodeOutcome::kPhysicsDiverged, "physics_diverged"},
+      {EpisodeOutcome::kLearnerDiverged, "learner_diverged"},
+      {EpisodeOutcome::kRenderFailed, "render_failed"},
+      {EpisodeOutcome::kControllerError, "controller_error"}}}};
 
 /// Lower-case snake-case name used in results.jsonl (e.g. "success", "target_lost").
 std::string to_string(EpisodeOutcome outcome);

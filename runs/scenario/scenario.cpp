@@ -8,146 +8,140 @@
 
 #include "perception/whitened_chromaticity.h"
 #include "runs/scenario/scenario_overrides.h"
+#include "runs/scenario/scenario_section.h"
 #include "sim/sensor/lens_distortion.h"
 
 namespace vsgrasp::runs {
 namespace {
 
-MotionType motion_type_from(const std::string& name) {
-  if (name == "accel") return MotionType::kAccel;
-  if (name == "circle") return MotionType::kCircle;
-  return MotionType::kLine;
-}
-
-void read_cube(YamlMap m, CubeSpec& c) {
-  c.size_m = m.numbers("size_m", c.size_m, 0.01, 0.058);
-  c.mass_kg = m.number("mass_kg", c.mass_kg, 0.005, 2.0);
-  c.friction = m.number("friction", c.friction, 0.05, 3.0);
-  c.yaw_deg = m.interval("yaw_deg", c.yaw_deg, -180.0, 180.0);
+void read_cube(ScenarioSection m, CubeSpec& c) {
+  c.size_m = m.numbers("size_m", c.size_m);
+  c.mass_kg = m.number("mass_kg", c.mass_kg);
+  c.friction = m.number("friction", c.friction);
+  c.yaw_deg = m.interval("yaw_deg", c.yaw_deg);
   m.finish();
 }
 
-void read_motion(YamlMap m, MotionSpec& s) {
-  s.type = motion_type_from(m.choice("type", to_string(s.type), {"line", "accel", "circle"}));
-  s.speed_mps = m.interval("speed_mps", s.speed_mps, 0.0, 0.2);
-  s.direction_deg = m.interval("direction_deg", s.direction_deg, -360.0, 360.0);
-  s.accel_mps2 = m.number("accel_mps2", s.accel_mps2, 0.0, 0.1);
-  s.circle_radius_m = m.number("circle_radius_m", s.circle_radius_m, 0.01, 0.2);
+void read_motion(ScenarioSection m, MotionSpec& s) {
+  s.type = from_name(kMotionTypeNames, m.choice("type", to_string(s.type)));
+  s.speed_mps = m.interval("speed_mps", s.speed_mps);
+  s.direction_deg = m.interval("direction_deg", s.direction_deg);
+  s.accel_mps2 = m.number("accel_mps2", s.accel_mps2);
+  s.circle_radius_m = m.number("circle_radius_m", s.circle_radius_m);
   m.finish();
 }
 
-void read_workspace(YamlMap m, WorkspaceSpec& w) {
-  w.start_radius_m = m.interval("start_radius_m", w.start_radius_m, 0.3, 0.6);
-  w.start_azimuth_deg = m.interval("start_azimuth_deg", w.start_azimuth_deg, -140.0, 140.0);
-  w.reach_radius_m = m.interval("reach_radius_m", w.reach_radius_m, 0.3, 0.6);
-  w.reach_azimuth_deg = m.number("reach_azimuth_deg", w.reach_azimuth_deg, 0.0, 140.0);
-  w.path_check_s = m.number("path_check_s", w.path_check_s, 0.0, 600.0);
-  w.boundary = m.choice("boundary", w.boundary, {"redraw", "shuttle"});
+void read_workspace(ScenarioSection m, WorkspaceSpec& w) {
+  w.start_radius_m = m.interval("start_radius_m", w.start_radius_m);
+  w.start_azimuth_deg = m.interval("start_azimuth_deg", w.start_azimuth_deg);
+  w.reach_radius_m = m.interval("reach_radius_m", w.reach_radius_m);
+  w.reach_azimuth_deg = m.number("reach_azimuth_deg", w.reach_azimuth_deg);
+  w.path_check_s = m.number("path_check_s", w.path_check_s);
+  w.boundary = m.choice("boundary", w.boundary);
   m.finish();
 }
 
-void read_camera(YamlMap m, CameraSpec& c) {
-  c.width = m.integer("width", c.width, 64, 4096);
-  c.height = m.integer("height", c.height, 48, 4096);
-  c.fov_y_deg = m.number("fov_y_deg", c.fov_y_deg, 10.0, 120.0);
-  c.rate_hz = m.number("rate_hz", c.rate_hz, 1.0, 240.0);
-  c.pixel_noise_std = m.number("pixel_noise_std", c.pixel_noise_std, 0.0, 50.0);
-  c.exposure_s = m.number("exposure_s", c.exposure_s, 0.0, 0.1);
-  c.distortion = m.numbers("distortion", c.distortion, -1.0, 1.0);
+void read_camera(ScenarioSection m, CameraSpec& c) {
+  c.width = m.integer("width", c.width);
+  c.height = m.integer("height", c.height);
+  c.fov_y_deg = m.number("fov_y_deg", c.fov_y_deg);
+  c.rate_hz = m.number("rate_hz", c.rate_hz);
+  c.pixel_noise_std = m.number("pixel_noise_std", c.pixel_noise_std);
+  c.exposure_s = m.number("exposure_s", c.exposure_s);
+  c.distortion = m.numbers("distortion", c.distortion);
   c.shot_noise = m.boolean("shot_noise", c.shot_noise);
-  c.gain_e_per_dn = m.number("gain_e_per_dn", c.gain_e_per_dn, 0.1, 1000.0);
-  c.read_noise_e = m.number("read_noise_e", c.read_noise_e, 0.0, 10000.0);
+  c.gain_e_per_dn = m.number("gain_e_per_dn", c.gain_e_per_dn);
+  c.read_noise_e = m.number("read_noise_e", c.read_noise_e);
   m.finish();
 }
 
-void read_scene(YamlMap m, SceneSpec& s) {
-  s.lighting = m.choice("lighting", s.lighting, {"flat", "lit"});
-  s.light_mount = m.choice("light_mount", s.light_mount, {"world", "camera"});
-  s.light_offset_m = m.numbers("light_offset_m", s.light_offset_m, -0.2, 0.2);
-  s.light_elevation_deg = m.interval("light_elevation_deg", s.light_elevation_deg, 5.0, 90.0);
-  s.light_azimuth_deg = m.interval("light_azimuth_deg", s.light_azimuth_deg, -360.0, 360.0);
-  s.light_intensity = m.interval("light_intensity", s.light_intensity, 0.0, 3.0);
-  s.ambient = m.number("ambient", s.ambient, 0.0, 1.0);
-  s.diffuse = m.number("diffuse", s.diffuse, 0.0, 2.0);
-  s.specular = m.number("specular", s.specular, 0.0, 2.0);
-  s.shininess = m.number("shininess", s.shininess, 1.0, 1000.0);
+void read_scene(ScenarioSection m, SceneSpec& s) {
+  s.lighting = m.choice("lighting", s.lighting);
+  s.light_mount = m.choice("light_mount", s.light_mount);
+  s.light_offset_m = m.numbers("light_offset_m", s.light_offset_m);
+  s.light_elevation_deg = m.interval("light_elevation_deg", s.light_elevation_deg);
+  s.light_azimuth_deg = m.interval("light_azimuth_deg", s.light_azimuth_deg);
+  s.light_intensity = m.interval("light_intensity", s.light_intensity);
+  s.ambient = m.number("ambient", s.ambient);
+  s.diffuse = m.number("diffuse", s.diffuse);
+  s.specular = m.number("specular", s.specular);
+  s.shininess = m.number("shininess", s.shininess);
   s.shadows = m.boolean("shadows", s.shadows);
-  s.shadow_map_size = m.integer("shadow_map_size", s.shadow_map_size, 256, 4096);
-  s.cube_rgb = m.numbers("cube_rgb", s.cube_rgb, 0.0, 1.0);
-  s.cube_top_rgb = m.numbers_or_word("cube_top_rgb", s.cube_top_rgb, 3, "same", 0.0, 1.0);
-  s.tray_rgb = m.numbers("tray_rgb", s.tray_rgb, 0.0, 1.0);
-  s.table_rgb = m.numbers("table_rgb", s.table_rgb, 0.0, 1.0);
+  s.shadow_map_size = m.integer("shadow_map_size", s.shadow_map_size);
+  s.cube_rgb = m.numbers("cube_rgb", s.cube_rgb);
+  s.cube_top_rgb = m.numbers_or_word("cube_top_rgb", s.cube_top_rgb);
+  s.tray_rgb = m.numbers("tray_rgb", s.tray_rgb);
+  s.table_rgb = m.numbers("table_rgb", s.table_rgb);
   m.finish();
 }
 
-void read_perception(YamlMap m, PerceptionSpec& p) {
-  p.method = m.choice("method", p.method, {"top_colour", "shading", "model"});
+void read_perception(ScenarioSection m, PerceptionSpec& p) {
+  p.method = m.choice("method", p.method);
   m.finish();
 }
 
-void read_grasp(YamlMap m, GraspSpec& g) {
-  g.approach_height_m = m.number("approach_height_m", g.approach_height_m, 0.02, 0.3);
-  g.descend_speed_mps = m.number("descend_speed_mps", g.descend_speed_mps, 0.005, 0.3);
-  g.lift_m = m.number("lift_m", g.lift_m, 0.01, 0.2);
-  g.hold_s = m.number("hold_s", g.hold_s, 0.5, 30.0);  // the judge must watch a hold
-  g.close_force_n = m.number("close_force_n", g.close_force_n, 1.0, 40.0);
-  g.close_time_s = m.number("close_time_s", g.close_time_s, 0.1, 10.0);
+void read_grasp(ScenarioSection m, GraspSpec& g) {
+  g.approach_height_m = m.number("approach_height_m", g.approach_height_m);
+  g.descend_speed_mps = m.number("descend_speed_mps", g.descend_speed_mps);
+  g.lift_m = m.number("lift_m", g.lift_m);
+  g.hold_s = m.number("hold_s", g.hold_s);  // the judge must watch a hold
+  g.close_force_n = m.number("close_force_n", g.close_force_n);
+  g.close_time_s = m.number("close_time_s", g.close_time_s);
   m.finish();
 }
 
-void read_judge(YamlMap m, JudgeSpec& j) {
-  j.min_finger_force_n = m.number("min_finger_force_n", j.min_finger_force_n, 0.0, 50.0);
+void read_judge(ScenarioSection m, JudgeSpec& j) {
+  j.min_finger_force_n = m.number("min_finger_force_n", j.min_finger_force_n);
   // the judge asks n_L.n_R < opposing_dot, which no contact meets at -1
-  j.opposing_dot = m.number("opposing_dot", j.opposing_dot, -0.999, 0.0);
-  j.lift_tolerance_m = m.number("lift_tolerance_m", j.lift_tolerance_m, 0.0005, 0.05);
-  j.max_slip_m = m.number("max_slip_m", j.max_slip_m, 0.0005, 0.05);
+  j.opposing_dot = m.number("opposing_dot", j.opposing_dot);
+  j.lift_tolerance_m = m.number("lift_tolerance_m", j.lift_tolerance_m);
+  j.max_slip_m = m.number("max_slip_m", j.max_slip_m);
   m.finish();
 }
 
-void read_controller(YamlMap m, ControllerSpec& c) {
-  c.variant = m.choice("variant", c.variant, {"plain", "kalman", "feedforward"});
-  c.gain_per_s = m.number("gain_per_s", c.gain_per_s, 0.1, 50.0);
-  c.depth_mode = m.choice("depth_mode", c.depth_mode, {"plane", "apparent_size", "reference"});
-  c.speed_fraction = m.number("speed_fraction", c.speed_fraction, 0.05, 1.0);
-  c.align_err_px = m.number("align_err_px", c.align_err_px, 0.1, 100.0);
-  c.align_frames = m.integer("align_frames", c.align_frames, 1, 1000);
-  c.coarse_to_track_px = m.number("coarse_to_track_px", c.coarse_to_track_px, 1.0, 1000.0);
+void read_controller(ScenarioSection m, ControllerSpec& c) {
+  c.variant = m.choice("variant", c.variant);
+  c.gain_per_s = m.number("gain_per_s", c.gain_per_s);
+  c.depth_mode = m.choice("depth_mode", c.depth_mode);
+  c.speed_fraction = m.number("speed_fraction", c.speed_fraction);
+  c.align_err_px = m.number("align_err_px", c.align_err_px);
+  c.align_frames = m.integer("align_frames", c.align_frames);
+  c.coarse_to_track_px = m.number("coarse_to_track_px", c.coarse_to_track_px);
   c.servo_from_first_view = m.boolean("servo_from_first_view", c.servo_from_first_view);
-  c.visual_min_height_m = m.number("visual_min_height_m", c.visual_min_height_m, 0.005, 0.25);
-  c.target_lost_s = m.number("target_lost_s", c.target_lost_s, 0.02, 60.0);
-  c.search_timeout_s = m.number("search_timeout_s", c.search_timeout_s, 0.1, 600.0);
-  c.lead_s = m.number("lead_s", c.lead_s, 0.0, 1.0);
+  c.visual_min_height_m = m.number("visual_min_height_m", c.visual_min_height_m);
+  c.target_lost_s = m.number("target_lost_s", c.target_lost_s);
+  c.search_timeout_s = m.number("search_timeout_s", c.search_timeout_s);
+  c.lead_s = m.number("lead_s", c.lead_s);
   c.intercept = m.boolean("intercept", c.intercept);
-  c.intercept_min_speed_mps = m.number("intercept_min_speed_mps", c.intercept_min_speed_mps, 0.0, 1.0);
-  c.intercept_descend_speed_mps =
-      m.number("intercept_descend_speed_mps", c.intercept_descend_speed_mps, 0.01, 0.5);
-  c.intercept_max_sigma_m = m.number("intercept_max_sigma_m", c.intercept_max_sigma_m, 0.0005, 0.1);
-  YamlMap k = m.map("kalman");
-  c.kalman_process_std_pxps2 = k.number("process_std_pxps2", c.kalman_process_std_pxps2, 1e-3, 1e4);
-  c.kalman_measurement_std_px = k.number("measurement_std_px", c.kalman_measurement_std_px, 1e-3, 100.0);
-  c.kalman_max_missed_frames = k.integer("max_missed_frames", c.kalman_max_missed_frames, 0, 1000);
+  c.intercept_min_speed_mps = m.number("intercept_min_speed_mps", c.intercept_min_speed_mps);
+  c.intercept_descend_speed_mps = m.number("intercept_descend_speed_mps", c.intercept_descend_speed_mps);
+  c.intercept_max_sigma_m = m.number("intercept_max_sigma_m", c.intercept_max_sigma_m);
+  ScenarioSection k = m.section("kalman");
+  c.kalman_process_std_pxps2 = k.number("process_std_pxps2", c.kalman_process_std_pxps2);
+  c.kalman_measurement_std_px = k.number("measurement_std_px", c.kalman_measurement_std_px);
+  c.kalman_max_missed_frames = k.integer("max_missed_frames", c.kalman_max_missed_frames);
   k.finish();
-  YamlMap f = m.map("firl");
+  ScenarioSection f = m.section("firl");
   FirlSpec& l = c.firl;
-  l.rule = f.choice("rule", l.rule, {"paper", "srv"});
-  l.n_units = f.integer("n_units", l.n_units, 5, 200);
-  l.inputs = f.choice("inputs", l.inputs, {"errors", "errors_and_velocity"});
-  l.input_scale_px = f.number("input_scale_px", l.input_scale_px, 0.1, 1000.0);
-  l.velocity_scale_pxps = f.number("velocity_scale_pxps", l.velocity_scale_pxps, 0.1, 100000.0);
-  l.output_speed_fraction = f.number("output_speed_fraction", l.output_speed_fraction, 0.01, 1.0);
-  l.learning_rate = f.number("learning_rate", l.learning_rate, 1e-9, 1.0);
-  l.sigma_schedule = f.choice("sigma_schedule", l.sigma_schedule, {"eq8", "constant"});
-  l.sigma = f.number("sigma", l.sigma, 0.0, 1.0);
-  l.sigma_min = f.number("sigma_min", l.sigma_min, 0.0, 1.0);
-  l.sigma_max = f.number("sigma_max", l.sigma_max, 0.0, 10.0);
-  l.baseline_rate = f.number("baseline_rate", l.baseline_rate, 1e-6, 1.0);
-  if (f.has("max_update_norm")) l.max_update_norm = f.number("max_update_norm", l.max_update_norm, 1e-9, 1e6);
-  l.max_abs_weight = f.number("max_abs_weight", l.max_abs_weight, 1e-3, 1e6);
-  l.init_weight_std = f.number("init_weight_std", l.init_weight_std, 0.0, 10.0);
-  l.fallback_err_px = f.number("fallback_err_px", l.fallback_err_px, 1.0, 1000.0);
-  l.reinforcement_scale = f.number("reinforcement_scale", l.reinforcement_scale, 0.01, 100.0);
+  l.rule = f.choice("rule", l.rule);
+  l.n_units = f.integer("n_units", l.n_units);
+  l.inputs = f.choice("inputs", l.inputs);
+  l.input_scale_px = f.number("input_scale_px", l.input_scale_px);
+  l.velocity_scale_pxps = f.number("velocity_scale_pxps", l.velocity_scale_pxps);
+  l.output_speed_fraction = f.number("output_speed_fraction", l.output_speed_fraction);
+  l.learning_rate = f.number("learning_rate", l.learning_rate);
+  l.sigma_schedule = f.choice("sigma_schedule", l.sigma_schedule);
+  l.sigma = f.number("sigma", l.sigma);
+  l.sigma_min = f.number("sigma_min", l.sigma_min);
+  l.sigma_max = f.number("sigma_max", l.sigma_max);
+  l.baseline_rate = f.number("baseline_rate", l.baseline_rate);
+  if (f.has("max_update_norm")) l.max_update_norm = f.number("max_update_norm", l.max_update_norm);
+  l.max_abs_weight = f.number("max_abs_weight", l.max_abs_weight);
+  l.init_weight_std = f.number("init_weight_std", l.init_weight_std);
+  l.fallback_err_px = f.number("fallback_err_px", l.fallback_err_px);
+  l.reinforcement_scale = f.number("reinforcement_scale", l.reinforcement_scale);
   if (f.has("credit_delay_steps"))
-    l.credit_delay_steps = f.integer("credit_delay_steps", l.credit_delay_steps, 1, 50);
+    l.credit_delay_steps = f.integer("credit_delay_steps", l.credit_delay_steps);
   f.finish();
   m.finish();
 }
@@ -255,17 +249,7 @@ sensor::SensorSpec sensor_spec(const CameraSpec& camera) {
   return spec;
 }
 
-std::string to_string(MotionType type) {
-  switch (type) {
-    case MotionType::kAccel:
-      return "accel";
-    case MotionType::kCircle:
-      return "circle";
-    case MotionType::kLine:
-      break;
-  }
-  return "line";
-}
+std::string to_string(MotionType type) { return to_name(kMotionTypeNames, type); }
 
 Scenario default_scenario() { return Scenario{}; }
 
@@ -312,21 +296,21 @@ Scenario load_scenario(const std::string& path, const std::vector<ScenarioOverri
 
 namespace {
 Scenario read_scenario(const YAML::Node& tree, const std::string& path, const std::string& label) {
-  YamlMap root = YamlMap::from_root(tree, label);
+  ScenarioSection root(YamlMap::from_root(tree, label));
   Scenario s = default_scenario();
   s.file = path;
   s.label = label;
   s.name = root.folder_name("name", s.name);
-  s.episode_timeout_s = root.number("episode_timeout_s", s.episode_timeout_s, 1.0, 600.0);
-  read_cube(root.map("cube"), s.cube);
-  read_motion(root.map("motion"), s.motion);
-  read_workspace(root.map("workspace"), s.workspace);
-  read_camera(root.map("camera"), s.camera);
-  read_scene(root.map("scene"), s.scene);
-  read_perception(root.map("perception"), s.perception);
-  read_grasp(root.map("grasp"), s.grasp);
-  read_judge(root.map("judge"), s.judge);
-  read_controller(root.map("controller"), s.controller);
+  s.episode_timeout_s = root.number("episode_timeout_s", s.episode_timeout_s);
+  read_cube(root.section("cube"), s.cube);
+  read_motion(root.section("motion"), s.motion);
+  read_workspace(root.section("workspace"), s.workspace);
+  read_camera(root.section("camera"), s.camera);
+  read_scene(root.section("scene"), s.scene);
+  read_perception(root.section("perception"), s.perception);
+  read_grasp(root.section("grasp"), s.grasp);
+  read_judge(root.section("judge"), s.judge);
+  read_controller(root.section("controller"), s.controller);
   root.finish();
   s.resolved = root.resolved();
   validate(s);

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "common/enum_names.h"
 #include "common/reach_band.h"
 #include "control/grasp_settings.h"
 #include "runs/scenario/yaml_reader.h"
@@ -17,6 +18,9 @@
 namespace vsgrasp::runs {
 
 enum class MotionType { kLine, kAccel, kCircle };
+inline constexpr EnumNames<MotionType, 3> kMotionTypeNames{
+    "motion type",
+    {{{MotionType::kLine, "line"}, {MotionType::kAccel, "accel"}, {MotionType::kCircle, "circle"}}}};
 
 struct CubeSpec {
   std::vector<double> size_m{0.05, 0.05, 0.03};  // x, y, z edge lengths (paper: 50x50x30 mm)

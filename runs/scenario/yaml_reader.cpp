@@ -9,13 +9,13 @@
 #include "runs/scenario/yaml_documents.h"
 
 namespace vsgrasp::runs {
-namespace {
-
 std::string range_text(double lo, double hi) {
   std::ostringstream s;
   s << "[" << lo << ", " << hi << "]";
   return s.str();
 }
+
+namespace {
 
 std::string describe(const YAML::Node& value) {
   if (value.IsScalar()) return "'" + value.Scalar() + "'";

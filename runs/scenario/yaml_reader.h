@@ -14,6 +14,9 @@
 
 namespace vsgrasp::runs {
 
+/// "[lo, hi]" as the reader's messages write a range.
+std::string range_text(double lo, double hi);
+
 /// A closed interval [min, max] drawn from per episode; a scalar in the file means min = max.
 struct Interval {
   double min = 0, max = 0;
@@ -62,12 +65,13 @@ class YamlMap {
   void finish() const;
 
   const std::string& file() const { return *file_; }
+  /// The dotted path of `key` in this map (motion.speed_mps).
+  std::string full_key(const std::string& key) const;
   /// The values read so far from this file (every map of it).
   const ResolvedTree& resolved() const { return *resolved_; }
 
  private:
   [[noreturn]] void fail(const std::string& key, const YAML::Node& at, const std::string& what) const;
-  std::string full_key(const std::string& key) const;
   YAML::Node get(const std::string& key);
   double parse_number(const std::string& key, const YAML::Node& value, double lo, double hi) const;
   void record(const std::string& key, ResolvedTree value);
