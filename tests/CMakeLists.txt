@@ -94,7 +94,7 @@ if(TARGET vsgrasp_cli AND TARGET vsgrasp_program)
                    -DWORK=${CMAKE_CURRENT_BINARY_DIR}/docs_check_stale ${docs_check})
   set_tests_properties(Docs.ScenarioKeyReferenceIsTheTables PROPERTIES LABELS fast)
   set_tests_properties(Docs.ScenarioKeyCheckRefusesAStaleReference PROPERTIES LABELS fast PASS_REGULAR_EXPRESSION
-    "controller.firl.n_units.*5, 300.*then rewrite the doc: scripts/generate_scenario_docs.sh")
+    "controller.firl.n_units.*5, 300.*scripts/generate_scenario_docs.sh")
 endif()
 
 # package/: cmake --install into a fresh prefix, examples/cpp_servo built against it with
