@@ -1,5 +1,6 @@
 #include "runs/scenario/scenario_keys.h"
 
+#include <functional>
 #include <stdexcept>
 #include <utility>
 
@@ -66,21 +67,22 @@ ScenarioKey numbers_or_word(std::string key, std::string unit, std::size_t count
   return k;
 }
 
-std::vector<ScenarioKey> make_table() {
-  std::vector<ScenarioKey> t;
-  const auto add = [&t](ScenarioKey k) { t.push_back(std::move(k)); };
-
+void add_top_level_keys(const std::function<void(ScenarioKey)>& add) {
   add(entry("name", KeyType::kName, "the scenario's name, written to summary.json")
           .with_note("names the default output folder `out/<name>`"));
   add(number("episode_timeout_s", "s", 1.0, 600.0, "the episode ends as timeout after this"));
+}
 
+void add_cube_keys(const std::function<void(ScenarioKey)>& add) {
   add(numbers("cube.size_m", "m", 3, 0.01, 0.058,
               "the cube's edge lengths x, y, z (the jaws open to 60 mm)"));
   add(number("cube.mass_kg", "kg", 0.005, 2.0, "the cube's mass")
           .with_note("a cube too heavy for the grip warns (below)"));
   add(number("cube.friction", "", 0.05, 3.0, "Bullet friction coefficient of the cube"));
   add(interval("cube.yaw_deg", "deg", -180.0, 180.0, "initial yaw about z, drawn per episode"));
+}
 
+void add_motion_keys(const std::function<void(ScenarioKey)>& add) {
   add(choice("motion.type", names_of(kMotionTypeNames), "the tray's path (the cube rides on the tray)"));
   add(interval("motion.speed_mps", "m/s", 0.0, 0.2,
                "line/accel: initial speed; circle: speed along the circle"));
@@ -91,7 +93,9 @@ std::vector<ScenarioKey> make_table() {
   add(number("motion.circle_radius_m", "m", 0.01, 0.2,
              "circle only: the radius; the centre lies to the left of the heading, counter-clockwise")
           .with_note("set without `motion.type: circle` it does nothing and warns"));
+}
 
+void add_workspace_keys(const std::function<void(ScenarioKey)>& add) {
   add(interval("workspace.start_radius_m", "m", 0.3, 0.6, "cube start, distance from the J1 axis")
           .with_constraint("inside `workspace.reach_radius_m`"));
   add(interval("workspace.start_azimuth_deg", "deg", -140.0, 140.0,
@@ -110,7 +114,9 @@ std::vector<ScenarioKey> make_table() {
                      "the tray reverses instantly where the line through the start leaves the reach band (a "
                      "shuttle table), so every drawn heading runs; a draw is redrawn only if that stroke is "
                      "under 2 cm"));
+}
 
+void add_camera_keys(const std::function<void(ScenarioKey)>& add) {
   add(whole("camera.width", "px", 64, 4096, "image width"));
   add(whole("camera.height", "px", 48, 4096, "image height"));
   add(number("camera.fov_y_deg", "deg", 10.0, 120.0,
@@ -136,7 +142,9 @@ std::vector<ScenarioKey> make_table() {
   add(number("camera.gain_e_per_dn", "e-/grey level", 0.1, 1000.0, "electrons per grey level"));
   add(number("camera.read_noise_e", "e-", 0.0, 10000.0,
              "Gaussian read noise (in grey levels: read_noise_e / gain_e_per_dn)"));
+}
 
+void add_scene_keys(const std::function<void(ScenarioKey)>& add) {
   add(choice(
           "scene.lighting", {"flat", "lit"},
           "lit: per-pixel Lambert + Blinn-Phong with shadows; flat: one colour per face, lit per vertex by a "
@@ -173,7 +181,9 @@ std::vector<ScenarioKey> make_table() {
           .with_note("the published figures use [0.1, 0.8, 0.2], a green top"));
   add(numbers("scene.tray_rgb", "linear RGB", 3, 0.0, 1.0, "the tray's colour"));
   add(numbers("scene.table_rgb", "linear RGB", 3, 0.0, 1.0, "the table's colour"));
+}
 
+void add_perception_keys(const std::function<void(ScenarioKey)>& add) {
   add(choice("perception.method", {"top_colour", "shading", "model"},
              "the corner detector (docs/perception.md)")
           .with_note(
@@ -184,7 +194,9 @@ std::vector<ScenarioKey> make_table() {
               "the tray's and table's) and the top face as its lit face (light from above); model fits "
               "the cube (`cube.size_m`) to that silhouette with the camera attitude from the arm's joint "
               "readings — shadows on the cube do not matter; needs `scene.cube_top_rgb: same`"));
+}
 
+void add_grasp_keys(const std::function<void(ScenarioKey)>& add) {
   add(number("grasp.approach_height_m", "m", 0.02, 0.3, "TCP height above the cube top before the descent")
           .with_constraint(
               "the reach band inside the arm's reach (below: up to ≈ 0.20 m for the default band)"));
@@ -201,7 +213,9 @@ std::vector<ScenarioKey> make_table() {
   add(number("grasp.close_time_s", "s", 0.1, 10.0, "the jaws close for this long")
           .with_note("a fixed wait, not a limit: the lift starts after it; the tray keeps moving under the "
                      "closing hand"));
+}
 
+void add_judge_keys(const std::function<void(ScenarioKey)>& add) {
   add(number("judge.min_finger_force_n", "N", 0.0, 50.0, "a finger touches with at least this normal force")
           .with_constraint("< `grasp.close_force_n`"));
   add(number("judge.opposing_dot", "", -0.999, 0.0, "contact normals must satisfy n_L . n_R below this")
@@ -209,7 +223,9 @@ std::vector<ScenarioKey> make_table() {
   add(number("judge.lift_tolerance_m", "m", 0.0005, 0.05, "the cube must rise by lift_m minus this"));
   add(number("judge.max_slip_m", "m", 0.0005, 0.05,
              "cube motion relative to the TCP allowed during the hold"));
+}
 
+void add_controller_keys(const std::function<void(ScenarioKey)>& add) {
   add(choice("controller.variant", names_of(control::kIbvsVariantNames), "the IBVS law (docs/control.md)")
           .with_note("`--predictor none` forces `plain`, the lagging baseline"));
   add(number("controller.gain_per_s", "1/s", 0.1, 50.0, "lambda, the IBVS gain"));
@@ -247,12 +263,17 @@ std::vector<ScenarioKey> make_table() {
   add(number("controller.intercept_descend_speed_mps", "m/s", 0.01, 0.5, "the interception's descent"));
   add(number("controller.intercept_max_sigma_m", "m", 0.0005, 0.1,
              "a meeting point less certain than this: track instead"));
+}
+
+void add_controller_kalman_keys(const std::function<void(ScenarioKey)>& add) {
   add(number("controller.kalman.process_std_pxps2", "px/s^2", 1e-3, 1e4,
              "sqrt(W) of the constant-acceleration filter (docs/prediction.md)"));
   add(number("controller.kalman.measurement_std_px", "px", 1e-3, 100.0, "sqrt(V) of the filter"));
   add(whole("controller.kalman.max_missed_frames", "frames", 0, 1000,
             "a corner track survives this many frames without a measurement"));
+}
 
+void add_controller_firl_keys(const std::function<void(ScenarioKey)>& add) {
   add(choice("controller.firl.rule", names_of(learning::kLearningRuleNames),
              "paper: eq. (7)-(13) verbatim; srv: Gullapalli's stochastic real-valued rule")
           .with_note("`--rule` overrides"));
@@ -298,6 +319,23 @@ std::vector<ScenarioKey> make_table() {
           .unset_by_default("srv 1, paper 5")
           .with_note(
               "the paper rule learns with 5 and not with 1 (docs/firl.md, \"The paper rule, studied\")"));
+}
+
+std::vector<ScenarioKey> make_table() {
+  std::vector<ScenarioKey> t;
+  const std::function<void(ScenarioKey)> add = [&t](ScenarioKey k) { t.push_back(std::move(k)); };
+  add_top_level_keys(add);
+  add_cube_keys(add);
+  add_motion_keys(add);
+  add_workspace_keys(add);
+  add_camera_keys(add);
+  add_scene_keys(add);
+  add_perception_keys(add);
+  add_grasp_keys(add);
+  add_judge_keys(add);
+  add_controller_keys(add);
+  add_controller_kalman_keys(add);
+  add_controller_firl_keys(add);
   return t;
 }
 
