@@ -3,7 +3,7 @@
 add_library(vsgrasp_control STATIC
   arm_kinematics.cpp
   command_math.cpp
-  face_geometry.cpp
+  face_back_projection.cpp
   grasp_stage.cpp
   ibvs_controller.cpp
   image_features.cpp
@@ -19,6 +19,6 @@ vsgrasp_add_unit_tests(control_tests LIBS vsgrasp_control SOURCES
   test/image_features_test.cpp
   test/controller_input_test.cpp
   test/ibvs_test.cpp
-  test/face_geometry_test.cpp
+  test/face_back_projection_test.cpp
   test/grasp_stage_test.cpp
   test/shuttle_prediction_test.cpp)

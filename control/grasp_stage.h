@@ -6,7 +6,7 @@
 //                       with nothing in view, a survey pose above the start band, the waist sweeping
 //                       (starting toward the side a blob was last seen on)
 //              coarse   face seen: position targets (top-down IK) to the pre-grasp above the cube position
-//                       estimated from the back-projected face (face_geometry.h) plus its estimated motion
+//                       estimated from the back-projected face (face_back_projection.h) plus its estimated motion
 //              track    IBVS (control::IbvsController) at s*(approach height) until the eq. (14) error is
 //                       below align_err_px for align_frames frames in a row ("small and steady")
 //   kDescend   visual   IBVS toward s*(h) with h falling at descend_speed_mps (the reference's own image
@@ -34,7 +34,7 @@
 #include "common/reach_band.h"
 #include "control/arm_kinematics.h"
 #include "control/controller_input.h"
-#include "control/face_geometry.h"
+#include "control/face_back_projection.h"
 #include "control/grasp_phase.h"
 #include "control/grasp_settings.h"
 #include "control/ibvs_controller.h"

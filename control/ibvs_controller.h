@@ -25,7 +25,7 @@
 
 #include "control/arm_kinematics.h"
 #include "control/controller_input.h"
-#include "control/face_geometry.h"
+#include "control/face_back_projection.h"
 #include "control/image_features.h"
 #include "control/pregrasp.h"
 #include "perception/kalman_predictor.h"
@@ -40,7 +40,7 @@ enum class DepthMode {
   kApparentSize,     // one Z for all corners from the face's apparent edge length (exact only for a face
                      // parallel to the image; biased for the tilted camera of assets/rvm2); Z* if < 4 corners
   kHorizontalPlane,  // per-corner Z_i from back-projecting the corners onto a horizontal plane whose height
-                     // follows from the known perimeter (face_geometry.h; camera orientation from FK of the
+                     // follows from the known perimeter (face_back_projection.h; camera orientation from FK of the
                      // measured joints). With < 4 corners: the last plane height, re-intersected from the
                      // current camera pose; Z*_i before the first full view. Default.
 };

@@ -8,7 +8,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "perception/face_geometry.h"
+#include "perception/polygon_geometry.h"
 
 namespace vsgrasp::control {
 

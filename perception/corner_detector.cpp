@@ -9,7 +9,7 @@
 
 #include "perception/blob_ranking.h"
 #include "perception/detector_steps.h"
-#include "perception/face_geometry.h"
+#include "perception/polygon_geometry.h"
 #include "perception/whitened_chromaticity.h"
 
 namespace vsgrasp::perception {

@@ -3,7 +3,7 @@ list(APPEND PERCEPTION_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/blob_ranking.cpp
   ${CMAKE_CURRENT_LIST_DIR}/corner_detector.cpp
   ${CMAKE_CURRENT_LIST_DIR}/detector_steps.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/face_geometry.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/polygon_geometry.cpp
   ${CMAKE_CURRENT_LIST_DIR}/shaded_face_segmenter.cpp
   ${CMAKE_CURRENT_LIST_DIR}/grey_edge_refiner.cpp
   ${CMAKE_CURRENT_LIST_DIR}/shaded_corner_detector.cpp

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "common/pinhole_camera.h"
-#include "perception/face_geometry.h"
+#include "perception/polygon_geometry.h"
 
 namespace vsgrasp::perception {
 

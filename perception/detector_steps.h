@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "perception/corner_detection.h"
-#include "perception/face_geometry.h"
+#include "perception/polygon_geometry.h"
 #include "perception/image_view.h"
 #include "perception/shaded_face_segmenter.h"
 

@@ -16,7 +16,7 @@
 #include <vector>
 
 #include "perception/corner_detector_options.h"
-#include "perception/face_geometry.h"
+#include "perception/polygon_geometry.h"
 #include "perception/shaded_face_segmenter.h"
 
 namespace vsgrasp::perception {

@@ -5,7 +5,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "perception/detector_steps.h"
-#include "perception/face_geometry.h"
+#include "perception/polygon_geometry.h"
 
 namespace vsgrasp::perception {
 namespace {

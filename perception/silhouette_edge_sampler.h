@@ -8,7 +8,7 @@
 #include <span>
 #include <vector>
 
-#include "perception/face_geometry.h"
+#include "perception/polygon_geometry.h"
 #include "perception/shaded_face_segmenter.h"
 
 namespace vsgrasp::perception {

@@ -1,4 +1,4 @@
-#include "perception/face_geometry.h"
+#include "perception/polygon_geometry.h"
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>

@@ -1,4 +1,4 @@
-#include "control/face_geometry.h"
+#include "control/face_back_projection.h"
 
 #include <cmath>
 #include <limits>

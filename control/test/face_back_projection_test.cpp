@@ -1,4 +1,4 @@
-// Back-projection of the top face onto a horizontal plane of unknown height (face_geometry.h) against the
+// Back-projection of the top face onto a horizontal plane of unknown height (face_back_projection.h) against the
 // true geometry: for random arm poses (hand tilted up to ~15 deg from vertical) and cube poses in view,
 // the per-corner depths, the plane height and the corner positions equal the truth; the single apparent-size
 // depth is biased for the tilted camera, which is why it is not the default.
@@ -6,14 +6,14 @@
 
 #include <random>
 
-#include "control/face_geometry.h"
+#include "control/face_back_projection.h"
 #include "control/top_down_ik.h"
 #include "test_scene.h"
 
 namespace vsgrasp::control {
 namespace {
 
-TEST(FaceGeometry, BackProjectionRecoversDepthsHeightAndCorners) {
+TEST(FaceBackProjection, BackProjectionRecoversDepthsHeightAndCorners) {
   const ArmKinematics& a = test::arm();
   const TopDownIk ik(a);
   const render::Intrinsics k = test::camera_640x480();
@@ -59,7 +59,7 @@ TEST(FaceGeometry, BackProjectionRecoversDepthsHeightAndCorners) {
               worst_size_bias);
 }
 
-TEST(FaceGeometry, RaysThatDoNotPointDownAreInvalid) {
+TEST(FaceBackProjection, RaysThatDoNotPointDownAreInvalid) {
   const render::Intrinsics k = test::camera_640x480();
   Eigen::Isometry3d up = Eigen::Isometry3d::Identity();  // optical z = world z: every ray points up
   const Corners2d px{Eigen::Vector2d(300, 200), Eigen::Vector2d(340, 200), Eigen::Vector2d(340, 240),
