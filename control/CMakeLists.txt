@@ -4,10 +4,13 @@ add_library(vsgrasp_control STATIC
   arm_kinematics.cpp
   command_math.cpp
   face_back_projection.cpp
+  face_track.cpp
   grasp_stage.cpp
   ibvs_controller.cpp
   image_features.cpp
+  interception_planner.cpp
   pregrasp.cpp
+  search_sweep.cpp
   shuttle_prediction.cpp
   top_down_ik.cpp)
 target_include_directories(vsgrasp_control PUBLIC ${CMAKE_SOURCE_DIR})
@@ -21,4 +24,7 @@ vsgrasp_add_unit_tests(control_tests LIBS vsgrasp_control SOURCES
   test/ibvs_test.cpp
   test/face_back_projection_test.cpp
   test/grasp_stage_test.cpp
+  test/face_track_test.cpp
+  test/interception_planner_test.cpp
+  test/search_sweep_test.cpp
   test/shuttle_prediction_test.cpp)

@@ -192,9 +192,9 @@ void IbvsController::servo_command(const Features& f, int n, const ImageJacobian
   out.saturation_scale = saturate_whole_vector(&out.qdot_radps, max_speed_);
 }
 
-IbvsOutput IbvsController::step(const ControllerInput& in) {
+IbvsOutput IbvsController::update(const ControllerInput& in) {
   const Vector5d& q = in.joints.q_rad;
-  if (!q.allFinite()) throw std::invalid_argument("IbvsController::step: non-finite joint readings");
+  if (!q.allFinite()) throw std::invalid_argument("IbvsController::update: non-finite joint readings");
   IbvsOutput out;
   const perception::CornerMeasurement& m = in.corners;
   // features s (detector order) and which corners are usable

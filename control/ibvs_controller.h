@@ -5,7 +5,7 @@
 // (.)+: damped SVD pseudo-inverse (command_math.h); the result is saturated as a whole vector at the joint
 // speed limits (Table 1, times speed_fraction). Variants:
 //   kPlain             s = the measured corners, f = 0.
-//   kKalmanPrediction  s = eq. (6)'s one-step prediction of the corners (the paper's use of the Kalman
+//   kKalmanPrediction  s = eq. (6)'s one-frame-ahead prediction of the corners (the paper's use of the Kalman
 //                      filter: the predicted features enter the error, eq. 14), f = 0.
 //   kFeedForward       s = the filtered current corners, f = -(estimated target feature velocity), i.e.
 //                      qdot = -J+ (lambda e + s_dot_target): with s_dot = J qdot + s_dot_target this gives
@@ -40,9 +40,9 @@ enum class DepthMode {
   kApparentSize,     // one Z for all corners from the face's apparent edge length (exact only for a face
                      // parallel to the image; biased for the tilted camera of assets/rvm2); Z* if < 4 corners
   kHorizontalPlane,  // per-corner Z_i from back-projecting the corners onto a horizontal plane whose height
-                     // follows from the known perimeter (face_back_projection.h; camera orientation from FK of the
-                     // measured joints). With < 4 corners: the last plane height, re-intersected from the
-                     // current camera pose; Z*_i before the first full view. Default.
+                     // follows from the known perimeter (face_back_projection.h; camera orientation from FK
+                     // of the measured joints). With < 4 corners: the last plane height, re-intersected from
+                     // the current camera pose; Z*_i before the first full view. Default.
 };
 
 enum class ControlStatus {
@@ -111,7 +111,7 @@ class IbvsController {
 
   /// One camera frame. Uses only `input` and the controller's own state. Throws std::invalid_argument on
   /// non-finite joint readings.
-  IbvsOutput step(const ControllerInput& input);
+  IbvsOutput update(const ControllerInput& input);
   /// Replaces s* (e.g. the grasp stage's descent: reference_features at a decreasing height). The corner
   /// match and the filter are kept.
   /// reference_velocity_pxps: ds*/dt of reference.px (same order), fed forward so that a moving reference

@@ -57,8 +57,8 @@ static_assert(std::is_same_v<decltype(JointState::time_s), double>);
 static_assert(std::is_same_v<decltype(JointState::q_rad), Vector5d>);
 static_assert(std::is_same_v<decltype(JointState::qdot_radps), Vector5d>);
 // the servo's only per-frame entry point
-static_assert(
-    std::is_same_v<decltype(&IbvsController::step), IbvsOutput (IbvsController::*)(const ControllerInput&)>);
+static_assert(std::is_same_v<decltype(&IbvsController::update),
+                             IbvsOutput (IbvsController::*)(const ControllerInput&)>);
 
 ControllerInput frame(const Vector5d& q, const Eigen::Isometry3d& top, double t) {
   ControllerInput in;
@@ -86,10 +86,10 @@ TEST(ControllerInput, ServoOutputIsAFunctionOfTheInputsOnly) {
       const double t = n * 0.02;
       const Eigen::Isometry3d top = test::top_pose({0.47 + 0.01 * t, 0.0, 0.03}, 0.0);
       const ControllerInput in = frame(q, top, t);
-      const IbvsOutput o1 = c1.step(in), o2 = c2.step(in);
+      const IbvsOutput o1 = c1.update(in), o2 = c2.update(in);
       ControllerInput changed = in;
       changed.corners.px[2].x() += 3.0;
-      const IbvsOutput o3 = c3.step(changed);
+      const IbvsOutput o3 = c3.update(changed);
       ASSERT_EQ(o1.status, ControlStatus::kOk);
       EXPECT_EQ(o1.qdot_radps, o2.qdot_radps);
       EXPECT_NE(o1.qdot_radps, o3.qdot_radps);

@@ -72,7 +72,7 @@ perception::FaceBlob partial_blob(const ArmKinematics& arm, const render::Intrin
 }
 
 struct StageRun {
-  GraspStageStep last = GraspStageStep::kSearch;
+  GraspManoeuvre last = GraspManoeuvre::kSearch;
   GraspFailure failure = GraspFailure::kNone;
   double close_xy_err_m = -1;  // TCP vs true cube centre when the jaws start closing
   double close_z_err_m = -1;   // TCP height vs the wanted grasp height then
@@ -81,7 +81,7 @@ struct StageRun {
   double median_track_err_px = -1;
   double max_speed_ratio = 0;
   double first_full_view_s = -1;  // the search ended (coarse entered)
-  std::vector<GraspStageStep> steps;
+  std::vector<GraspManoeuvre> manoeuvres;
   std::vector<double> tcp_to_cube_xy_m;  // per frame
 };
 
@@ -112,31 +112,31 @@ StageRun run_stage_on(const std::function<Eigen::Vector3d(double)>& top_at, cons
     if (!cube_present) in.corners.visible.fill(false);
     in.joints = {t, q, qdot};
     const GraspStageOutput out = stage.update(in);
-    if (r.steps.empty() || r.steps.back() != out.step) r.steps.push_back(out.step);
-    if (out.step != GraspStageStep::kSearch && r.first_full_view_s < 0) r.first_full_view_s = t;
+    if (r.manoeuvres.empty() || r.manoeuvres.back() != out.manoeuvre) r.manoeuvres.push_back(out.manoeuvre);
+    if (out.manoeuvre != GraspManoeuvre::kSearch && r.first_full_view_s < 0) r.first_full_view_s = t;
     r.tcp_to_cube_xy_m.push_back((arm.base_T_tcp(q).translation().head<2>() - top.head<2>()).norm());
-    r.last = out.step;
+    r.last = out.manoeuvre;
     if (out.failure != GraspFailure::kNone) {
       r.failure = out.failure;
       break;
     }
     if (out.tracking_sample) errs.push_back(out.measured_err_px);
-    if (out.step == GraspStageStep::kClose && r.close_xy_err_m < 0) {
+    if (out.manoeuvre == GraspManoeuvre::kClose && r.close_xy_err_m < 0) {
       const Eigen::Vector3d tcp = arm.base_T_tcp(q).translation();
       r.close_xy_err_m = (tcp.head<2>() - top.head<2>()).norm();
       r.close_z_err_m = std::abs(tcp.z() - (top.z() - 0.03 + 0.015));
     }
     // plant: velocity commands integrate, position targets are approached at the speed limits
-    Vector5d step;
+    Vector5d dq;
     if (out.velocity_mode) {
-      step = out.value * kTs;
+      dq = out.value * kTs;
     } else {
-      step = (out.value - q).cwiseMax(-vmax * kTs).cwiseMin(vmax * kTs);
+      dq = (out.value - q).cwiseMax(-vmax * kTs).cwiseMin(vmax * kTs);
     }
-    qdot = step / kTs;
+    qdot = dq / kTs;
     r.max_speed_ratio = std::max(r.max_speed_ratio, qdot.cwiseAbs().cwiseQuotient(vmax).maxCoeff());
-    q += step;
-    if (out.step == GraspStageStep::kDone) break;
+    q += dq;
+    if (out.manoeuvre == GraspManoeuvre::kDone) break;
   }
   r.grasp_time_s = stage.grasp_time_s();
   r.final_track_err_px = stage.final_track_err_px();
@@ -162,23 +162,23 @@ TEST(GraspStage, InterceptsAFastCubeAndTracksASlowOne) {
   const Eigen::Vector3d fast(0.0, 0.10, 0.0);
   const Eigen::Vector3d top0 =
       Eigen::Vector3d(0.42, 0.0, 0.14) - 1.5 * fast;  // in front of the base at 1.5 s
-  const auto has = [](const StageRun& r, GraspStageStep s) {
-    return std::find(r.steps.begin(), r.steps.end(), s) != r.steps.end();
+  const auto has = [](const StageRun& r, GraspManoeuvre s) {
+    return std::find(r.manoeuvres.begin(), r.manoeuvres.end(), s) != r.manoeuvres.end();
   };
   const StageRun met = run_stage(top0, fast, 0.3, 12.0);
   EXPECT_EQ(met.failure, GraspFailure::kNone) << to_string(met.failure) << " after " << to_string(met.last);
-  EXPECT_EQ(met.last, GraspStageStep::kDone);
-  EXPECT_TRUE(has(met, GraspStageStep::kIntercept));
-  EXPECT_FALSE(has(met, GraspStageStep::kDescendVisual));
+  EXPECT_EQ(met.last, GraspManoeuvre::kDone);
+  EXPECT_TRUE(has(met, GraspManoeuvre::kIntercept));
+  EXPECT_FALSE(has(met, GraspManoeuvre::kDescendVisual));
   EXPECT_LT(met.close_xy_err_m, 0.004);  // jaws open 60 mm around a 50 mm cube
   EXPECT_LE(met.max_speed_ratio, 1.0 + 1e-9);
   // interception off, or a slow cube: the image-based track and descent as before
   const StageRun off = run_stage(top0, fast, 0.3, 12.0, IbvsVariant::kFeedForward, true, 5.0, true, false);
-  EXPECT_FALSE(has(off, GraspStageStep::kIntercept));
+  EXPECT_FALSE(has(off, GraspManoeuvre::kIntercept));
   const StageRun slow = run_stage(top0, fast / 12.0, 0.3, 30.0);
-  EXPECT_FALSE(has(slow, GraspStageStep::kIntercept));
-  EXPECT_TRUE(has(slow, GraspStageStep::kDescendVisual));
-  EXPECT_EQ(slow.last, GraspStageStep::kDone);
+  EXPECT_FALSE(has(slow, GraspManoeuvre::kIntercept));
+  EXPECT_TRUE(has(slow, GraspManoeuvre::kDescendVisual));
+  EXPECT_EQ(slow.last, GraspManoeuvre::kDone);
   std::printf("intercepted: grasp at %.2f s, close xy err %.2f mm; tracking only: %s after %s\n",
               met.grasp_time_s, 1e3 * met.close_xy_err_m, to_string(off.failure).c_str(),
               to_string(off.last).c_str());
@@ -209,8 +209,9 @@ TEST(GraspStage, InterceptsAFastShuttleAcrossItsTurns) {
     const std::string what = std::to_string(speed) + " m/s";
     EXPECT_EQ(met.failure, GraspFailure::kNone)
         << what << to_string(met.failure) << " after " << to_string(met.last);
-    EXPECT_EQ(met.last, GraspStageStep::kDone) << what << " ended in " << to_string(met.last);
-    EXPECT_NE(std::find(met.steps.begin(), met.steps.end(), GraspStageStep::kIntercept), met.steps.end());
+    EXPECT_EQ(met.last, GraspManoeuvre::kDone) << what << " ended in " << to_string(met.last);
+    EXPECT_NE(std::find(met.manoeuvres.begin(), met.manoeuvres.end(), GraspManoeuvre::kIntercept),
+              met.manoeuvres.end());
     EXPECT_LT(met.close_xy_err_m, 0.004) << what;
     std::printf("shuttle at %s: grasp at %.2f s, close xy err %.2f mm\n", what.c_str(), met.grasp_time_s,
                 1e3 * met.close_xy_err_m);
@@ -231,9 +232,9 @@ TEST(GraspStage, SearchesTracksDescendsAndClosesOnAMovingCube) {
     const std::string what = to_string(variant);
     EXPECT_EQ(r.failure, GraspFailure::kNone)
         << what << " " << to_string(r.failure) << " after " << to_string(r.last);
-    EXPECT_EQ(r.last, GraspStageStep::kDone) << what;
-    ASSERT_GE(r.steps.size(), 8u) << what;
-    EXPECT_EQ(r.steps[0], GraspStageStep::kSearch) << what;  // the face is not in view at home
+    EXPECT_EQ(r.last, GraspManoeuvre::kDone) << what;
+    ASSERT_GE(r.manoeuvres.size(), 8u) << what;
+    EXPECT_EQ(r.manoeuvres[0], GraspManoeuvre::kSearch) << what;  // the face is not in view at home
     EXPECT_GT(r.grasp_time_s, 0) << what;
     EXPECT_GE(r.close_xy_err_m, 0) << what;
     EXPECT_LT(r.close_xy_err_m, 0.004) << what;  // jaws open 60 mm around a 50 mm cube: +-5 mm to spare
@@ -267,7 +268,7 @@ TEST(GraspStage, APartialViewSteersTowardTheBlob) {
     in.corners.blob.cut_by_border = true;
     in.corners.blob.centroid_px = Eigen::Vector2d(side == 0 ? 620.0 : 20.0, 300.0);
     const GraspStageOutput out = stage.update(in);
-    EXPECT_EQ(out.step, GraspStageStep::kSearch);
+    EXPECT_EQ(out.manoeuvre, GraspManoeuvre::kSearch);
     EXPECT_EQ(out.failure, GraspFailure::kNone);
     ASSERT_FALSE(out.velocity_mode);
     tcp[side] = arm.base_T_tcp(out.value).translation();
@@ -295,13 +296,13 @@ TEST(GraspStage, NoCubeIsTargetLostAndAnUnreachableCubeIsUnreachable) {
   const StageRun none =
       run_stage({0.47, 0.0, 0.14}, Eigen::Vector3d::Zero(), 0.0, 30.0, IbvsVariant::kFeedForward, false);
   EXPECT_EQ(none.failure, GraspFailure::kTargetLost);
-  EXPECT_EQ(none.last, GraspStageStep::kSearch);
+  EXPECT_EQ(none.last, GraspManoeuvre::kSearch);
   // a cube running away outward at 50 mm/s leaves the top-down reach
   const StageRun away = run_stage({0.50, 0.0, 0.14}, Eigen::Vector3d(0.05, 0, 0), 0.0, 30.0);
   EXPECT_TRUE(away.failure == GraspFailure::kUnreachable || away.failure == GraspFailure::kJointLimit ||
               away.failure == GraspFailure::kTargetLost)
       << to_string(away.failure);
-  EXPECT_NE(away.last, GraspStageStep::kDone);
+  EXPECT_NE(away.last, GraspManoeuvre::kDone);
 }
 
 TEST(GraspStage, BadConfigThrows) {

@@ -53,7 +53,7 @@ struct Loop {
       if (hidden_corner >= 0 && step >= hidden_from && step < hidden_to)
         in.corners.visible[hidden_corner] = false;
       in.joints = {t, q, qdot};
-      const IbvsOutput out = ctl.step(in);
+      const IbvsOutput out = ctl.update(in);
       if (out.status != ControlStatus::kOk) ++r.lost_steps;
       if (out.saturation_scale < 1.0) ++r.saturated_steps;
       qdot = out.qdot_radps;
@@ -200,11 +200,11 @@ TEST(Ibvs, NoCornersMeansTargetLostAndZeroCommand) {
   const Loop loop;
   IbvsController ctl(loop.arm, loop.k, loop.cube, loop.ref, IbvsConfig{});
   ControllerInput in;  // nothing visible
-  const IbvsOutput out = ctl.step(in);
+  const IbvsOutput out = ctl.update(in);
   EXPECT_EQ(out.status, ControlStatus::kTargetLost);
   EXPECT_EQ(out.qdot_radps, Vector5d::Zero());
   in.joints.q_rad(0) = std::nan("");
-  EXPECT_THROW(ctl.step(in), std::invalid_argument);
+  EXPECT_THROW(ctl.update(in), std::invalid_argument);
   IbvsConfig bad;
   bad.gain_per_s = 0.0;
   EXPECT_THROW(IbvsController(loop.arm, loop.k, loop.cube, loop.ref, bad), std::invalid_argument);

@@ -55,7 +55,7 @@ control::GraspStageConfig grasp_stage_config(const Scenario& s) {
   static_cast<control::StageThresholds&>(g) = s.controller;
   g.lift_speed_mps = kGraspLiftSpeedMps;
   // the face plane the search assumes before its first full estimate: the set-up's support (table top +
-  // tray thickness, the defaults runs/episode_runner.cpp keeps) + the cube height - known set-up, no
+  // tray thickness, the defaults runs/episode/episode_runner.cpp keeps) + the cube height - known set-up, no
   // measurement of this episode
   const sim::WorldConfig world;
   g.search_face_z_m = world.table.top_z_m + world.tray.size_m.z() + s.cube.size_m[2];
@@ -87,10 +87,10 @@ IbvsEpisodeController::IbvsEpisodeController(const Scenario& scenario, const Run
 
 ControlCommand IbvsEpisodeController::update(const control::ControllerInput& input) {
   const control::GraspStageOutput out = stage_.update(input);
-  ++frames_per_step_[control::to_string(out.step)];
-  servo_frames_ += out.servo_step ? 1 : 0;
+  ++frames_per_manoeuvre_[control::to_string(out.manoeuvre)];
+  servo_frames_ += out.servo_frame ? 1 : 0;
   law_frames_ += out.from_servo_law ? 1 : 0;
-  if (out.servo_step && out.ibvs.status == control::ControlStatus::kOk && std::isfinite(out.ibvs.err_px)) {
+  if (out.servo_frame && out.ibvs.status == control::ControlStatus::kOk && std::isfinite(out.ibvs.err_px)) {
     servo_err_sum_px_ += out.ibvs.err_px;
     ++servo_err_frames_;
   }
@@ -146,7 +146,7 @@ nlohmann::ordered_json IbvsEpisodeController::metrics() const {
   j["tracking_frames"] = tracking_err_px_.size();
   j["mean_servo_err_px"] = servo_err_frames_ ? nlohmann::ordered_json(servo_err_sum_px_ / servo_err_frames_)
                                              : nlohmann::ordered_json();
-  j["frames_per_stage"] = frames_per_step_;
+  j["frames_per_stage"] = frames_per_manoeuvre_;
   if (has_law_) {
     j["servo_frames"] = servo_frames_;
     j["net_frames"] = law_frames_;

@@ -44,14 +44,15 @@ class IbvsEpisodeController : public EpisodeController {
   /// Per-episode figures for results.jsonl: final_image_err_px (eq. 14 when the descent began),
   /// median_tracking_err_px (median eq. 14 over the servoing frames after the first convergence),
   /// mean_servo_err_px (mean eq. 14 of the servo's predicted corners over every servoing frame, hand-over
-  /// transients included: for firl the mean e of its learning steps), the variant, the frames per stage.
+  /// transients included: for firl the mean e of its learning steps), the variant, the frames per manoeuvre
+  /// (key frames_per_stage).
   nlohmann::ordered_json metrics() const override;
 
  private:
   control::GraspStage stage_;
   std::string variant_;
   std::vector<double> tracking_err_px_;
-  std::map<std::string, int> frames_per_step_;
+  std::map<std::string, int> frames_per_manoeuvre_;
   bool has_law_ = false;
   int servo_frames_ = 0;           // frames begun in track / visual descent
   int law_frames_ = 0;             // of those, frames whose command came from the servo law (the net)
