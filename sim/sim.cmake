@@ -10,6 +10,7 @@ add_library(vsgrasp_sim STATIC
   ${CMAKE_CURRENT_LIST_DIR}/joint_reference.cpp
   ${CMAKE_CURRENT_LIST_DIR}/multibody_builder.cpp
   ${CMAKE_CURRENT_LIST_DIR}/world.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/world_builder.cpp
   ${CMAKE_CURRENT_LIST_DIR}/ground_truth.cpp)
 target_include_directories(vsgrasp_sim PUBLIC ${CMAKE_SOURCE_DIR})
 target_include_directories(vsgrasp_sim SYSTEM PRIVATE ${TINYXML_INCLUDE_DIR})
