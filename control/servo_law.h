@@ -1,5 +1,5 @@
 // A servo law that replaces the image-Jacobian command of the grasp stage wherever the servo acts (track
-// and visual descent): the FIRL-DRNN learner (runs/firl_servo.h). The grasp stage still runs the
+// and visual descent): the FIRL-DRNN learner (runs/controllers/firl_servo.h). The grasp stage still runs the
 // IbvsController every frame for the Kalman prediction, the corner-to-s* match and the face estimate; a
 // ServoLaw reads that IbvsOutput (perception-derived only) and returns the joint-speed command.
 #pragma once

@@ -16,7 +16,8 @@
 ///   step_count <integer>
 ///   baseline <hex>
 ///   adapter A          then A lines "<name> <hex>": the settings of the code that maps the net to a plant
-///                      (runs/firl_settings.h), so that a run can refuse weights trained under others
+///                      (runs/controllers/firl_settings.h), so that a run can refuse weights trained under
+///                      others
 ///   weights N Q        then N lines of Q values
 ///   end
 /// Version 1 files (no adapter block) still load, with an empty `adapter`.

@@ -117,7 +117,7 @@ struct ModelOptions {
 
 struct CornerDetectorOptions {
   /// Which cue finds the top face; kTopColour is the library's default (its output is unchanged); scenarios
-  /// default to kModel (runs/scenario.h, perception.method).
+  /// default to kModel (runs/scenario/scenario.h, perception.method).
   CornerMethod method = CornerMethod::kTopColour;
   /// Options of kShading only (the shared ones below are used by both: min_area_px, border_margin_px,
   /// second_blob_fraction, min_hole_fraction, min_hole_px).

@@ -37,7 +37,7 @@ std::vector<std::string> scenario_differences(const nlohmann::ordered_json& a, c
 
 struct ManifestInputs {
   nlohmann::ordered_json identity;
-  nlohmann::ordered_json summary_header;  // runs/run_summary.h; null: none (a training)
+  nlohmann::ordered_json summary_header;  // runs/batch/run_summary.h; null: none (a training)
   Shard shard;
   const Scenario* scenario = nullptr;
   int jobs = 1;

@@ -25,7 +25,7 @@ struct GraspHeight {
 };
 
 // TCP heights of the grasp stage (control/grasp_stage.cpp): the pre-grasp above the top face, the visual
-// descent in 1 cm steps, the grasp and the top of the lift; the face sits where the stage's search
+// descent every 1 cm, the grasp and the top of the lift; the face sits where the stage's search
 // assumes it (the set-up's tray + the cube height)
 std::vector<GraspHeight> grasp_heights(const Scenario& s) {
   const control::GraspStageConfig g = grasp_stage_config(s);
@@ -121,7 +121,7 @@ void check_reach_band(const Scenario& s, const control::ArmKinematics& arm, cons
   const std::vector<GraspHeight> heights = grasp_heights(s);
   const WorkspaceSpec& w = s.workspace;
   const Interval band = w.reach_radius_m;
-  // the arm is symmetric about J1: radii at azimuth 0 (1 mm steps and both ends), J1's range at the band's
+  // the arm is symmetric about J1: radii at azimuth 0 (every 1 mm and both ends), J1's range at the band's
   // azimuth ends
   const int n = std::max(1, static_cast<int>(std::ceil((band.max - band.min) / 0.001)));
   for (int i = 0; i <= n; ++i) {

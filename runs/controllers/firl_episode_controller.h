@@ -1,6 +1,7 @@
 // The paper's learner in the closed loop (`vsgrasp run --controller firl`): the same perception -> Kalman
-// (eq. 1-6, predicted corners) -> grasp stage path as `ibvs`, with the FIRL-DRNN (runs/firl_servo.h) in
-// place of the image-Jacobian law in track and visual descent. It gets control::ControllerInput only.
+// (eq. 1-6, predicted corners) -> grasp stage path as `ibvs`, with the FIRL-DRNN
+// (runs/controllers/firl_servo.h) in place of the image-Jacobian law in track and visual descent. It gets
+// control::ControllerInput only.
 //
 // Where the weights come from (FirlResources): `vsgrasp run` starts every episode from the same weights
 // (the --weights file) and learns on-line within the episode, so episodes stay independent of each other

@@ -32,8 +32,8 @@ std::string firl_weights_path(const Scenario& scenario, const RunOptions& option
 control::Vector5d firl_output_speed_radps(const Scenario& scenario, const control::ArmKinematics& arm);
 
 /// The adapter settings a weights file records, so that weights meet the scaling they were trained with:
-/// controller.firl.input_scale_px and output_speed_fraction (runs/firl_servo.h), by those names, and
-/// velocity_scale_pxps with velocity inputs.
+/// controller.firl.input_scale_px and output_speed_fraction (runs/controllers/firl_servo.h), by those names,
+/// and velocity_scale_pxps with velocity inputs.
 std::map<std::string, double> firl_adapter_settings(const Scenario& scenario);
 /// The learner's weights with the scenario's adapter settings: what `train` saves.
 learning::FirlWeights firl_weights_to_save(const learning::FirlLearner& learner, const Scenario& scenario);

@@ -109,7 +109,8 @@ struct StepTruth {
   Eigen::Isometry3d cube_pose, tcp_pose;
 };
 
-/// One trajectory.csv row, in the order of trajectory::trajectory_columns() (runs/trajectory_schema.h).
+/// One trajectory.csv row, in the order of trajectory::trajectory_columns()
+/// (runs/report/trajectory_schema.h).
 void write_trajectory_row(CsvWriter& log, const sim::World& world, const std::string& phase,
                           const CameraFrame& shot, const ControlCommand& cmd, const StepTruth& truth) {
   const Eigen::VectorXd q = world.joint_positions(), qd = world.joint_velocities();

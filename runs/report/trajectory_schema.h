@@ -1,5 +1,6 @@
-// trajectory.csv's columns: the one table that its writer (runs/episode_runner.cpp) and its readers
-// (runs/episode_plot.cpp, tests) use, so a renamed or moved column fails to compile rather than to read.
+// trajectory.csv's columns: the one table that its writer (runs/episode/episode_runner.cpp) and its readers
+// (runs/report/episode_plot.cpp, tests) use, so a renamed or moved column fails to compile rather than to
+// read.
 #pragma once
 
 #include <string>

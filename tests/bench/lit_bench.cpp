@@ -91,7 +91,7 @@ Camera eye_in_hand(int w, int h) {
   return c;
 }
 
-// runs/camera_rig.cpp's overview camera
+// runs/episode/camera_rig.cpp's overview camera
 Camera overview(int w, int h) {
   const Eigen::Vector3d eye(0.90, 0.60, 0.62), target(0.40, 0.0, 0.20);
   const Eigen::Vector3d z = (target - eye).normalized();
