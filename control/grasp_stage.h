@@ -4,10 +4,10 @@
 //   kApproach  search   no full face seen yet: a face-coloured blob (cut by the image border, occluded)
 //                       steers the TCP over the point its centroid's ray meets on the expected face plane;
 //                       with nothing in view, a survey pose above the start band, the waist sweeping
-//                       (starting toward the side a blob was last seen on)
+//                       (starting toward the side a blob was last seen on; search_sweep.h)
 //              coarse   face seen: position targets (top-down IK) to the pre-grasp above the cube position
 //                       estimated from the back-projected face (face_back_projection.h) plus its estimated
-//                       motion
+//                       motion (the face track, face_track.h)
 //              track    IBVS (control::IbvsController) at s*(approach height) until the eq. (14) error is
 //                       below align_err_px for align_frames frames in a row ("small and steady")
 //   kDescend   visual   IBVS toward s*(h) with h falling at descend_speed_mps (the reference's own image
@@ -18,8 +18,9 @@
 //   kDescend   intercept (a cube estimated faster than intercept_min_speed_mps) instead of track and the
 //                       visual descent: position targets over the cube's predicted position, descending at
 //                       intercept_descend_speed_mps while the TCP is over it, to the meeting point at the
-//                       grasp height; re-planned every frame, back to coarse (then track) when the meeting
-//                       point is less certain than intercept_max_sigma_m or cannot be reached
+//                       grasp height (interception_planner.h); re-planned every frame, back to coarse (then
+//                       track) when the meeting point is less certain than intercept_max_sigma_m or cannot
+//                       be reached
 //   kClose     jaws closing for close_time_s, following the predicted cube motion
 //   kLift      TCP straight up by lift_m (IK), at lift_speed_mps
 //   kHold      hold_s, then kDone.
