@@ -55,47 +55,9 @@ SearchSweepConfig sweep_config(const GraspStageConfig& c) {
 
 }  // namespace
 
-std::string to_string(GraspManoeuvre s) {
-  switch (s) {
-    case GraspManoeuvre::kSearch:
-      return "search";
-    case GraspManoeuvre::kCoarse:
-      return "coarse";
-    case GraspManoeuvre::kTrack:
-      return "track";
-    case GraspManoeuvre::kDescendVisual:
-      return "descend_visual";
-    case GraspManoeuvre::kDescendBlind:
-      return "descend_blind";
-    case GraspManoeuvre::kIntercept:
-      return "intercept";
-    case GraspManoeuvre::kClose:
-      return "close";
-    case GraspManoeuvre::kLift:
-      return "lift";
-    case GraspManoeuvre::kHold:
-      return "hold";
-    case GraspManoeuvre::kDone:
-      return "done";
-  }
-  return "?";
-}
+std::string to_string(GraspManoeuvre s) { return to_name(kGraspManoeuvreNames, s); }
 
-std::string to_string(GraspFailure f) {
-  switch (f) {
-    case GraspFailure::kNone:
-      return "none";
-    case GraspFailure::kTargetLost:
-      return "target_lost";
-    case GraspFailure::kUnreachable:
-      return "unreachable";
-    case GraspFailure::kJointLimit:
-      return "joint_limit";
-    case GraspFailure::kLearnerDiverged:
-      return "learner_diverged";
-  }
-  return "?";
-}
+std::string to_string(GraspFailure f) { return to_name(kGraspFailureNames, f); }
 
 void validate(const GraspStageConfig& c) {
   require(c.approach_height_m > 0, "approach_height_m", c.approach_height_m, "> 0");

@@ -32,6 +32,7 @@
 #include <algorithm>
 #include <string>
 
+#include "common/enum_names.h"
 #include "common/reach_band.h"
 #include "control/arm_kinematics.h"
 #include "control/controller_input.h"
@@ -61,9 +62,28 @@ enum class GraspManoeuvre {
   kHold,
   kDone
 };
+inline constexpr EnumNames<GraspManoeuvre, 10> kGraspManoeuvreNames{
+    "grasp manoeuvre",
+    {{{GraspManoeuvre::kSearch, "search"},
+      {GraspManoeuvre::kCoarse, "coarse"},
+      {GraspManoeuvre::kTrack, "track"},
+      {GraspManoeuvre::kDescendVisual, "descend_visual"},
+      {GraspManoeuvre::kDescendBlind, "descend_blind"},
+      {GraspManoeuvre::kIntercept, "intercept"},
+      {GraspManoeuvre::kClose, "close"},
+      {GraspManoeuvre::kLift, "lift"},
+      {GraspManoeuvre::kHold, "hold"},
+      {GraspManoeuvre::kDone, "done"}}}};
 std::string to_string(GraspManoeuvre s);
 
 enum class GraspFailure { kNone, kTargetLost, kUnreachable, kJointLimit, kLearnerDiverged };
+inline constexpr EnumNames<GraspFailure, 5> kGraspFailureNames{
+    "grasp failure",
+    {{{GraspFailure::kNone, "none"},
+      {GraspFailure::kTargetLost, "target_lost"},
+      {GraspFailure::kUnreachable, "unreachable"},
+      {GraspFailure::kJointLimit, "joint_limit"},
+      {GraspFailure::kLearnerDiverged, "learner_diverged"}}}};
 std::string to_string(GraspFailure f);
 
 /// The grasp's motion (scenario grasp.*) and the thresholds (scenario controller.*) from
