@@ -72,8 +72,22 @@ void FirlLearner::diverge(const std::string& reason) {
   divergence_reason_ = s.str();
 }
 
+// One FIRL step (Fig. 2): the critic's reinforcement r(t), the update crediting an earlier action with
+// it (eq. 10, 13), then σ(t) (eq. 8) and the forward step (eq. 7, 12) that emits the next action. Each
+// stage stops the step when the learner diverges.
 FirlStepResult FirlLearner::step(const Eigen::Ref<const Eigen::VectorXd>& x, double err_px, double derr_px,
                                  std::mt19937_64& rng, std::optional<double> external_reinforcement) {
+  check_step_call(x);
+  FirlStepResult result;
+  ++step_count_;
+  if (reinforce(x, err_px, derr_px, external_reinforcement, result) &&
+      credit_earlier_action(result.reinforcement, result))
+    emit_action(x, result.reinforcement, rng, result);
+  result.status = status_;
+  return result;
+}
+
+void FirlLearner::check_step_call(const Eigen::Ref<const Eigen::VectorXd>& x) const {
   if (status_ == LearnerStatus::kDiverged) {
     throw LearnerDivergedError("FirlLearner::step called after divergence (" + divergence_reason_ +
                                "); load a checkpoint or build a new learner");
@@ -82,14 +96,14 @@ FirlStepResult FirlLearner::step(const Eigen::Ref<const Eigen::VectorXd>& x, dou
     throw std::invalid_argument("FirlLearner::step: x: expected " + std::to_string(drnn_.n_inputs()) +
                                 " values, got " + std::to_string(x.size()));
   }
-  FirlStepResult result;
-  ++step_count_;
+}
 
+bool FirlLearner::reinforce(const Eigen::Ref<const Eigen::VectorXd>& x, double err_px, double derr_px,
+                            std::optional<double> external_reinforcement, FirlStepResult& result) {
   // critic: r(t) from (e, Δe), or the external reinforcement
   if (!std::isfinite(err_px) || !std::isfinite(derr_px) || !x.allFinite()) {
     diverge("non-finite input (e = " + std::to_string(err_px) + " px, de = " + std::to_string(derr_px) + ")");
-    result.status = status_;
-    return result;
+    return false;
   }
   const double r =
       external_reinforcement
@@ -98,57 +112,71 @@ FirlStepResult FirlLearner::step(const Eigen::Ref<const Eigen::VectorXd>& x, dou
   result.reinforcement = r;
   if (!std::isfinite(r)) {
     diverge("non-finite reinforcement " + std::to_string(r) + " (does the critic's default fire?)");
-    result.status = status_;
-    return result;
+    return false;
   }
+  return true;
+}
 
-  // update: credit the previous action (its outputs y and sensitivities z are still in drnn_), or the
-  // one emitted credit_delay_steps before
+bool FirlLearner::credit_earlier_action(double r, FirlStepResult& result) {
+  // credit the previous action (its outputs y and sensitivities z are still in drnn_), or the one
+  // emitted credit_delay_steps before
   const bool delayed = config_.credit_delay_steps > 1;
   const bool credit =
       delayed ? static_cast<int>(pending_.size()) == config_.credit_delay_steps : has_previous_action_;
-  if (credit && !config_.frozen) {
-    if (delayed) {
-      delayed_weight_change(pending_.front(), r);
-    } else if (config_.rule == LearningRule::kPaper) {
-      paper_weight_change(drnn_, r, config_.learning_rate, delta_w_);  // eq. (10), (13)
-    } else if (last_sigma_ > 0.0) {
-      // SRV: Δw = η (r − r̄) Σ_k (y_k − μ_k)/σ z^k
-      const int k = drnn_.n_outputs();
-      signal_ = (drnn_.y().head(k) - drnn_.mu().head(k)) / last_sigma_;
-      Eigen::Map<Eigen::VectorXd> flat(delta_w_.data(), delta_w_.size());
-      flat.noalias() = drnn_.sensitivities().topRows(k).transpose() * signal_;
-      flat *= config_.learning_rate * (r - baseline_);
-    } else {
-      delta_w_.setZero();
-    }
-    if (config_.rule == LearningRule::kSrv) baseline_ += config_.baseline_rate * (r - baseline_);
-    double norm = delta_w_.norm();
-    if (!std::isfinite(norm)) {
-      diverge("weight change is not finite (sensitivities or outputs overflowed)");
-      result.status = status_;
-      return result;
-    }
-    if (norm > config_.max_update_norm) {
-      delta_w_ *= config_.max_update_norm / norm;
-      norm = config_.max_update_norm;
-    }
-    drnn_.apply_weight_change(delta_w_);
-    result.updated = true;
-    result.update_norm = norm;
-    Eigen::Index row = 0, col = 0;
-    const double max_w = drnn_.weights().cwiseAbs().maxCoeff(&row, &col);
-    if (max_w > config_.max_abs_weight) {
-      drnn_.apply_weight_change(-delta_w_);  // leave W as before the offending update
-      std::ostringstream s;
-      s << "|w(" << row << "," << col << ")| = " << max_w << " exceeds max_abs_weight "
-        << config_.max_abs_weight << " (lower the learning rate or clip updates)";
-      diverge(s.str());
-      result.status = status_;
-      return result;
-    }
+  if (!credit || config_.frozen) return true;
+  if (delayed) {
+    delayed_weight_change(pending_.front(), r);
+  } else if (config_.rule == LearningRule::kPaper) {
+    paper_weight_change(drnn_, r, config_.learning_rate, delta_w_);  // eq. (10), (13)
+  } else {
+    srv_weight_change(r);
   }
+  if (config_.rule == LearningRule::kSrv) baseline_ += config_.baseline_rate * (r - baseline_);
+  return apply_weight_change(result);
+}
 
+void FirlLearner::srv_weight_change(double r) {
+  if (last_sigma_ > 0.0) {
+    // SRV: Δw = η (r − r̄) Σ_k (y_k − μ_k)/σ z^k
+    const int k = drnn_.n_outputs();
+    signal_ = (drnn_.y().head(k) - drnn_.mu().head(k)) / last_sigma_;
+    Eigen::Map<Eigen::VectorXd> flat(delta_w_.data(), delta_w_.size());
+    flat.noalias() = drnn_.sensitivities().topRows(k).transpose() * signal_;
+    flat *= config_.learning_rate * (r - baseline_);
+  } else {
+    delta_w_.setZero();
+  }
+}
+
+bool FirlLearner::apply_weight_change(FirlStepResult& result) {
+  // clip ‖ΔW‖_F, apply, and undo an update that leaves some |w| above the limit
+  double norm = delta_w_.norm();
+  if (!std::isfinite(norm)) {
+    diverge("weight change is not finite (sensitivities or outputs overflowed)");
+    return false;
+  }
+  if (norm > config_.max_update_norm) {
+    delta_w_ *= config_.max_update_norm / norm;
+    norm = config_.max_update_norm;
+  }
+  drnn_.apply_weight_change(delta_w_);
+  result.updated = true;
+  result.update_norm = norm;
+  Eigen::Index row = 0, col = 0;
+  const double max_w = drnn_.weights().cwiseAbs().maxCoeff(&row, &col);
+  if (max_w > config_.max_abs_weight) {
+    drnn_.apply_weight_change(-delta_w_);  // leave W as before the offending update
+    std::ostringstream s;
+    s << "|w(" << row << "," << col << ")| = " << max_w << " exceeds max_abs_weight "
+      << config_.max_abs_weight << " (lower the learning rate or clip updates)";
+    diverge(s.str());
+    return false;
+  }
+  return true;
+}
+
+bool FirlLearner::emit_action(const Eigen::Ref<const Eigen::VectorXd>& x, double r, std::mt19937_64& rng,
+                              FirlStepResult& result) {
   // σ(t): eq. (8), or constant
   double sigma = config_.sigma_from_eq8 ? sigma_schedule_.update(r) : config_.constant_sigma;
   if (config_.frozen) sigma = 0.0;
@@ -157,19 +185,18 @@ FirlStepResult FirlLearner::step(const Eigen::Ref<const Eigen::VectorXd>& x, dou
   drnn_.step(x, sigma, rng, config_.noise_on_outputs_only);
   if (!drnn_.y().allFinite()) {
     diverge("network outputs are not finite");
-    result.status = status_;
-    return result;
+    return false;
   }
   last_sigma_ = sigma;
   has_previous_action_ = true;
-  if (delayed && !config_.frozen) {
+  if (config_.credit_delay_steps > 1 && !config_.frozen) {
+    // keep this action's outputs and sensitivities until its credit arrives
     if (static_cast<int>(pending_.size()) == config_.credit_delay_steps) pending_.pop_front();
     const int k = drnn_.n_outputs();
     pending_.push_back({drnn_.y().head(k), drnn_.mu().head(k), sigma, drnn_.sensitivities().topRows(k)});
   }
   result.sigma = sigma;
-  result.status = status_;
-  return result;
+  return true;
 }
 
 void FirlLearner::delayed_weight_change(const PendingAction& a, double r) {

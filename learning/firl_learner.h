@@ -129,6 +129,15 @@ class FirlLearner {
     Eigen::MatrixXd z;  // K×(N·Q) sensitivities of the outputs
   };
   void delayed_weight_change(const PendingAction& a, double r);
+  // The stages of step(); each returns false once the learner diverged.
+  void check_step_call(const Eigen::Ref<const Eigen::VectorXd>& x) const;  // throws on misuse
+  bool reinforce(const Eigen::Ref<const Eigen::VectorXd>& x, double err_px, double derr_px,
+                 std::optional<double> external_reinforcement, FirlStepResult& result);
+  bool credit_earlier_action(double r, FirlStepResult& result);  // eq. (10), (13) or the kSrv rule
+  void srv_weight_change(double r);                              // kSrv update into delta_w_
+  bool apply_weight_change(FirlStepResult& result);              // clip, apply, check |w|
+  bool emit_action(const Eigen::Ref<const Eigen::VectorXd>& x, double r, std::mt19937_64& rng,
+                   FirlStepResult& result);  // σ (eq. 8), forward step (eq. 7, 12)
 
   FirlConfig config_;
   FuzzyCritic critic_;

@@ -125,18 +125,16 @@ void check_finite(const fl::Engine& engine, const std::string& source) {
   }
 }
 
-}  // namespace
-
-FuzzyCritic FuzzyCritic::from_string(const std::string& fll, const std::string& source_name) {
-  fl::fuzzylite::setLogging(false);  // we report problems ourselves, with line numbers
-  const std::vector<std::string> lines = split_lines(fll);
-  std::unique_ptr<fl::Engine> engine;
+// The engine fuzzylite imports from `fll`; where it fails, an FllError naming the culprit line. fuzzylite
+// reports no line: find by bisection a prefix of the file that imports while the prefix one line longer
+// fails; that line is the culprit (FLL blocks are line based, so a prefix is itself a well-formed FLL
+// text). log2(lines) imports, where a linear search took seconds on a long file.
+std::unique_ptr<fl::Engine> import_or_locate_error(const std::string& fll,
+                                                   const std::vector<std::string>& lines,
+                                                   const std::string& source_name) {
   try {
-    engine = import(fll);
+    return import(fll);
   } catch (const std::exception& whole) {
-    // fuzzylite reports no line: find by bisection a prefix of the file that imports while the prefix one
-    // line longer fails; that line is the culprit (FLL blocks are line based, so a prefix is itself a
-    // well-formed FLL text). log2(lines) imports, where a linear search took seconds on a long file.
     std::size_t good = 0, bad = lines.size() + 1;  // prefix lengths: `good` imports, `bad` fails
     std::string bad_reason = whole.what();
     while (bad - good > 1) {
@@ -151,37 +149,48 @@ FuzzyCritic FuzzyCritic::from_string(const std::string& fll, const std::string& 
     }
     throw FllError(source_name, bad <= lines.size() ? static_cast<int>(bad) : 0, clean_reason(bad_reason));
   }
-  // fuzzylite keeps a rule it cannot load (unknown variable or term) and only logs it: reject it here.
+}
+
+// fuzzylite keeps a rule it cannot load (unknown variable or term) and only logs it: reject it here, at
+// its line. Returns the number of rules.
+std::size_t check_rules_loaded(fl::Engine& engine, const std::vector<std::string>& lines,
+                               const std::string& source_name) {
   const std::vector<int> rule_line = rule_lines(lines);
   std::size_t rule_index = 0;
-  for (std::size_t b = 0; b < engine->numberOfRuleBlocks(); ++b) {
-    fl::RuleBlock* block = engine->getRuleBlock(b);
+  for (std::size_t b = 0; b < engine.numberOfRuleBlocks(); ++b) {
+    fl::RuleBlock* block = engine.getRuleBlock(b);
     for (std::size_t r = 0; r < block->numberOfRules(); ++r, ++rule_index) {
       fl::Rule* rule = block->getRule(r);
       if (rule->isLoaded()) continue;
       const int line = rule_index < rule_line.size() ? rule_line[rule_index] : 0;
       try {
-        rule->load(engine.get());
+        rule->load(&engine);
       } catch (const std::exception& ex) {
         throw FllError(source_name, line, "rule <" + rule->getText() + ">: " + clean_reason(ex.what()));
       }
       throw FllError(source_name, line, "rule <" + rule->getText() + "> could not be loaded");
     }
   }
-  if (engine->numberOfOutputVariables() != 1) {
+  return rule_index;
+}
+
+// One output, at least one input, some rules, and an engine fuzzylite calls ready.
+void check_engine_shape(fl::Engine& engine, std::size_t rule_count, const std::string& source_name) {
+  if (engine.numberOfOutputVariables() != 1) {
     throw FllError(
         source_name, 0,
-        "expected exactly 1 OutputVariable, got " + std::to_string(engine->numberOfOutputVariables()));
+        "expected exactly 1 OutputVariable, got " + std::to_string(engine.numberOfOutputVariables()));
   }
-  if (engine->numberOfInputVariables() < 1)
+  if (engine.numberOfInputVariables() < 1)
     throw FllError(source_name, 0, "expected at least 1 InputVariable");
-  if (rule_index == 0)
+  if (rule_count == 0)
     throw FllError(source_name, 0, "the file has no rules (add a RuleBlock with rule: lines)");
   std::string status;
-  if (!engine->isReady(&status)) throw FllError(source_name, 0, "engine not ready: " + clean_reason(status));
-  check_finite(*engine, source_name);
-  FuzzyCritic critic(std::move(engine));
-  // the whole input box must give a finite reinforcement (a 9-point grid per input, corners included)
+  if (!engine.isReady(&status)) throw FllError(source_name, 0, "engine not ready: " + clean_reason(status));
+}
+
+// The whole input box must give a finite reinforcement (a 9-point grid per input, corners included).
+void check_finite_over_inputs(FuzzyCritic& critic, const std::string& source_name) {
   if (const std::vector<FuzzyVariableInfo> inputs = critic.inputs(); inputs.size() == 2) {
     const FuzzyVariableInfo& a = inputs[0];  // a copy: inputs() returns by value
     const FuzzyVariableInfo& b = inputs[1];
@@ -195,6 +204,21 @@ FuzzyCritic FuzzyCritic::from_string(const std::string& fll, const std::string& 
                              std::to_string(y) + "): check the terms and the defuzzifier");
       }
   }
+}
+
+}  // namespace
+
+// Import (locating a failure's line), then the checks fuzzylite leaves out: every rule loaded, the
+// engine's shape, finite parameters, finite output over the input box.
+FuzzyCritic FuzzyCritic::from_string(const std::string& fll, const std::string& source_name) {
+  fl::fuzzylite::setLogging(false);  // we report problems ourselves, with line numbers
+  const std::vector<std::string> lines = split_lines(fll);
+  std::unique_ptr<fl::Engine> engine = import_or_locate_error(fll, lines, source_name);
+  const std::size_t rule_count = check_rules_loaded(*engine, lines, source_name);
+  check_engine_shape(*engine, rule_count, source_name);
+  check_finite(*engine, source_name);
+  FuzzyCritic critic(std::move(engine));
+  check_finite_over_inputs(critic, source_name);
   return critic;
 }
 

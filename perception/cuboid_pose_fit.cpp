@@ -69,80 +69,127 @@ void outline_residuals(const std::vector<Vec2>& hull, std::span<const Vec2> pts,
   }
 }
 
-CuboidFit fit_cuboid_pose(const CuboidView& view, std::span<const Vec2> pts, std::span<const double> sigma,
-                          const CuboidPose& start, const CuboidFitSettings& settings) {
-  const std::size_t m = pts.size();
-  const auto sig = [&](std::size_t j) { return sigma.empty() ? 1.0 : sigma[j]; };
-  CuboidFit fit;
-  fit.pose = start;
-  Params p = to_params(start);
-  std::vector<Vec2> hull;
-  std::vector<double> r, rp;
-  if (m < 6 || !residuals(view, p, pts, hull, r)) return fit;
-  const auto cost_of = [&](const std::vector<double>& res) {
+namespace {
+
+// The robust least-squares problem: the points' signed distances from the projected outline, each over
+// its σ, under the Huber loss.
+struct OutlineProblem {
+  const CuboidView& view;
+  std::span<const Vec2> pts;
+  std::span<const double> sigma;
+  const CuboidFitSettings& settings;
+  std::vector<Vec2> hull;  // scratch: the last projected outline
+
+  double sig(std::size_t j) const { return sigma.empty() ? 1.0 : sigma[j]; }
+  bool residuals_at(const Params& p, std::vector<double>& r) { return residuals(view, p, pts, hull, r); }
+  double cost_of(const std::vector<double>& res) const {
     double c = 0;
-    for (std::size_t j = 0; j < m; ++j) c += huber(res[j] / sig(j), settings.huber_k);
+    for (std::size_t j = 0; j < pts.size(); ++j) c += huber(res[j] / sig(j), settings.huber_k);
     return c;
-  };
-  double cost = cost_of(r), mu = 1e-3;
-  const Params step(1e-6, 1e-6, 1e-6, 1e-6);
-  Eigen::Matrix<double, Eigen::Dynamic, 4> jac(m, 4);
-  for (int it = 0; it < settings.max_iterations; ++it) {
-    fit.iterations = it + 1;
-    for (int k = 0; k < 4; ++k) {
-      Params q = p;
-      q(k) += step(k);
-      if (!residuals(view, q, pts, hull, rp)) return fit;
-      for (std::size_t j = 0; j < m; ++j) jac(static_cast<Eigen::Index>(j), k) = (rp[j] - r[j]) / step(k);
-    }
-    // IRLS: Huber weights from the current residuals
-    Eigen::Matrix4d a = Eigen::Matrix4d::Zero();
-    Eigen::Vector4d g = Eigen::Vector4d::Zero();
-    for (std::size_t j = 0; j < m; ++j) {
-      const double s = sig(j), z = std::abs(r[j]) / s;
-      const double w = (z <= settings.huber_k ? 1.0 : settings.huber_k / z) / (s * s);
-      const Eigen::RowVector4d row = jac.row(static_cast<Eigen::Index>(j));
-      a.noalias() += w * row.transpose() * row;
-      g.noalias() += w * row.transpose() * r[j];
-    }
-    bool improved = false;
-    for (int tries = 0; tries < 8 && !improved; ++tries) {
-      Eigen::Matrix4d damped = a;
-      damped.diagonal() += mu * a.diagonal().cwiseMax(1e-12);
-      const Params delta = damped.ldlt().solve(-g);
-      const Params q = p + delta;
-      if (!delta.allFinite() || !residuals(view, q, pts, hull, rp)) {
-        mu *= 10;
-        continue;
-      }
-      const double c = cost_of(rp);
-      if (c < cost) {
-        // converged: the step moves the box by < 1 µm and turns it by < 10 µrad (≪ 0.01 px here)
-        const bool converged =
-            (cost - c) < 1e-9 * (1 + cost) ||
-            (delta.head<3>().norm() < settings.converged_m && std::abs(delta(3)) < settings.converged_rad);
-        p = q;
-        r.swap(rp);
-        cost = c;
-        mu = std::max(1e-7, mu * 0.3);
-        improved = true;
-        if (converged) it = settings.max_iterations;
-      } else {
-        mu *= 10;
-      }
-    }
-    if (!improved) break;
   }
-  fit.pose = to_pose(p);
-  fit.cost = cost;
+};
+
+// Levenberg–Marquardt's iterate: the pose, its residuals (and a scratch for a trial's), cost, damping.
+struct FitState {
+  Params p;
+  std::vector<double> r, rp;
+  double cost = 0, mu = 1e-3;
+};
+
+// Forward differences of the residuals at s.p; false when a perturbed outline cannot be projected.
+bool jacobian(OutlineProblem& prob, FitState& s, Eigen::Matrix<double, Eigen::Dynamic, 4>& jac) {
+  const Params step(1e-6, 1e-6, 1e-6, 1e-6);
+  for (int k = 0; k < 4; ++k) {
+    Params q = s.p;
+    q(k) += step(k);
+    if (!prob.residuals_at(q, s.rp)) return false;
+    for (std::size_t j = 0; j < prob.pts.size(); ++j)
+      jac(static_cast<Eigen::Index>(j), k) = (s.rp[j] - s.r[j]) / step(k);
+  }
+  return true;
+}
+
+// IRLS: the normal equations a·δ = −g with Huber weights from the current residuals.
+void normal_equations(const OutlineProblem& prob, const Eigen::Matrix<double, Eigen::Dynamic, 4>& jac,
+                      const std::vector<double>& r, Eigen::Matrix4d& a, Eigen::Vector4d& g) {
+  a = Eigen::Matrix4d::Zero();
+  g = Eigen::Vector4d::Zero();
+  for (std::size_t j = 0; j < prob.pts.size(); ++j) {
+    const double s = prob.sig(j), z = std::abs(r[j]) / s;
+    const double w = (z <= prob.settings.huber_k ? 1.0 : prob.settings.huber_k / z) / (s * s);
+    const Eigen::RowVector4d row = jac.row(static_cast<Eigen::Index>(j));
+    a.noalias() += w * row.transpose() * row;
+    g.noalias() += w * row.transpose() * r[j];
+  }
+}
+
+// Up to 8 damped steps, raising the damping until one lowers the cost; takes that one. False when none
+// did; `converged` when the one taken changed the cost or the pose by next to nothing.
+bool damped_step(OutlineProblem& prob, const Eigen::Matrix4d& a, const Eigen::Vector4d& g, FitState& s,
+                 bool& converged) {
+  for (int tries = 0; tries < 8; ++tries) {
+    Eigen::Matrix4d damped = a;
+    damped.diagonal() += s.mu * a.diagonal().cwiseMax(1e-12);
+    const Params delta = damped.ldlt().solve(-g);
+    const Params q = s.p + delta;
+    if (!delta.allFinite() || !prob.residuals_at(q, s.rp)) {
+      s.mu *= 10;
+      continue;
+    }
+    const double c = prob.cost_of(s.rp);
+    if (c < s.cost) {
+      // converged: the step moves the box by < 1 µm and turns it by < 10 µrad (≪ 0.01 px here)
+      converged = (s.cost - c) < 1e-9 * (1 + s.cost) || (delta.head<3>().norm() < prob.settings.converged_m &&
+                                                         std::abs(delta(3)) < prob.settings.converged_rad);
+      s.p = q;
+      s.r.swap(s.rp);
+      s.cost = c;
+      s.mu = std::max(1e-7, s.mu * 0.3);
+      return true;
+    }
+    s.mu *= 10;
+  }
+  return false;
+}
+
+// The fitted pose, its cost, and the inliers' (|r| ≤ huber_k·σ) count and RMS residual.
+void summarize(const OutlineProblem& prob, const FitState& s, CuboidFit& fit) {
+  fit.pose = to_pose(s.p);
+  fit.cost = s.cost;
   double sq = 0;
-  for (std::size_t j = 0; j < m; ++j)
-    if (std::abs(r[j]) <= settings.huber_k * sig(j)) {
-      sq += r[j] * r[j];
+  for (std::size_t j = 0; j < prob.pts.size(); ++j)
+    if (std::abs(s.r[j]) <= prob.settings.huber_k * prob.sig(j)) {
+      sq += s.r[j] * s.r[j];
       ++fit.inliers;
     }
   fit.rms_px = fit.inliers ? std::sqrt(sq / fit.inliers) : 0.0;
   fit.ok = true;
+}
+
+}  // namespace
+
+// Levenberg–Marquardt on the Huber cost by IRLS: at each iteration the Jacobian, the weighted normal
+// equations, then a damped step that lowers the cost (or stop).
+CuboidFit fit_cuboid_pose(const CuboidView& view, std::span<const Vec2> pts, std::span<const double> sigma,
+                          const CuboidPose& start, const CuboidFitSettings& settings) {
+  OutlineProblem prob{view, pts, sigma, settings, {}};
+  CuboidFit fit;
+  fit.pose = start;
+  FitState s;
+  s.p = to_params(start);
+  if (pts.size() < 6 || !prob.residuals_at(s.p, s.r)) return fit;
+  s.cost = prob.cost_of(s.r);
+  Eigen::Matrix<double, Eigen::Dynamic, 4> jac(pts.size(), 4);
+  for (int it = 0; it < settings.max_iterations; ++it) {
+    fit.iterations = it + 1;
+    if (!jacobian(prob, s, jac)) return fit;
+    Eigen::Matrix4d a;
+    Eigen::Vector4d g;
+    normal_equations(prob, jac, s.r, a, g);
+    bool converged = false;
+    if (!damped_step(prob, a, g, s, converged) || converged) break;
+  }
+  summarize(prob, s, fit);
   return fit;
 }
 

@@ -216,12 +216,20 @@ void ShadedFaceSegmenter::measure_noise(const RgbImageView& image) {
   seg_.smoothed_noise_sigma = seg_.noise_sigma * gaussian_noise_gain(opt_.smoothing_sigma_px);
 }
 
+// Splits the silhouette into the top face and the rest: noise, the mask's brightness and its histogram,
+// the top's level and threshold, then the top face's blob.
 bool ShadedFaceSegmenter::split_top(const RgbImageView& image) {
-  const cv::Rect& roi = seg_.roi;
   measure_noise(image);
+  const double brightness_noise = mask_brightness_histogram();
+  threshold_top(brightness_noise);
+  return top_blob();
+}
 
-  // the mask's brightness: smoothed on to mask_smoothing_sigma_px in all (the noise sets the threshold;
-  // the mask only seeds the quad, the edges come from the profiles)
+// The mask's brightness: smoothed on to mask_smoothing_sigma_px in all (the noise sets the threshold; the
+// mask only seeds the quad, the edges come from the profiles), and its histogram over the eroded
+// silhouette. Returns that brightness's noise.
+double ShadedFaceSegmenter::mask_brightness_histogram() {
+  const cv::Rect& roi = seg_.roi;
   const double s_mask = std::max(opt_.mask_smoothing_sigma_px, opt_.smoothing_sigma_px);
   const double s_extra = std::sqrt(s_mask * s_mask - opt_.smoothing_sigma_px * opt_.smoothing_sigma_px);
   if (s_extra > 0.05) {
@@ -239,7 +247,13 @@ bool ShadedFaceSegmenter::split_top(const RgbImageView& image) {
     for (int u = 0; u < roi.width; ++u)
       if (m[u]) ++hist_[std::clamp(static_cast<int>(b[u]), 0, kHistBins - 1)];
   }
+  return brightness_noise;
+}
 
+// The top's level and threshold, whether side pixels lie below it, and the raw top mask in eroded_: at or
+// above the threshold or saturated, within the silhouette, opened.
+void ShadedFaceSegmenter::threshold_top(double brightness_noise) {
+  const cv::Rect& roi = seg_.roi;
   seg_.top_level = top_level(brightness_noise);
   seg_.top_threshold = seg_.top_level - std::max(0.5 * opt_.min_face_contrast, 3.0 * brightness_noise);
   double below = 0;
@@ -257,8 +271,14 @@ bool ShadedFaceSegmenter::split_top(const RgbImageView& image) {
   }
   top_raw &= seg_.silhouette;
   cv::morphologyEx(top_raw, top_raw, cv::MORPH_OPEN, cv::Mat());
+}
+
+// The raw top mask's largest blob (holes filled) as the top face, unless too small or split; the side
+// core is the silhouette without it, eroded by 3 px.
+bool ShadedFaceSegmenter::top_blob() {
+  const cv::Rect& roi = seg_.roi;
   Contours contours;
-  cv::findContours(top_raw, contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_SIMPLE, roi.tl());
+  cv::findContours(eroded_, contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_SIMPLE, roi.tl());
   const BlobRanking blobs = rank_contours(contours);
   seg_.status = FaceStatus::kNotFound;
   seg_.reason = "top face blob below min_area_px";

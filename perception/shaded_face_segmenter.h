@@ -58,6 +58,9 @@ class ShadedFaceSegmenter {
   bool silhouette_blob();
   void measure_noise(const RgbImageView& image);
   bool split_top(const RgbImageView& image);
+  double mask_brightness_histogram();  // split_top's stages
+  void threshold_top(double brightness_noise);
+  bool top_blob();
   double top_level(double brightness_noise);
 
   ShadingOptions opt_;

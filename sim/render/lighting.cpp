@@ -179,79 +179,101 @@ void intersection_corners(const Convex& a, const Convex& b, double tol, Add&& ad
   one_way(b, a);
 }
 
-ShadowView fit_directional(const Scene& scene, const Camera& camera, int map_size) {
-  ShadowView view;
-  const Eigen::Vector3d d = scene.light_dir.normalized();  // from the light into the scene
-  const Eigen::Matrix3d light_R_world = eye_rows(d);
+// Each primitive's box and bounding radius, and the part of the box the camera can see (box ∩ view
+// frustum): its rectangle in the light's image plane and its deepest point along the light.
+struct SeenBoxes {
+  std::vector<OrientedBox> boxes;
+  std::vector<double> radius;
+  std::vector<Rect> seen;
+  std::vector<double> seen_far;  // deepest seen point along d
+};
+
+SeenBoxes seen_boxes(const Scene& scene, const Camera& camera, const Eigen::Vector3d& d,
+                     const Eigen::Matrix3d& light_R_world) {
   const Eigen::Isometry3d optical_T_world = camera.world_T_optical.inverse();
   const Intrinsics& k = camera.intrinsics;
   const std::size_t n = scene.primitives.size();
-  const double touch_tol_m = 5e-4;
-
-  // receivers: the part of each box the camera can see (box ∩ view frustum), in the light's image plane
   const Convex frustum = view_frustum(camera);
-  std::vector<OrientedBox> boxes;
-  std::vector<double> radius;
-  std::vector<Rect> seen(n);
-  std::vector<double> seen_far(n, -std::numeric_limits<double>::infinity());  // deepest seen point along d
+  SeenBoxes s;
+  s.seen.resize(n);
+  s.seen_far.assign(n, -std::numeric_limits<double>::infinity());
   for (std::size_t i = 0; i < n; ++i) {
     const Primitive& p = scene.primitives[i];
-    boxes.push_back(primitive_box(p));
-    radius.push_back(bounding_radius(p));
-    if (outside_frustum(optical_T_world * p.world_T_shape.translation(), radius[i], k)) continue;
-    const double tol = 1e-9 * (1.0 + boxes[i].centre.norm() + bounding_radius(p));
-    intersection_corners(hexahedron(boxes[i]), frustum, tol, [&](const Eigen::Vector3d& c) {
+    s.boxes.push_back(primitive_box(p));
+    s.radius.push_back(bounding_radius(p));
+    if (outside_frustum(optical_T_world * p.world_T_shape.translation(), s.radius[i], k)) continue;
+    const double tol = 1e-9 * (1.0 + s.boxes[i].centre.norm() + bounding_radius(p));
+    intersection_corners(hexahedron(s.boxes[i]), frustum, tol, [&](const Eigen::Vector3d& c) {
       const Eigen::Vector3d q = light_R_world * c;
-      seen[i].add(q.x(), q.y());
-      seen_far[i] = std::max(seen_far[i], d.dot(c));
+      s.seen[i].add(q.x(), q.y());
+      s.seen_far[i] = std::max(s.seen_far[i], d.dot(c));
     });
   }
+  return s;
+}
 
-  // casters: boxes that may shadow another box the camera sees; region: where a seen box meets a
-  // caster's footprint (a caster's shadow lies within its footprint in the light's image plane)
+// The casters (boxes that may shadow another box the camera sees, keyed by depth along d for the draw
+// order), the region where a seen box meets a caster's footprint (a caster's shadow lies within its
+// footprint in the light's image plane), and the depth range along d from the casters to what they
+// shadow.
+struct CasterFit {
   Rect region;
   double s_min = std::numeric_limits<double>::infinity(), s_max = -s_min;
   std::vector<std::pair<double, std::size_t>> order;
-  for (std::size_t i = 0; i < n; ++i) {
+};
+
+// Whether box i may shadow some other seen box; adds where it does to fit.region and their depths to
+// fit.s_max.
+bool add_shadowed(std::size_t i, const Rect& footprint, const SeenBoxes& s, const Eigen::Vector3d& d,
+                  CasterFit& fit) {
+  const double touch_tol_m = 5e-4;
+  bool caster = false;
+  for (std::size_t j = 0; j < s.boxes.size(); ++j) {
+    if (j == i || !s.seen[j].valid()) continue;
+    // quick reject: j's sphere off the sweep of i's sphere along d
+    const Eigen::Vector3d between = s.boxes[j].centre - s.boxes[i].centre;
+    const double along = d.dot(between), reach = s.radius[i] + s.radius[j];
+    if (along < -reach || (between - along * d).squaredNorm() > reach * reach) continue;
+    if (!may_shadow(s.boxes[i], s.boxes[j], d, touch_tol_m)) continue;
+    Rect shadowed;
+    for (int a = 0; a < 2; ++a) {
+      shadowed.lo[a] = std::max(s.seen[j].lo[a], footprint.lo[a]);
+      shadowed.hi[a] = std::min(s.seen[j].hi[a], footprint.hi[a]);
+    }
+    if (!shadowed.valid()) continue;
+    fit.region.add(shadowed.lo[0], shadowed.lo[1]);
+    fit.region.add(shadowed.hi[0], shadowed.hi[1]);
+    fit.s_max = std::max(fit.s_max, s.seen_far[j]);
+    caster = true;
+  }
+  return caster;
+}
+
+CasterFit fit_casters(const SeenBoxes& s, const Eigen::Vector3d& d, const Eigen::Matrix3d& light_R_world) {
+  CasterFit fit;
+  for (std::size_t i = 0; i < s.boxes.size(); ++i) {
+    // i's footprint in the light's image plane and its nearest point along d
     Rect footprint;
-    const Convex corners = hexahedron(boxes[i]);
+    const Convex corners = hexahedron(s.boxes[i]);
     double near_s = std::numeric_limits<double>::infinity();
     for (const Eigen::Vector3d& c : corners.corners) {
       const Eigen::Vector3d q = light_R_world * c;
       footprint.add(q.x(), q.y());
       near_s = std::min(near_s, d.dot(c));
     }
-    bool caster = false;
-    for (std::size_t j = 0; j < n; ++j) {
-      if (j == i || !seen[j].valid()) continue;
-      // quick reject: j's sphere off the sweep of i's sphere along d
-      const Eigen::Vector3d between = boxes[j].centre - boxes[i].centre;
-      const double along = d.dot(between), reach = radius[i] + radius[j];
-      if (along < -reach || (between - along * d).squaredNorm() > reach * reach) continue;
-      if (!may_shadow(boxes[i], boxes[j], d, touch_tol_m)) continue;
-      Rect shadowed;
-      for (int a = 0; a < 2; ++a) {
-        shadowed.lo[a] = std::max(seen[j].lo[a], footprint.lo[a]);
-        shadowed.hi[a] = std::min(seen[j].hi[a], footprint.hi[a]);
-      }
-      if (!shadowed.valid()) continue;
-      region.add(shadowed.lo[0], shadowed.lo[1]);
-      region.add(shadowed.hi[0], shadowed.hi[1]);
-      s_max = std::max(s_max, seen_far[j]);
-      caster = true;
-    }
-    if (!caster) continue;
-    s_min = std::min(s_min, near_s);
-    order.emplace_back(d.dot(boxes[i].centre), i);
+    if (!add_shadowed(i, footprint, s, d, fit)) continue;
+    fit.s_min = std::min(fit.s_min, near_s);
+    fit.order.emplace_back(d.dot(s.boxes[i].centre), i);
   }
-  if (!region.valid()) return view;  // nothing seen can be shadowed
-  std::sort(order.begin(), order.end());
-  s_max = std::max(s_max, s_min);
-  const double pad = 1e-3 + 0.01 * (s_max - s_min);
-  s_min -= pad;
-  s_max += pad;
+  return fit;
+}
 
-  // square of quantised edge (a margin of two texels for the centre's rounding), centre on the texel grid
+// The orthographic light view over fit.region (its depth range already padded): a square of quantised
+// edge (a margin of two texels for the centre's rounding), centre on the texel grid.
+void set_directional_view(const CasterFit& fit, const Eigen::Vector3d& d,
+                          const Eigen::Matrix3d& light_R_world, int map_size, ShadowView& view) {
+  const Rect& region = fit.region;
+  const double s_min = fit.s_min, s_max = fit.s_max;
   const double extent =
       std::max(region.hi[0] - region.lo[0], region.hi[1] - region.lo[1]) * (1.0 + 4.0 / map_size);
   const double edge = std::exp2(std::ceil(4.0 * std::log2(extent)) / 4.0);
@@ -273,20 +295,42 @@ ShadowView fit_directional(const Scene& scene, const Camera& camera, int map_siz
   view.clip_T_world = texture_T_clip().inverse() * t;
   view.bias_per_m = 1.0 / (s_max - s_min);
   view.texel_m = texel;
-  for (const auto& [s, i] : order) view.casters.push_back(i);
+  for (const auto& [s, i] : fit.order) view.casters.push_back(i);
+}
+
+// Receivers: what the camera sees of each box; casters: what may shadow them; then the square and depth
+// range that hold those shadows.
+ShadowView fit_directional(const Scene& scene, const Camera& camera, int map_size) {
+  ShadowView view;
+  const Eigen::Vector3d d = scene.light_dir.normalized();  // from the light into the scene
+  const Eigen::Matrix3d light_R_world = eye_rows(d);
+  const SeenBoxes seen = seen_boxes(scene, camera, d, light_R_world);
+  CasterFit fit = fit_casters(seen, d, light_R_world);
+  if (!fit.region.valid()) return view;  // nothing seen can be shadowed
+  std::sort(fit.order.begin(), fit.order.end());
+  fit.s_max = std::max(fit.s_max, fit.s_min);
+  const double pad = 1e-3 + 0.01 * (fit.s_max - fit.s_min);
+  fit.s_min -= pad;
+  fit.s_max += pad;
+  set_directional_view(fit, d, light_R_world, map_size, view);
   return view;
 }
 
-ShadowView fit_point(const Scene& scene, int map_size) {
-  ShadowView view;
-  const Eigen::Vector3d light = scene.lighting.position_m;
+// The point light's axis (to the centre of the box around all bounding spheres), half-angle (the widest
+// sphere's, at most 80°) and near/far (from the spheres); far ≤ 0 when everything is behind the light.
+struct PointFrustum {
+  Eigen::Vector3d axis;
+  Eigen::Vector3d bounds_centre;
+  double half_angle = 0, near = 0, far = 0;
+};
+
+PointFrustum point_frustum(const Scene& scene, const Eigen::Vector3d& light) {
   Eigen::AlignedBox3d bounds;
   for (const Primitive& p : scene.primitives) {
     const double r = bounding_radius(p);
     bounds.extend(p.world_T_shape.translation() + Eigen::Vector3d::Constant(r));
     bounds.extend(p.world_T_shape.translation() - Eigen::Vector3d::Constant(r));
   }
-  if (scene.primitives.empty()) return view;
   Eigen::Vector3d axis = bounds.center() - light;
   axis = axis.norm() > 1e-9 ? axis.normalized() : Eigen::Vector3d(-Eigen::Vector3d::UnitZ());
 
@@ -302,26 +346,44 @@ ShadowView fit_point(const Scene& scene, int map_size) {
     near = std::min(near, axis.dot(to) - r);
     far = std::max(far, axis.dot(to) + r);
   }
-  if (!(far > 0)) return view;  // everything behind the light
-  far *= 1.01;
-  near = std::max(near, 1e-3 * far);
+  return {axis, bounds.center(), half_angle, near, far};
+}
 
+// The primitives whose spheres reach into the frustum, nearest to the light first.
+std::vector<std::size_t> point_casters(const Scene& scene, const Eigen::Vector3d& light,
+                                       const PointFrustum& pf) {
   std::vector<std::pair<double, std::size_t>> order;
   for (std::size_t i = 0; i < scene.primitives.size(); ++i) {
     const Primitive& p = scene.primitives[i];
     const Eigen::Vector3d to = p.world_T_shape.translation() - light;
     const double r = bounding_radius(p), dist = to.norm();
-    if (axis.dot(to) + r < near) continue;
+    if (pf.axis.dot(to) + r < pf.near) continue;
     if (dist > r) {
-      const double off_axis = std::acos(std::clamp(axis.dot(to) / dist, -1.0, 1.0));
-      if (off_axis - std::asin(r / dist) > half_angle) continue;
+      const double off_axis = std::acos(std::clamp(pf.axis.dot(to) / dist, -1.0, 1.0));
+      if (off_axis - std::asin(r / dist) > pf.half_angle) continue;
     }
     order.emplace_back(dist, i);
   }
   std::sort(order.begin(), order.end());
+  std::vector<std::size_t> casters;
+  for (const auto& [dist, i] : order) casters.push_back(i);
+  return casters;
+}
+
+// Frustum of the spheres, the casters inside it, then the square symmetric perspective view.
+ShadowView fit_point(const Scene& scene, int map_size) {
+  ShadowView view;
+  const Eigen::Vector3d light = scene.lighting.position_m;
+  if (scene.primitives.empty()) return view;
+  PointFrustum pf = point_frustum(scene, light);
+  if (!(pf.far > 0)) return view;  // everything behind the light
+  pf.far *= 1.01;
+  pf.near = std::max(pf.near, 1e-3 * pf.far);
+  const std::vector<std::size_t> casters = point_casters(scene, light, pf);
+  const double near = pf.near, far = pf.far, half_angle = pf.half_angle;
 
   Eigen::Matrix4d view_T_world = Eigen::Matrix4d::Identity();
-  const Eigen::Matrix3d rows = eye_rows(axis);
+  const Eigen::Matrix3d rows = eye_rows(pf.axis);
   view_T_world.block<3, 3>(0, 0) = rows;
   view_T_world.block<3, 1>(0, 3) = -rows * light;
   const double f = 1.0 / std::tan(half_angle);
@@ -335,8 +397,8 @@ ShadowView fit_point(const Scene& scene, int map_size) {
   view.clip_T_world = proj * view_T_world;
   view.texture_T_world = texture_T_clip() * view.clip_T_world;
   view.bias_per_m = far * near / (far - near);  // d(window depth)/d(w) = fn / ((f − n) w²)
-  view.texel_m = 2.0 * axis.dot(bounds.center() - light) * std::tan(half_angle) / map_size;
-  for (const auto& [dist, i] : order) view.casters.push_back(i);
+  view.texel_m = 2.0 * pf.axis.dot(pf.bounds_centre - light) * std::tan(half_angle) / map_size;
+  view.casters = casters;
   return view;
 }
 
