@@ -4,7 +4,7 @@
 ///   σ = 1 / Σr    if r > 0
 ///   σ = 1         if r = 0
 ///   σ = Σ|r|      if r < 0
-/// The paper does not say what Σ sums over. Our reading (documented in docs/learning.md): Σr in the
+/// The paper does not say what Σ sums over. Our reading (documented in docs/firl.md): Σr in the
 /// r > 0 case is the accumulated *positive* reinforcement S⁺ = Σ_τ max(r_τ, 0), Σ|r| in the r < 0 case the
 /// accumulated *negative* reinforcement's magnitude S⁻ = Σ_τ max(−r_τ, 0), both including the current r and
 /// both summed since reset() (the FIRL learner resets them at each episode start). With this reading

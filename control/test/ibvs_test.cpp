@@ -90,7 +90,7 @@ TEST(Ibvs, StaticTargetConvergesToTheReferenceAndThePreGraspPose) {
   const IkResult goal = pregrasp_ik(ik, loop.cube, top, yaw, loop.height, start.q_rad(4));
   ASSERT_TRUE(goal.ok());
   // (kApparentSize is left out: its single depth is biased for the 35 deg tilted camera of assets/rvm2 and
-  // the law then settles ~5-8 px off s*, 3-5 cm from the pre-grasp - measured, docs/control.md)
+  // the law then settles ~5-8 px off s*, 3-5 cm from the pre-grasp - measured, docs/closed_loop.md)
   for (const auto depth : {DepthMode::kHorizontalPlane, DepthMode::kReference}) {
     for (const auto variant :
          {IbvsVariant::kPlain, IbvsVariant::kKalmanPrediction, IbvsVariant::kFeedForward}) {

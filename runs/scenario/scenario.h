@@ -154,7 +154,7 @@ struct FirlSpec {
 /// The grasp stage's thresholds (align_err_px, align_frames, coarse_to_track_px, visual_min_height_m,
 /// target_lost_s, search_timeout_s, lead_s; control/grasp_settings.h), then the rest.
 struct ControllerSpec : control::StageThresholds {
-  std::string variant = "feedforward";  // plain | kalman | feedforward (IBVS law, docs/control.md)
+  std::string variant = "feedforward";  // plain | kalman | feedforward (IBVS law, docs/closed_loop.md)
   double gain_per_s = 5.0;              // lambda
   std::string depth_mode = "plane";     // plane | apparent_size | reference
   double speed_fraction = 1.0;          // saturation at this fraction of Table 1

@@ -90,8 +90,8 @@ std::vector<std::string> scenario_warnings(const Scenario& s) {
   sensor_warnings(s, out);
   if (s.controller.depth_mode == "apparent_size")
     out.push_back(
-        "'controller.depth_mode' apparent_size is the biased depth kept for comparison (docs/control.md: the "
-        "static servo settles 4.5-7.8 px off s*); measured, every episode ends joint_limit (with "
+        "'controller.depth_mode' apparent_size is the biased depth kept for comparison (docs/closed_loop.md: "
+        "the static servo settles 4.5-7.8 px off s*); measured, every episode ends joint_limit (with "
         "controller.align_err_px 3 and 20)");
   // Coulomb: two jaws pressing with close_force_n each hold a load up to 2 mu F_n (mu: Bullet's combined
   // coefficient, the product of the pad's and the cube's). The lift asks m (g + a_lift), a_lift the lift

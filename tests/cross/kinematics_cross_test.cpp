@@ -1,7 +1,7 @@
 // Two independent formulations of the RV-M2's kinematics against each other: control::ArmKinematics
 // (urdfdom, no Bullet) and the Bullet multibody of sim::World built from the same URDF. FK of the TCP and
 // the camera optical frame must agree, and the analytic 6x5 TCP Jacobian must equal central finite
-// differences of the Bullet TCP pose (docs/design.md §11, Pinocchio-style cross-checks).
+// differences of the Bullet TCP pose (Pinocchio-style cross-checks, docs/architecture.md "Conventions").
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
