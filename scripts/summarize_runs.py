@@ -15,6 +15,7 @@ between the lines `<!-- results table: ... -->` and `<!-- end results table -->`
 import argparse
 import json
 import os
+import shlex
 import sys
 
 BEGIN = "<!-- results table:"
@@ -64,7 +65,10 @@ def per_run_table(dirs):
 def controller_label(manifest):
     """The run's controller options, e.g. `--controller firl --freeze`, and the IBVS law when the
     scenario chose another than the default."""
-    words, args, skip = manifest.get("command_line", [])[2:], [], False
+    words = manifest.get("command_line", [])
+    words = shlex.split(words) if isinstance(words, str) else list(words)
+    words = words[words.index("run") + 1:] if "run" in words else words[1:]
+    args, skip = [], False
     for w in words:
         if skip:
             skip = False

@@ -18,7 +18,7 @@ version=$("$work/example/p_servo" --version)
 echo "$version"
 grep -q "^vsgrasp $(sed -n 's/^project(vsgrasp VERSION \([0-9.]*\).*/\1/p' "$source/CMakeLists.txt") " <<<"$version"
 # the example's plain proportional law lags a 10 mm/s cube by ≈ 5 px, so at the default 3 px alignment
-# threshold it grasps about one episode in six (README); at 6 px it grasps (20/20 on seed 2026)
+# threshold it grasps about one episode in six (docs/results.md §10); at 6 px it grasps (20/20 on seed 2026)
 "$work/example/p_servo" run --controller p_servo --scenario "$prefix/share/vsgrasp/assets/scenarios/paper.yaml" \
   --episodes 1 --seed 3 --set controller.align_err_px=6 --out "$work/run" --quiet
 grep -q '"controller":"p_servo"' <(tr -d ' \n' <"$work/run/manifest.json")
