@@ -226,13 +226,13 @@ void add_judge_keys(const std::function<void(ScenarioKey)>& add) {
 }
 
 void add_controller_keys(const std::function<void(ScenarioKey)>& add) {
-  add(choice("controller.variant", names_of(control::kIbvsVariantNames), "the IBVS law (docs/control.md)")
+  add(choice("controller.variant", names_of(control::kIbvsVariantNames), "the IBVS law (docs/closed_loop.md)")
           .with_note("`--predictor none` forces `plain`, the lagging baseline"));
   add(number("controller.gain_per_s", "1/s", 0.1, 50.0, "lambda, the IBVS gain"));
   add(choice("controller.depth_mode", names_of(control::kDepthModeNames),
              "the depth in the interaction matrix")
           .with_note("per-corner back-projection / one Z from apparent size / Z*_i; `apparent_size` warns "
-                     "(its biased depth, docs/control.md: every episode `joint_limit`)"));
+                     "(its biased depth, docs/closed_loop.md: every episode `joint_limit`)"));
   add(number("controller.speed_fraction", "", 0.05, 1.0,
              "whole-vector saturation at this fraction of Table 1"));
   add(number("controller.align_err_px", "px", 0.1, 100.0,
@@ -267,7 +267,7 @@ void add_controller_keys(const std::function<void(ScenarioKey)>& add) {
 
 void add_controller_kalman_keys(const std::function<void(ScenarioKey)>& add) {
   add(number("controller.kalman.process_std_pxps2", "px/s^2", 1e-3, 1e4,
-             "sqrt(W) of the constant-acceleration filter (docs/prediction.md)"));
+             "sqrt(W) of the constant-acceleration filter (docs/design.md §7)"));
   add(number("controller.kalman.measurement_std_px", "px", 1e-3, 100.0, "sqrt(V) of the filter"));
   add(whole("controller.kalman.max_missed_frames", "frames", 0, 1000,
             "a corner track survives this many frames without a measurement"));
