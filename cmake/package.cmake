@@ -11,7 +11,9 @@ foreach(folder common learning perception sim control runs)
   install(DIRECTORY ${folder} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/vsgrasp
           FILES_MATCHING PATTERN "*.h" PATTERN "test" EXCLUDE)
 endforeach()
-install(FILES runs/api/vsgrasp.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/vsgrasp/vsgrasp)
+# the two public entry headers: <vsgrasp/vsgrasp.h> (the library) and <vsgrasp/cli_main.h> (run_cli, the
+# whole command line for a program with its own controllers)
+install(FILES runs/api/vsgrasp.h runs/cli/cli_main.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/vsgrasp/vsgrasp)
 install(DIRECTORY assets/ DESTINATION ${CMAKE_INSTALL_DATADIR}/vsgrasp/assets)
 install(EXPORT vsgrasp-targets NAMESPACE vsgrasp:: DESTINATION ${VSGRASP_CMAKE_DIR})
 configure_package_config_file(cmake/vsgrasp-config.cmake.in ${CMAKE_BINARY_DIR}/vsgrasp-config.cmake

@@ -2,7 +2,7 @@
 // image Jacobian the grasp stage gives (L cJc at the current features, px/rad), saturated as a whole vector
 // at Table 1's joint speeds. The program is the whole vsgrasp command line with one more controller:
 //   p_servo run --controller p_servo --scenario .../paper.yaml --episodes 20 --seed 3
-#include <vsgrasp/runs/cli/cli_main.h>
+#include <vsgrasp/cli_main.h>
 #include <vsgrasp/vsgrasp.h>
 #include <Eigen/SVD>
 #include <algorithm>
