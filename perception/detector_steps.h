@@ -10,8 +10,8 @@
 #include <vector>
 
 #include "perception/corner_detection.h"
-#include "perception/polygon_geometry.h"
 #include "perception/image_view.h"
+#include "perception/polygon_geometry.h"
 #include "perception/shaded_face_segmenter.h"
 
 namespace vsgrasp::perception {

@@ -1,5 +1,5 @@
-// Back-projection of the top face onto a horizontal plane of unknown height (face_back_projection.h) against the
-// true geometry: for random arm poses (hand tilted up to ~15 deg from vertical) and cube poses in view,
+// Back-projection of the top face onto a horizontal plane of unknown height (face_back_projection.h) against
+// the true geometry: for random arm poses (hand tilted up to ~15 deg from vertical) and cube poses in view,
 // the per-corner depths, the plane height and the corner positions equal the truth; the single apparent-size
 // depth is biased for the tilted camera, which is why it is not the default.
 #include <gtest/gtest.h>

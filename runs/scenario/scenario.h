@@ -176,7 +176,8 @@ struct Scenario {
   std::string source() const { return label.empty() ? (file.empty() ? "built-in scenario" : file) : label; }
   std::string label;  // set by load_scenario: "FILE with --set K=V, --set ..." ("" = as `file`)
   /// Every key with the value used (file, --set or default), as load_scenario read them: the resolved
-  /// scenario of manifests, hashes and `vsgrasp config` (runs/scenario/scenario_yaml.h). Empty for Scenario{}.
+  /// scenario of manifests, hashes and `vsgrasp config` (runs/scenario/scenario_yaml.h). Empty for
+  /// Scenario{}.
   ResolvedTree resolved;
   double episode_timeout_s = 40.0;
   CubeSpec cube;
