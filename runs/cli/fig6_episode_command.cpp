@@ -216,7 +216,7 @@ void add_fig6_episode_command(CLI::App& app) {
       ->check(kInputFile);
   cmd->add_option("--set", args->sets, "override a scenario key, KEY=VALUE (repeatable)");
   cmd->add_option("--rule", args->rule, "learning rule (default: the scenario's controller.firl.rule)")
-      ->check(CLI::IsMember({"paper", "srv"}));
+      ->check(CLI::IsMember(learning_rule_choices()));
   cmd->add_option("--weights", args->weights,
                   "weights file (default: the shipped weights of the rule; untrained: a fresh net)");
   cmd->add_option("--seed", args->seed, "seed: the episode `vsgrasp run --seed` runs first")

@@ -11,7 +11,7 @@ namespace vsgrasp::runs {
 
 void add_run_flags(CLI::App* cmd, RunRequest* args) {
   cmd->add_option("--predictor", args->options.predictor, "target predictor for closed-loop controllers")
-      ->check(CLI::IsMember({"none", "kalman"}))
+      ->check(CLI::IsMember(predictor_choices()))
       ->capture_default_str();
   cmd->add_option("--scenario", args->scenario_file,
                   "scenario YAML (default: the built-in set-up: paper motion, lit scene with shadows, "
@@ -45,7 +45,7 @@ void add_run_flags(CLI::App* cmd, RunRequest* args) {
   cmd->add_flag("--fig7", args->options.fig7,
                 "write episode_NNNN/fig7.png: first and last servoing frame (the paper's Fig. 7)");
   cmd->add_option("--rule", args->options.rule, "firl: learning rule (default: controller.firl.rule)")
-      ->check(CLI::IsMember({"paper", "srv"}));
+      ->check(CLI::IsMember(learning_rule_choices()));
   cmd->add_option("--weights", args->options.weights,
                   "firl: weights file every episode starts from (default assets/firl/<rule>.weights; "
                   "'untrained': a fresh random net)")

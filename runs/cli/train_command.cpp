@@ -18,7 +18,7 @@ void add_train_command(CLI::App& app) {
       "--set", args->sets,
       "override a scenario key, KEY=VALUE (repeatable), e.g. --set controller.firl.learning_rate=5e-4");
   cmd->add_option("--rule", args->rule, "learning rule (default: the scenario's controller.firl.rule)")
-      ->check(CLI::IsMember({"paper", "srv"}));
+      ->check(CLI::IsMember(learning_rule_choices()));
   cmd->add_option("--episodes", args->episodes, "episodes")
       ->check(CLI::Range(1, kMaxEpisodes))
       ->capture_default_str();

@@ -8,20 +8,23 @@
 #include <cmath>
 #include <cstring>
 
+#include "common/enum_names.h"
+#include "learning/firl_learner.h"
 #include "runs/controllers/controller_registry.h"
 #include "runs/scenario/scenario_error.h"
 
 namespace vsgrasp::runs {
-namespace {
-
-void check_choice(const char* field, const std::string& value, const std::vector<std::string>& allowed) {
+void check_field_choice(const char* field, const std::string& value,
+                        const std::vector<std::string>& allowed) {
   if (std::find(allowed.begin(), allowed.end(), value) != allowed.end()) return;
   std::string list;
-  for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + (a.empty() ? "\"\" (the default)" : a);
+  for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
   throw ScenarioError(std::string(field) + " = '" + value + "': must be one of " + list);
 }
 
-}  // namespace
+std::vector<std::string> predictor_choices() { return {"none", "kalman"}; }
+
+std::vector<std::string> learning_rule_choices() { return names_of(learning::kLearningRuleNames); }
 
 void check_field_range(const char* field, long long value, long long low, long long high) {
   if (value < low || value > high)
@@ -54,9 +57,9 @@ void check_request_fields(const RunRequest& r) {
   if (!std::isfinite(r.speed_mps) || r.speed_mps > kMaxSpeedMps)
     throw ScenarioError("speed_mps = " + std::to_string(r.speed_mps) + ": must be from 0 to " +
                         std::to_string(kMaxSpeedMps) + " m/s (or not given)");
-  check_choice("controller", r.options.controller, controller_names());
-  check_choice("predictor", r.options.predictor, {"none", "kalman"});
-  check_choice("rule", r.options.rule, {"", "paper", "srv"});
+  check_field_choice("controller", r.options.controller, controller_names());
+  check_field_choice("predictor", r.options.predictor, predictor_choices());
+  if (!r.options.rule.empty()) check_field_choice("rule", r.options.rule, learning_rule_choices());
   check_field_file("scenario", r.scenario_file);
   check_field_file("urdf", r.urdf_path);
   if (r.options.weights != "untrained") check_field_file("weights", r.options.weights);

@@ -45,6 +45,13 @@ std::string input_file_problem(const std::string& path);
 /// but is not a readable regular file.
 void check_field_range(const char* field, long long value, long long low, long long high);
 void check_field_file(const char* field, const std::string& path);
+/// Throws ScenarioError naming the field when `value` is not one of `allowed`.
+void check_field_choice(const char* field, const std::string& value, const std::vector<std::string>& allowed);
+
+/// The values of the predictor and of the FIRL learning rule (the learner's own names), which the
+/// requests and the command line's flags both accept.
+std::vector<std::string> predictor_choices();
+std::vector<std::string> learning_rule_choices();
 
 /// Checks every field on its own (ranges, names, files) and throws ScenarioError naming the field, its
 /// value and what it may be. The command line's flags make the same checks first, with their own names.

@@ -85,8 +85,7 @@ void check_training_fields(const TrainRequest& r) {
   check_field_range("episodes", r.episodes, 1, kMaxEpisodes);
   if (r.eval_every != -1) check_field_range("eval_every", r.eval_every, 0, kMaxEpisodes);
   check_field_range("eval_episodes", r.eval_episodes, 1, kMaxHeldOutEpisodes);
-  if (!r.rule.empty() && r.rule != "paper" && r.rule != "srv")
-    throw ScenarioError("rule = '" + r.rule + "': must be paper, srv or \"\" (the scenario's)");
+  if (!r.rule.empty()) check_field_choice("rule", r.rule, learning_rule_choices());
   check_field_file("scenario", r.scenario_file);
   check_field_file("init", r.init_weights);
 }
