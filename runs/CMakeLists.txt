@@ -2,8 +2,8 @@
 # links only the rooms below it; the include check (tests/architecture) fails the build on an include that
 # runs back up, or that reaches a room the links do not name.
 #
-#   cli ─▶ api ─▶ study ─▶ batch ─▶ episode ─▶ controllers ─▶ scenario
-#                                                     └──────▶ report
+#   cli ─▶ api ─▶ bench ─▶ study ─▶ batch ─▶ episode ─▶ controllers ─▶ scenario
+#                                                               └──────▶ report
 #
 # vsgrasp_room(NAME SOURCES ... ROOMS <rooms below> LIBS <modules and packages>)
 function(vsgrasp_room name)
@@ -28,12 +28,13 @@ add_subdirectory(controllers)
 add_subdirectory(episode)
 add_subdirectory(batch)
 add_subdirectory(study)
+add_subdirectory(bench)
 add_subdirectory(api)
 add_subdirectory(cli)
 
 # libvsgrasp.so: every library of the project in one shared object, for the installed package
 # (cmake/package.cmake) and the Python module; the command line as a function (runs/cli/cli_main.h) too.
-set(VSGRASP_PACKAGE_LIBRARIES vsgrasp_cli vsgrasp_api vsgrasp_study vsgrasp_batch vsgrasp_episode vsgrasp_controllers
+set(VSGRASP_PACKAGE_LIBRARIES vsgrasp_cli vsgrasp_api vsgrasp_bench vsgrasp_study vsgrasp_batch vsgrasp_episode vsgrasp_controllers
     vsgrasp_report vsgrasp_scenario vsgrasp_control vsgrasp_perception vsgrasp_sim vsgrasp_render
     vsgrasp_sensor vsgrasp_learning vsgrasp_common)
 if(VSGRASP_SHARED_LIBRARY)
@@ -63,4 +64,5 @@ vsgrasp_add_unit_tests(runs_tests LIBS vsgrasp_cli SOURCES
   controllers/test/firl_servo_test.cpp controllers/test/firl_settings_test.cpp controllers/test/arm_checks_test.cpp
   episode/test/judge_test.cpp episode/test/judge_decides_test.cpp
   batch/test/run_summary_test.cpp batch/test/shard_test.cpp batch/test/run_folder_test.cpp
-  study/test/run_request_test.cpp cli/test/critic_command_test.cpp)
+  study/test/run_request_test.cpp bench/test/bench_statistics_test.cpp bench/test/suite_test.cpp
+  cli/test/critic_command_test.cpp)

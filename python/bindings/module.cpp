@@ -21,6 +21,7 @@ PYBIND11_MODULE(_vsgrasp, m) {
         py::arg("version"), py::arg("kind"), py::arg("description"), py::arg("controller"));
   m.def("run_request", &vsgrasp::python::run_request, py::arg("fields"));
   m.def("train_request", &vsgrasp::python::train_request, py::arg("fields"));
+  m.def("bench_request", &vsgrasp::python::bench_request, py::arg("fields"));
   vsgrasp::python::bind_env(m);
   vsgrasp::python::install_fork_hooks();
 }

@@ -11,6 +11,7 @@
 #include "python/bindings/convert.h"
 #include "python/bindings/py_controllers.h"
 #include "runs/batch/fork_hooks.h"
+#include "runs/bench/run_bench.h"
 #include "runs/controllers/episode_controller.h"
 #include "runs/study/run_batch.h"
 #include "runs/study/training.h"
@@ -63,6 +64,24 @@ const Setters<runs::RunRequest>& run_setters() {
   return setters;
 }
 
+const Setters<runs::BenchRequest>& bench_setters() {
+  using R = runs::BenchRequest;
+  static const Setters<R> setters = {
+      field<std::string>("suite", &R::suite_file),
+      field<std::vector<std::string>>("controllers", &R::controllers),
+      field<std::string>("split", &R::split),
+      field<int>("max_episodes", &R::max_episodes),
+      field<std::string>("out", &R::out_dir),
+      field<std::string>("resume", &R::resume_dir),
+      field<bool>("overwrite", &R::overwrite),
+      field<std::string>("shard", &R::shard),
+      field<int>("jobs", &R::jobs),
+      field<bool>("video", &R::video),
+      field<bool>("quiet", &R::quiet),
+  };
+  return setters;
+}
+
 const Setters<runs::TrainRequest>& train_setters() {
   using R = runs::TrainRequest;
   static const Setters<R> setters = {
@@ -100,12 +119,12 @@ Request request_from(const py::dict& fields, const Setters<Request>& setters) {
   return request;
 }
 
-/// Runs `body`, turning the library's errors into Python's.
+/// Runs `body`, turning the library's errors into Python's; (its JSON, its folder).
 template <typename Body>
 py::tuple run_translating(Body body) {
   try {
-    const auto result = body();
-    return py::make_tuple(json_to_python(result.summary), result.folder);
+    const auto [json, folder] = body();
+    return py::make_tuple(json_to_python(json), folder);
   } catch (const runs::RunInterrupted&) {
     if (restore_pending_interrupt()) throw py::error_already_set();
     throw;
@@ -132,12 +151,26 @@ void install_fork_hooks() {
 
 py::tuple run_request(const py::dict& fields) {
   const runs::RunRequest request = request_from(fields, run_setters());
-  return run_translating([&] { return runs::run_batch(request); });
+  return run_translating([&] {
+    const runs::BatchResult r = runs::run_batch(request);
+    return std::make_pair(r.summary, r.folder);
+  });
+}
+
+py::tuple bench_request(const py::dict& fields) {
+  const runs::BenchRequest request = request_from(fields, bench_setters());
+  return run_translating([&] {
+    const runs::BenchResult r = runs::run_bench(request);
+    return std::make_pair(r.bench, r.folder);
+  });
 }
 
 py::tuple train_request(const py::dict& fields) {
   const runs::TrainRequest request = request_from(fields, train_setters());
-  return run_translating([&] { return runs::train(request); });
+  return run_translating([&] {
+    const runs::TrainResult r = runs::train(request);
+    return std::make_pair(r.summary, r.folder);
+  });
 }
 
 }  // namespace vsgrasp::python

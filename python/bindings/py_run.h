@@ -18,6 +18,9 @@ py::tuple run_request(const py::dict& fields);
 /// run_request does.
 py::tuple train_request(const py::dict& fields);
 
+/// Runs (or resumes) a bench; returns (bench.json as a dict, or None for one shard of several, the bench
+/// folder), raising as run_request does.
+py::tuple bench_request(const py::dict& fields);
 /// The fork protocol of the host interpreter around each worker's fork.
 void install_fork_hooks();
 

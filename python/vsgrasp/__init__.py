@@ -5,12 +5,13 @@ OpenCV), from Python. See docs/api.md.
     vsgrasp.run(scenario, controller=..., ...)     a batch with your servo law or controller, the same run
                                                    folder as `vsgrasp run`; a RunResult
     vsgrasp.train(scenario, rule=..., ...)         a FIRL training, as `vsgrasp train`; a TrainResult
+    vsgrasp.bench(suite, controllers, ...)         a benchmark suite, as `vsgrasp bench`; a BenchResult
     vsgrasp.load_results(folder)                   a run folder's episodes
     vsgrasp.ServoLaw, vsgrasp.Controller           the two controller interfaces
 """
 
 from . import _vsgrasp
-from .batches import RunResult, TrainResult, run, train
+from .batches import BenchResult, RunResult, TrainResult, bench, run, train
 from .controllers import Controller, ControllerError, ServoLaw
 from .env import Env
 from .results import load_results, load_summary, load_trajectory
@@ -25,5 +26,5 @@ def version() -> str:
     return _vsgrasp.version_line()
 
 
-__all__ = ["Env", "run", "train", "RunResult", "TrainResult", "load_results", "load_summary",
+__all__ = ["Env", "run", "train", "bench", "RunResult", "TrainResult", "BenchResult", "load_results", "load_summary",
            "load_trajectory", "ServoLaw", "Controller", "ControllerError", "spaces", "version", "__version__"]

@@ -165,3 +165,45 @@ def train(scenario: Optional[PathLike] = None, *, rule: Optional[str] = None, ep
     fields = _fields("train", dict(locals()), _TRAIN_KINDS)
     summary, folder = _vsgrasp.train_request(fields)
     return TrainResult(summary, pathlib.Path(folder))
+
+
+@dataclass(frozen=True)
+class BenchResult:
+    """A finished bench: bench is its bench.json (None for one shard of several: `vsgrasp merge` writes
+    it), folder the bench folder (docs/bench.md)."""
+
+    bench: Optional[Dict[str, Any]]
+    folder: pathlib.Path
+
+    def score(self, controller: str) -> float:
+        """The controller's mean success over the cells (its `score.mean`)."""
+        if self.bench is None:
+            raise ValueError(f"{self.folder} is one shard of a bench: merge the shards for its scores")
+        return float(self.bench["controllers"][controller]["score"]["mean"])
+
+
+_BENCH_KINDS = {
+    "suite": "path", "split": "str", "max_episodes": "int", "out": "path", "resume": "path",
+    "overwrite": "bool", "shard": "str", "jobs": "int", "video": "bool", "quiet": "bool",
+}
+
+
+@_keywords_named
+def bench(suite: PathLike, controllers: Sequence[ControllerSpec], *, split: str = "test",
+          max_episodes: int = 0, out: Optional[PathLike] = None, resume: Optional[PathLike] = None,
+          overwrite: bool = False, shard: Optional[str] = None, jobs: int = 1, video: bool = False,
+          quiet: bool = False) -> BenchResult:
+    """Runs a benchmark suite as `vsgrasp bench` does and writes the same bench folder; returns a
+    BenchResult.
+
+    suite: a suite file (e.g. assets/suites/v1.yaml). controllers: each the --controllers text of a
+    shipped controller ("ibvs", "firl:rule=paper", "ibvs:controller.variant=plain") or your ServoLaw /
+    Controller (an instance or a class, named by its `name`). split: dev or test; max_episodes caps every
+    cell (a smoke run, labelled capped in bench.json); resume continues an interrupted bench folder; shard
+    "i/N" runs every cell's episodes i mod N. Raises as run()."""
+    fields = _fields("bench", dict(locals()), _BENCH_KINDS)
+    if isinstance(controllers, (str, bytes)) or not isinstance(controllers, Sequence):
+        raise TypeError(f"bench(): controllers must be a list of controllers, not {type(controllers).__name__}")
+    fields["controllers"] = [register(c) for c in controllers]
+    result, folder = _vsgrasp.bench_request(fields)
+    return BenchResult(result, pathlib.Path(folder))

@@ -2,6 +2,6 @@
 # environment, and the library's batches and trainings (runs/study).
 vsgrasp_room(api
   SOURCES action_controller.cpp env.cpp user_controllers.cpp
-  ROOMS study batch episode controllers report scenario)
+  ROOMS bench study batch episode controllers report scenario)
 
 vsgrasp_add_unit_tests(api_tests LIBS vsgrasp_api SOURCES test/api_test.cpp)

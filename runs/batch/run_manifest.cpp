@@ -128,6 +128,7 @@ Json make_manifest(const ManifestInputs& in) {
   j["identity"] = in.identity;
   j["shard"] = {{"index", in.shard.index}, {"count", in.shard.count}};
   if (!in.summary_header.is_null()) j["summary_header"] = in.summary_header;
+  if (!in.bench.is_null()) j["bench"] = in.bench;
   j["scenario"] = in.scenario->resolved;
   j["scenario_yaml"] = scenario_yaml(*in.scenario);
   j["command_line"] = remembered_command_line();

@@ -41,7 +41,8 @@ struct ManifestInputs {
   Shard shard;
   const Scenario* scenario = nullptr;
   int jobs = 1;
-  nlohmann::ordered_json gl;  // EpisodePool::gl_info(), manifest_gl()
+  nlohmann::ordered_json gl;     // EpisodePool::gl_info(), manifest_gl()
+  nlohmann::ordered_json bench;  // the bench cell the run is (suite, cell, controller); null: none
 };
 nlohmann::ordered_json make_manifest(const ManifestInputs& inputs);
 

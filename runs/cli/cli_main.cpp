@@ -10,6 +10,7 @@
 #include "common/provenance.h"
 #include "common/user_input_error.h"
 #include "runs/batch/interrupt_notice.h"
+#include "runs/cli/bench_command.h"
 #include "runs/cli/config_command.h"
 #include "runs/cli/critic_command.h"
 #include "runs/cli/fig6_command.h"
@@ -40,6 +41,7 @@ int run_cli(int argc, char** argv, const std::string& program_name) {
   add_config_command(app);
   add_merge_command(app);
   add_sweep_command(app);
+  add_bench_command(app);
   // CLI11 answers an unknown first word with "A subcommand is required"; name it and the choices instead
   bool known = false;
   std::string names;

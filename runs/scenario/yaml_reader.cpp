@@ -303,6 +303,37 @@ YamlMap YamlMap::map(const std::string& key) {
   return YamlMap(value, full_key(key), file_, resolved_);
 }
 
+std::vector<std::string> YamlMap::texts(const std::string& key) {
+  const YAML::Node value = get(key);
+  std::vector<std::string> out;
+  if (!value.IsDefined() || value.IsNull()) return out;
+  if (!value.IsSequence()) fail(key, value, "expected a list of texts, got " + describe(value));
+  for (const auto& item : value) {
+    if (!item.IsScalar()) fail(key, item, "expected a list of texts, got " + describe(item) + " in it");
+    out.push_back(item.Scalar());
+  }
+  record(key, out);
+  return out;
+}
+
+std::vector<YamlMap> YamlMap::maps(const std::string& key) {
+  const YAML::Node value = get(key);
+  std::vector<YamlMap> out;
+  if (!value.IsDefined() || value.IsNull()) return out;
+  if (!value.IsSequence()) fail(key, value, "expected a list of mappings, got " + describe(value));
+  for (std::size_t i = 0; i < value.size(); ++i) {
+    const std::string name = key + "[" + std::to_string(i) + "]";
+    if (!value[i].IsMap()) fail(name, value[i], "expected a mapping, got " + describe(value[i]));
+    out.emplace_back(value[i], full_key(name), file_, nullptr);
+  }
+  return out;
+}
+
+void YamlMap::refuse(const std::string& key, const std::string& what) const {
+  const YAML::Node at = node_.IsMap() ? node_[key] : YAML::Node(YAML::NodeType::Undefined);
+  fail(key, at.IsDefined() ? at : node_, what);
+}
+
 void YamlMap::finish() const {
   if (!node_.IsMap()) return;
   for (const auto& item : node_) {

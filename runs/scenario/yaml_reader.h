@@ -59,6 +59,12 @@ class YamlMap {
   std::vector<double> numbers_or_word(const std::string& key, const std::vector<double>& fallback,
                                       std::size_t size, const std::string& word, double lo, double hi);
   YamlMap map(const std::string& key);
+  /// A list of texts ([] when absent).
+  std::vector<std::string> texts(const std::string& key);
+  /// A list of mappings ([] when absent), each named `key[i]` in messages.
+  std::vector<YamlMap> maps(const std::string& key);
+  /// Throws ScenarioError at `key` (its line when it is in the file): "FILE:LINE: key 'K': what".
+  [[noreturn]] void refuse(const std::string& key, const std::string& what) const;
   bool has(const std::string& key) const;
 
   /// Throws ScenarioError naming the first key that was never read, with the allowed keys.

@@ -204,7 +204,7 @@ BatchResult run_batch(const RunRequest& args) {
     lines = keep_finished_episodes(folder.staging_dir(), p.episodes);
   const std::vector<int> remaining(p.episodes.begin() + static_cast<long>(lines.size()), p.episodes.end());
   const std::unique_ptr<EpisodePool> pool = start_pool(p, args, folder, remaining);
-  folder.write_manifest({p.identity, p.header, p.shard, &p.scenario, pool->jobs(), pool->gl_info()},
+  folder.write_manifest({p.identity, p.header, p.shard, &p.scenario, pool->jobs(), pool->gl_info(), args.bench},
                         lines.size());
 
   // a failure from here on (a worker killed, the disk full, the folder read-only) keeps what is finished

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -34,6 +35,7 @@ struct RunRequest {
   int jobs = 1;           // worker processes; 0: one per usable core
   bool quiet = false;     // no progress lines
   RunOptions options;
+  nlohmann::ordered_json bench;  // a bench's run: its suite, cell and controller, for manifest.json; null: none
 };
 
 /// Why `path` cannot be an input file ("" when it is a readable regular file). A folder, a FIFO (which would

@@ -325,7 +325,7 @@ TrainResult run_training(const TrainRequest& args) {
               : TrainingCheckpoint::start(folder, t.configuration, learning_curve_header(),
                                           t.held_out.every > 0 ? held_out_header() : std::string());
   folder.write_manifest(
-      {t.configuration.identity, nullptr, Shard{}, &t.scenario, 1, manifest_gl(renderer->info())},
+      {t.configuration.identity, nullptr, Shard{}, &t.scenario, 1, manifest_gl(renderer->info()), nullptr},
       static_cast<std::size_t>(checkpoint.next_episode()));
   const std::string commit = source_commit();  // at the start: the code that produces the weights
   const TrainingClock clock{checkpoint.wall_s()};

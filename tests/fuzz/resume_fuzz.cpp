@@ -27,7 +27,7 @@ std::string seed_input(const Run& run) {
   const fs::path dir = fuzz::fresh_scratch_dir() / "out";
   runs::RunFolder folder =
       runs::open_run_folder({dir.string(), false, false}, runs::run_kind(), run.configuration());
-  folder.write_manifest({run.identity, nullptr, runs::Shard{}, &run.scenario, 1, nullptr}, 0);
+  folder.write_manifest({run.identity, nullptr, runs::Shard{}, &run.scenario, 1, nullptr, nullptr}, 0);
   std::ifstream manifest(folder.staging_dir() / "manifest.json");
   return fuzz::join_parts({std::string(std::istreambuf_iterator<char>(manifest), {}),
                            "{\"episode\":0,\"success\":true}\n{\"episode\":1,\"success\":false}\n"});
