@@ -14,6 +14,8 @@ packages=(
   libgtest-dev
   python3 python3-dev pybind11-dev python3-numpy python3-pytest mypy  # the Python module, its tests and type check
   ffmpeg  # `vsgrasp run --video` (libx264) and ffprobe for its tests
+  python3-jinja2 libjs-vega  # `vsgrasp report` (the page and its charts)
+  chromium chromium-driver python3-selenium  # the report's test in a headless browser
 )
 bash scripts/install_missing.sh "${packages[@]}"
 [ "${1:-}" = --packages-only ] && exit 0

@@ -2,6 +2,7 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include "common/assets_dir.h"
 #include "common/build_info.h"
 #include "python/bindings/py_controllers.h"
 #include "python/bindings/py_env.h"
@@ -16,6 +17,7 @@ PYBIND11_MODULE(_vsgrasp, m) {
   m.attr("build_commit") = vsgrasp::build_commit();
   m.attr("_controllers") = py::dict();  // the registered Python controllers, by name
   m.def("version_line", &vsgrasp::version_line);
+  m.def("assets_dir", [] { return vsgrasp::assets_dir(); });  // the folder the C++ code reads its data from
   m.def("controller_names", &vsgrasp::runs::controller_names);
   m.def("register_controller", &vsgrasp::python::register_python_controller, py::arg("name"),
         py::arg("version"), py::arg("kind"), py::arg("description"), py::arg("controller"));

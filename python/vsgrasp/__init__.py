@@ -6,6 +6,7 @@ OpenCV), from Python. See docs/api.md.
                                                    folder as `vsgrasp run`; a RunResult
     vsgrasp.train(scenario, rule=..., ...)         a FIRL training, as `vsgrasp train`; a TrainResult
     vsgrasp.load_results(folder)                   a run folder's episodes
+    vsgrasp.report(folder)                         a bench folder's report.html, as `vsgrasp report`
     vsgrasp.ServoLaw, vsgrasp.Controller           the two controller interfaces
 """
 
@@ -13,6 +14,7 @@ from . import _vsgrasp
 from .batches import RunResult, TrainResult, run, train
 from .controllers import Controller, ControllerError, ServoLaw
 from .env import Env
+from .reports import report
 from .results import load_results, load_summary, load_trajectory
 from . import spaces
 
@@ -26,4 +28,4 @@ def version() -> str:
 
 
 __all__ = ["Env", "run", "train", "RunResult", "TrainResult", "load_results", "load_summary",
-           "load_trajectory", "ServoLaw", "Controller", "ControllerError", "spaces", "version", "__version__"]
+           "load_trajectory", "report", "ServoLaw", "Controller", "ControllerError", "spaces", "version", "__version__"]

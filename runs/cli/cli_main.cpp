@@ -15,6 +15,7 @@
 #include "runs/cli/fig6_command.h"
 #include "runs/cli/fig6_episode_command.h"
 #include "runs/cli/merge_command.h"
+#include "runs/cli/report_command.h"
 #include "runs/cli/run_command.h"
 #include "runs/cli/sweep_command.h"
 #include "runs/cli/train_command.h"
@@ -40,6 +41,7 @@ int run_cli(int argc, char** argv, const std::string& program_name) {
   add_config_command(app);
   add_merge_command(app);
   add_sweep_command(app);
+  add_report_command(app);
   // CLI11 answers an unknown first word with "A subcommand is required"; name it and the choices instead
   bool known = false;
   std::string names;
@@ -54,6 +56,8 @@ int run_cli(int argc, char** argv, const std::string& program_name) {
   }
   try {
     app.parse(argc, argv);
+  } catch (const CLI::RuntimeError& e) {  // a subcommand's exit status, already explained (report)
+    return e.get_exit_code();
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? 0 : 2;
   } catch (const UserInputError& e) {  // a bad file, key, value or flag
