@@ -6,6 +6,9 @@ add_subdirectory(slurm)
 # (scripts/sanitize.sh), and in every build the replay of the inputs the fuzzers found
 add_subdirectory(fuzz)
 
+# report/: `vsgrasp report` on a bench folder from real runs, its page checked in headless Chromium
+add_subdirectory(report)
+
 # architecture/: the include check passes on this tree, and fails on a small tree with an upward include
 # and a simulator header in a module that must not see one
 add_test(NAME Architecture.IncludesFollowTheRoomsAndModules COMMAND ${VSGRASP_INCLUDE_CHECK})

@@ -7,11 +7,13 @@ from __future__ import annotations
 import json
 import math
 import os
+import re
 from dataclasses import dataclass, field
 from typing import Any, Dict, List, Optional
 
 BENCH_FORMAT = "vsgrasp-bench/1"
 MANIFEST_FORMAT = "vsgrasp-bench-manifest/1"
+NAME = re.compile(r"[A-Za-z0-9][A-Za-z0-9_.+-]*")  # cell and controller names: folder names
 
 
 class BadInput(Exception):
@@ -134,6 +136,8 @@ def _check_bench(d: _Doc) -> tuple:
     for i, cell in enumerate(cells):
         where = f"cells[{i}]"
         name = d.get(cell, "name", where, "str")
+        if not NAME.fullmatch(name):
+            raise d.fail(f"{where}.name", f"\"{name}\" is not a name (letters, digits, _ . + -)")
         if name in names:
             raise d.fail(f"{where}.name", f"\"{name}\" appears twice")
         names.append(name)
@@ -146,6 +150,8 @@ def _check_bench(d: _Doc) -> tuple:
         raise d.fail("controllers", "empty: a bench has at least one controller")
     for c, entry in controllers.items():
         where = f"controllers.{c}"
+        if not NAME.fullmatch(c):
+            raise d.fail(where, f"\"{c}\" is not a controller name (letters, digits, _ . + -)")
         for key in ("score", "iqm"):
             d.get(d.get(entry, key, where, "object"), "mean", f"{where}.{key}", "number")
             d.get(entry[key], "ci95", f"{where}.{key}", "interval")

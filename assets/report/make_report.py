@@ -33,6 +33,7 @@ except ImportError:
     _fail(1, "the Python module jinja2 is missing: install the Debian package python3-jinja2 "
              "(apt-get install python3-jinja2)")
 
+sys.dont_write_bytecode = True  # no __pycache__ in the assets folder (an installed one may be read-only)
 sys.path.insert(0, HERE)
 import chart_specs  # noqa: E402
 import vega_bundle  # noqa: E402

@@ -17,8 +17,8 @@ _INSTALL = "install the Debian packages python3 and python3-jinja2 (apt-get inst
 
 
 def _python() -> str:
-    """$VSGRASP_PYTHON, else Debian's /usr/bin/python3 (python3-jinja2's), else this interpreter."""
-    for candidate in (os.environ.get("VSGRASP_PYTHON"), "/usr/bin/python3"):
+    """$VSGRASP_REPORT_PYTHON, else Debian's /usr/bin/python3 (python3-jinja2's), else this interpreter."""
+    for candidate in (os.environ.get("VSGRASP_REPORT_PYTHON"), "/usr/bin/python3"):
         if candidate and (os.access(candidate, os.X_OK) or shutil.which(candidate)):
             return candidate
     return sys.executable

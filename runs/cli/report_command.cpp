@@ -31,10 +31,10 @@ bool is_program(const std::string& path) {
   return ::stat(path.c_str(), &st) == 0 && S_ISREG(st.st_mode) && ::access(path.c_str(), X_OK) == 0;
 }
 
-/// The interpreter: $VSGRASP_PYTHON when set, else Debian's /usr/bin/python3 (where python3-jinja2 is
+/// The interpreter: $VSGRASP_REPORT_PYTHON when set, else Debian's /usr/bin/python3 (where python3-jinja2 is
 /// installed, even when another python3 comes first in PATH), else python3 in PATH; "" when none.
 std::string python_program() {
-  if (const char* env = std::getenv("VSGRASP_PYTHON"); env && *env) return env;
+  if (const char* env = std::getenv("VSGRASP_REPORT_PYTHON"); env && *env) return env;
   if (is_program("/usr/bin/python3")) return "/usr/bin/python3";
   const char* path = std::getenv("PATH");
   std::string dirs = path ? path : "";

@@ -1,0 +1,131 @@
+"""`vsgrasp report` and vsgrasp.report on bad bench folders: exit 2 with a message naming the file and the
+key, and nothing written (an older report stays as it was); a missing Debian package: exit 1 naming it."""
+
+import json
+import os
+import shutil
+import subprocess
+import sys
+
+import pytest
+
+from conftest import CLI, SOURCE
+
+SCRIPT = SOURCE / "assets" / "report" / "make_report.py"
+
+
+@pytest.fixture
+def folder(bench_dir, tmp_path):
+    """A copy of the bench folder with its report."""
+    copy = tmp_path / "bench"
+    shutil.copytree(bench_dir, copy)
+    return copy
+
+
+def report(folder, env=None):
+    return subprocess.run([CLI, "report", str(folder)], capture_output=True, text=True,
+                          env=dict(os.environ, **(env or {})))
+
+
+def edit_json(path, change):
+    with open(path) as f:
+        doc = json.load(f)
+    change(doc)
+    with open(path, "w") as f:
+        json.dump(doc, f)
+
+
+def assert_refused(folder, done, *words):
+    """Exit 2, one message naming each of words, and the report as it was before."""
+    assert done.returncode == 2, done.stderr
+    for word in words:
+        assert word in done.stderr, done.stderr
+    assert "nothing written" in done.stderr
+    assert not [n for n in os.listdir(folder) if n.startswith(".report-")]
+
+
+def test_a_missing_bench_json_is_refused_and_nothing_is_written(folder):
+    os.remove(folder / "bench.json")
+    shutil.rmtree(folder / "report_files")
+    os.remove(folder / "report.html")
+    done = report(folder)
+    assert_refused(folder, done, f"{folder}/bench.json: missing")
+    assert not (folder / "report.html").exists() and not (folder / "report_files").exists()
+
+
+def test_a_corrupt_bench_json_is_refused_and_the_older_report_stays(folder):
+    before = (folder / "report.html").read_bytes()
+    (folder / "bench.json").write_text('{"format": "vsgrasp-bench/1", "suite": ')
+    assert_refused(folder, report(folder), f"{folder}/bench.json: not valid JSON (line 1")
+    assert (folder / "report.html").read_bytes() == before
+
+
+@pytest.mark.parametrize("change, words", [
+    (lambda b: b.update(format="vsgrasp-bench/9"), ["bench.json: key format", "vsgrasp-bench/1"]),
+    (lambda b: b["controllers"]["ibvs"]["cells"]["base"].update(wilson95=[0.9, 0.1]),
+     ["bench.json: key controllers.ibvs.cells.base.wilson95", "low <= high"]),
+    (lambda b: b["controllers"]["still"]["cells"]["fast"].pop("outcomes"),
+     ["bench.json: key controllers.still.cells.fast.outcomes: missing"]),
+    (lambda b: b["controllers"]["ibvs"]["cells"]["base"].update(run_folder="../elsewhere"),
+     ["key controllers.ibvs.cells.base.run_folder", "is not a folder inside"]),
+    (lambda b: b["controllers"]["ibvs"]["cells"]["base"]["examples"].update(failure=0),
+     ["key controllers.ibvs.cells.base.examples.failure: episode 0", "is a success"]),
+    (lambda b: b["cells"][1].update(scenario_hash="0123456789abcdef"),
+     ["cells/fast/ibvs/manifest.json: key identity.scenario_hash", "0123456789abcdef"]),
+])
+def test_a_bad_bench_json_is_refused_naming_the_key(folder, change, words):
+    edit_json(folder / "bench.json", change)
+    before = (folder / "report.html").read_bytes()
+    assert_refused(folder, report(folder), *words)
+    assert (folder / "report.html").read_bytes() == before
+
+
+def test_a_manifest_of_another_suite_is_refused(folder):
+    edit_json(folder / "bench_manifest.json", lambda m: m["suite"].update(hash="ffffffffffffffff"))
+    assert_refused(folder, report(folder), "bench_manifest.json: key suite.hash", "ffffffffffffffff",
+                   "different benches")
+
+
+def test_a_run_folder_of_another_suite_is_refused(folder):
+    edit_json(folder / "cells" / "base" / "still" / "manifest.json",
+              lambda m: m.update(suite={"name": "other", "version": 1, "hash": "0000000000000000"}))
+    assert_refused(folder, report(folder), "cells/base/still/manifest.json: key suite.hash", "another suite")
+
+
+def test_a_run_folder_without_gl_renderer_is_refused(folder):
+    edit_json(folder / "cells" / "fast" / "still" / "manifest.json", lambda m: m["gl"].pop("gl_renderer"))
+    assert_refused(folder, report(folder), "cells/fast/still/manifest.json: key gl.gl_renderer: missing")
+
+
+def test_missing_jinja2_names_the_debian_package(folder):
+    blocked = ("import runpy, sys; sys.modules['jinja2'] = None; sys.argv = sys.argv[1:]; "
+               "runpy.run_path(sys.argv[0], run_name='__main__')")
+    done = subprocess.run(["/usr/bin/python3", "-c", blocked, str(SCRIPT), str(folder)], capture_output=True,
+                          text=True)
+    assert done.returncode == 1
+    assert "install the Debian package python3-jinja2" in done.stderr
+
+
+def test_missing_vega_names_the_debian_package(folder):
+    before = (folder / "report.html").read_bytes()
+    done = report(folder, {"VSGRASP_VEGA_DIR": str(folder / "no-vega-here")})
+    assert done.returncode == 1
+    assert "install the Debian package libjs-vega" in done.stderr
+    assert (folder / "report.html").read_bytes() == before
+
+
+def test_a_missing_python_names_the_debian_packages(folder):
+    done = report(folder, {"VSGRASP_REPORT_PYTHON": str(folder / "no-python3")})
+    assert done.returncode == 1
+    assert "install the Debian packages python3 and python3-jinja2" in done.stderr
+
+
+def test_the_python_package_writes_the_same_page(folder):
+    vsgrasp = pytest.importorskip("vsgrasp")
+    before = (folder / "report.html").read_bytes()
+    os.remove(folder / "report.html")
+    assert vsgrasp.report(folder) == (folder / "report.html").resolve()
+    assert (folder / "report.html").read_bytes() == before
+    os.remove(folder / "bench.json")
+    with pytest.raises(ValueError, match="bench.json: missing"):
+        vsgrasp.report(folder)
