@@ -39,6 +39,7 @@ class RunFolder:
 
     path: str
     gl_renderer: str
+    fig7_recorded: bool  # identity.fig7: the run was made with --fig7
     examples: Dict[str, Optional[Episode]] = field(default_factory=dict)  # "success" / "failure"
 
 
@@ -290,7 +291,7 @@ def _run_folder(folder: str, bench_path: str, controller: str, cell: Dict[str, A
                      "the run is of another suite")
     renderer = d.get(d.get(d.doc, "gl", "", "object"), "gl_renderer", "gl", "str")
     results = _read_results(os.path.join(path, "results.jsonl"))
-    run = RunFolder(path, renderer)
+    run = RunFolder(path, renderer, identity.get("fig7") is True)
     for kind in ("success", "failure"):
         run.examples[kind] = _episode(path, results, entry["examples"][kind], kind, bench_path,
                                       f"{key}.examples.{kind}")

@@ -43,8 +43,8 @@ def heatmap(b: BenchFolder) -> Dict[str, Any]:
             rows.append({"cell": cell, "controller": controller, "rate": c["success_rate"],
                          "low": c["wilson95"][0], "high": c["wilson95"][1], "successes": c["successes"],
                          "episodes": c["episodes"]})
-    width = max(160 * len(b.controllers), 240)
-    height = 66 * len(b.cells)
+    width = max(190 * len(b.controllers), 240)
+    height = 84 * len(b.cells)
     return _spec(
         width=width, height=height,
         data=[{"name": "cells", "values": rows}],
@@ -55,10 +55,10 @@ def heatmap(b: BenchFolder) -> Dict[str, Any]:
              "zero": True},
         ],
         axes=[
-            {"orient": "top", "scale": "x", "domain": False, "ticks": False, "labelFontSize": 13,
+            {"orient": "top", "scale": "x", "domain": False, "ticks": False, "labelFontSize": 14,
              "labelFontWeight": "bold", "labelPadding": 6},
-            {"orient": "left", "scale": "y", "domain": False, "ticks": False, "labelFontSize": 13,
-             "labelPadding": 6, "labelLimit": 220},
+            {"orient": "left", "scale": "y", "domain": False, "ticks": False, "labelFontSize": 14,
+             "labelPadding": 8, "labelLimit": 220},
         ],
         legends=[{"fill": "colour", "type": "gradient", "title": "success rate", "direction": "vertical",
                   "gradientLength": max(height - 30, 60), "format": ".1f"}],
@@ -70,9 +70,9 @@ def heatmap(b: BenchFolder) -> Dict[str, Any]:
                 "tooltip": {"signal": "datum.cell + ' × ' + datum.controller"}}}},
             {"type": "text", "name": "heatmap-numbers", "from": {"data": "cells"}, "encode": {"enter": {
                 "x": {"scale": "x", "field": "controller", "band": 0.5},
-                "y": {"scale": "y", "field": "cell", "band": 0.5, "offset": -13},
-                "align": {"value": "center"}, "baseline": {"value": "middle"}, "fontSize": {"value": 12},
-                "lineHeight": {"value": 15},
+                "y": {"scale": "y", "field": "cell", "band": 0.5, "offset": -18},
+                "align": {"value": "center"}, "baseline": {"value": "middle"}, "fontSize": {"value": 14},
+                "lineHeight": {"value": 18},
                 "text": {"signal": "[format(datum.rate, '.2f'), '[' + format(datum.low, '.2f') + ', '"
                                    " + format(datum.high, '.2f') + ']', datum.successes + '/' + datum.episodes]"},
                 "fontWeight": {"value": "bold"},
@@ -82,8 +82,8 @@ def heatmap(b: BenchFolder) -> Dict[str, Any]:
     )
 
 
-def _interval_chart(rows: List[Dict[str, Any]], domain: List[float], x_title: str,
-                    zero_line: bool) -> Dict[str, Any]:
+def _interval_chart(rows: List[Dict[str, Any]], domain: List[float], x_title: str, zero_line: bool,
+                    width: int = 520) -> Dict[str, Any]:
     """Points with their ci95 as horizontal rules, one row per `label` and one colour per `series`."""
     labels = list(dict.fromkeys(r["label"] for r in rows))
     series = list(dict.fromkeys(r["series"] for r in rows))
@@ -111,7 +111,7 @@ def _interval_chart(rows: List[Dict[str, Any]], domain: List[float], x_title: st
                                                 " + ' [' + format(datum.low, '.3f') + ', ' + format(datum.high, '.3f') + ']'"}}}},
                   ]})
     return _spec(
-        width=520, height=height,
+        width=width, height=height,
         data=[{"name": "points", "values": rows}],
         scales=[
             {"name": "x", "type": "linear", "domain": domain, "range": "width", "nice": False, "zero": False},
@@ -134,7 +134,7 @@ def scores(b: BenchFolder) -> Dict[str, Any]:
         for key, name in (("score", "score"), ("iqm", "IQM")):
             rows.append({"label": controller, "series": name, "mean": entry[key]["mean"],
                          "low": entry[key]["ci95"][0], "high": entry[key]["ci95"][1]})
-    return _interval_chart(rows, [0, 1], "success (mean over cells), with ci95", zero_line=False)
+    return _interval_chart(rows, [0, 1], "success (mean over cells), with ci95", zero_line=False, width=420)
 
 
 def pair_differences(b: BenchFolder) -> Dict[str, Any]:

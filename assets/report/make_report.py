@@ -145,7 +145,9 @@ def _context(b: BenchFolder, copier: _Copier) -> Dict[str, Any]:
                 shown.append((kind, None if e is None else {
                     "index": e.index, "outcome": e.outcome, "reason": e.reason,
                     "fig7": copier.copy(e.fig7, name, c, e), "plot": copier.copy(e.plot, name, c, e),
-                    "video": copier.copy(e.video, name, c, e)}))
+                    "video": copier.copy(e.video, name, c, e),
+                    "no_fig7": "no servoing frame in this episode" if b.runs[c][name].fig7_recorded
+                    else "the run was made without --fig7"}))
             rows.append({"controller": c, "successes": entry["successes"], "episodes": entry["episodes"],
                          "time_to_grasp": entry["median_time_to_grasp_s"],
                          "tracking_err": entry["median_tracking_err_px"], "examples": shown})

@@ -24,9 +24,10 @@ SUITE = {"name": "report-fixture", "version": 1}
 SPLIT = "test"
 CONTROLLERS = ["ibvs", "still"]
 EPISODES = 2
-# name, axis, description, sets; both on paper.yaml, 10 s episodes so that `still` times out quickly
+# name, axis, description, sets; both on paper.yaml with short episodes, so that `still` times out quickly
+# and (in base, with seed 1001) one of the two ibvs episodes runs out of time during its hold
 CELLS = [
-    ("base", "base", "paper.yaml, its own cube speed", ["episode_timeout_s=10"]),
+    ("base", "base", "paper.yaml, its own cube speed, 8.5 s episodes", ["episode_timeout_s=8.5"]),
     ("fast", "speed", "paper.yaml at 4 cm/s", ["episode_timeout_s=10", "motion.speed_mps=0.04"]),
 ]
 VIDEO = {("base", "ibvs")}  # the run folders that also get eye.mp4 (--video)

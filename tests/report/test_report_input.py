@@ -68,8 +68,8 @@ def test_a_corrupt_bench_json_is_refused_and_the_older_report_stays(folder):
      ["bench.json: key controllers.still.cells.fast.outcomes: missing"]),
     (lambda b: b["controllers"]["ibvs"]["cells"]["base"].update(run_folder="../elsewhere"),
      ["key controllers.ibvs.cells.base.run_folder", "is not a folder inside"]),
-    (lambda b: b["controllers"]["ibvs"]["cells"]["base"]["examples"].update(failure=0),
-     ["key controllers.ibvs.cells.base.examples.failure: episode 0", "is a success"]),
+    (lambda b: b["controllers"]["ibvs"]["cells"]["fast"]["examples"].update(failure=0),  # fast: 2/2 grasped
+     ["key controllers.ibvs.cells.fast.examples.failure: episode 0", "is a success"]),
     (lambda b: b["cells"][1].update(scenario_hash="0123456789abcdef"),
      ["cells/fast/ibvs/manifest.json: key identity.scenario_hash", "0123456789abcdef"]),
 ])
@@ -95,6 +95,18 @@ def test_a_run_folder_of_another_suite_is_refused(folder):
 def test_a_run_folder_without_gl_renderer_is_refused(folder):
     edit_json(folder / "cells" / "fast" / "still" / "manifest.json", lambda m: m["gl"].pop("gl_renderer"))
     assert_refused(folder, report(folder), "cells/fast/still/manifest.json: key gl.gl_renderer: missing")
+
+
+def test_a_capped_bench_is_labelled_as_not_the_suites_score(folder):
+    with open(folder / "report.html") as f:
+        assert "NOT the suite's score" not in f.read()
+    edit_json(folder / "bench.json", lambda b: b.update(capped=True, max_episodes=2))
+    assert report(folder).returncode == 0
+    with open(folder / "report.html") as f:
+        page = f.read()
+    assert "CAPPED RUN: NOT the suite's score." in page  # the banner at the top
+    assert page.count("NOT the suite's score") == 3  # banner, title of the scores, provenance
+    assert "<title>[CAPPED] " in page and "capped at 2 per cell: NOT the suite&#39;s score" in page
 
 
 def test_missing_jinja2_names_the_debian_package(folder):
