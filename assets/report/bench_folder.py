@@ -177,7 +177,8 @@ def _check_bench(d: _Doc) -> tuple:
             for outcome, count in outcomes.items():
                 d.get(outcomes, outcome, f"{cw}.outcomes", "int")
             if sum(outcomes.values()) != episodes:
-                raise d.fail(f"{cw}.outcomes", f"the counts add up to {sum(outcomes.values())}, not episodes ({episodes})")
+                raise d.fail(f"{cw}.outcomes",
+                             f"the counts add up to {sum(outcomes.values())}, not episodes ({episodes})")
             if outcomes.get("success", 0) != successes:
                 raise d.fail(f"{cw}.outcomes.success", f"{outcomes.get('success', 0)} is not successes ({successes})")
             d.get(cell, "median_time_to_grasp_s", cw, "number-or-null")

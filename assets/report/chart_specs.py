@@ -108,7 +108,8 @@ def _interval_chart(rows: List[Dict[str, Any]], domain: List[float], x_title: st
                           "y": {"scale": "inner", "field": "series", "band": 0.5},
                           "fill": {"scale": "colour", "field": "series"}, "size": {"value": 70},
                           "tooltip": {"signal": "datum.label + ' ' + datum.series + ': ' + format(datum.mean, '.3f')"
-                                                " + ' [' + format(datum.low, '.3f') + ', ' + format(datum.high, '.3f') + ']'"}}}},
+                                                " + ' [' + format(datum.low, '.3f') + ', '"
+                                                " + format(datum.high, '.3f') + ']'"}}}},
                   ]})
     return _spec(
         width=width, height=height,

@@ -15,14 +15,14 @@ import os
 import shutil
 import sys
 import tempfile
-from typing import Any, Dict, List, Optional, Tuple
+from typing import Any, Dict, List, NoReturn, Optional, Tuple
 from urllib.parse import quote
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 PROGRAM = "vsgrasp report"
 
 
-def _fail(status: int, message: str) -> "NoReturn":  # type: ignore[name-defined]  # noqa: F821
+def _fail(status: int, message: str) -> NoReturn:
     print(f"{PROGRAM}: {message}", file=sys.stderr)
     sys.exit(status)
 
@@ -158,7 +158,8 @@ def _context(b: BenchFolder, copier: _Copier) -> Dict[str, Any]:
         "cells": [dict(c, sets=c.get("sets") or [], description=c.get("description", ""),
                        seed=c.get("seed", "")) for c in bench["cells"]],
         "confidence_pct": f"{100 * stats['confidence']:g}",
-        "bootstrap_resamples": stats.get("bootstrap_resamples", "?"), "bootstrap_seed": stats.get("bootstrap_seed", "?"),
+        "bootstrap_resamples": stats.get("bootstrap_resamples", "?"),
+        "bootstrap_seed": stats.get("bootstrap_seed", "?"),
         "scores": scores, "pairs": pairs, "examples": examples, "provenance": _provenance(b),
         "vega_version": vega_bundle.vega_version() or "5",
     }

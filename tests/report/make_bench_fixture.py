@@ -190,7 +190,8 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("out")
     parser.add_argument("--cli", default=os.environ.get("VSGRASP_CLI", "build/runs/vsgrasp"))
-    parser.add_argument("--source", default=os.environ.get("VSGRASP_SOURCE_DIR", os.path.dirname(os.path.dirname(here))))
+    parser.add_argument("--source",
+                        default=os.environ.get("VSGRASP_SOURCE_DIR", os.path.dirname(os.path.dirname(here))))
     args = parser.parse_args()
     make_bench_fixture(args.out, args.cli, args.source)
 
