@@ -7,6 +7,7 @@ OpenCV), from Python. See docs/api.md.
     vsgrasp.train(scenario, rule=..., ...)         a FIRL training, as `vsgrasp train`; a TrainResult
     vsgrasp.bench(suite, controllers, ...)         a benchmark suite, as `vsgrasp bench`; a BenchResult
     vsgrasp.load_results(folder)                   a run folder's episodes
+    vsgrasp.report(folder)                         a bench folder's report.html, as `vsgrasp report`
     vsgrasp.ServoLaw, vsgrasp.Controller           the two controller interfaces
 """
 
@@ -14,6 +15,7 @@ from . import _vsgrasp
 from .batches import BenchResult, RunResult, TrainResult, bench, run, train
 from .controllers import Controller, ControllerError, ServoLaw
 from .env import Env
+from .reports import report
 from .results import load_results, load_summary, load_trajectory
 from . import spaces
 
@@ -26,5 +28,6 @@ def version() -> str:
     return _vsgrasp.version_line()
 
 
-__all__ = ["Env", "run", "train", "bench", "RunResult", "TrainResult", "BenchResult", "load_results", "load_summary",
-           "load_trajectory", "ServoLaw", "Controller", "ControllerError", "spaces", "version", "__version__"]
+__all__ = ["Env", "run", "train", "bench", "report", "RunResult", "TrainResult", "BenchResult", "load_results",
+           "load_summary", "load_trajectory", "ServoLaw", "Controller", "ControllerError", "spaces", "version",
+           "__version__"]
