@@ -194,7 +194,9 @@ def _check_bench(d: _Doc) -> tuple:
                 raise d.fail(f"{where}.{key}", f"\"{pair[key]}\" is not one of controllers")
         d.get(d.get(pair, "difference", where, "object"), "mean", f"{where}.difference", "number")
         d.get(pair["difference"], "ci95", f"{where}.difference", "interval")
-        d.get(pair, "probability_of_improvement", where, "fraction")
+        poi = d.get(pair, "probability_of_improvement", where, "object")
+        d.get(poi, "mean", f"{where}.probability_of_improvement", "fraction")
+        d.get(poi, "ci95", f"{where}.probability_of_improvement", "interval")
         per_cell = d.get(pair, "cells", where, "object")
         for name in names:
             cw = f"{where}.cells.{name}"

@@ -129,7 +129,7 @@ def _context(b: BenchFolder, copier: _Copier) -> Dict[str, Any]:
                "iqm": bench["controllers"][c]["iqm"]["mean"], "iqm_ci": bench["controllers"][c]["iqm"]["ci95"]}
               for c in b.controllers]
     pairs = [{"a": p["a"], "b": p["b"], "difference": p["difference"]["mean"], "ci": p["difference"]["ci95"],
-              "poi": p["probability_of_improvement"],
+              "poi": p["probability_of_improvement"]["mean"], "poi_ci": p["probability_of_improvement"]["ci95"],
               "cells": [{"name": n, "difference": p["cells"][n]["difference"], "a_only": p["cells"][n]["a_only"],
                          "b_only": p["cells"][n]["b_only"], "p": p["cells"][n]["mcnemar_p"]} for n in b.cells]}
              for p in bench["pairs"]]

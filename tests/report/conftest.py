@@ -1,5 +1,5 @@
 """The report tests' shared bench folder: made once per pytest run by make_bench_fixture (the real
-`vsgrasp run`), then reported with the real `vsgrasp report`."""
+`vsgrasp bench`), then reported with the real `vsgrasp report`."""
 
 import os
 import pathlib

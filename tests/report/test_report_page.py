@@ -36,7 +36,12 @@ def test_the_page_loads_cleanly_and_its_heat_map_is_bench_json(bench_dir):
     assert state["charts"] == "rendered"
     assert len(state["heatmap"]) == 4  # 2 cells × 2 controllers, each matched against bench.json
     assert len(state["images"]) >= 4 and all(i["width"] > 0 for i in state["images"])
-    assert len(state["videos"]) == 2  # base × ibvs ran with --video: its success and its failure
+    # every run had --video: one player per example episode (a success and a failure where there is one)
+    with open(bench_dir / "bench.json") as f:
+        bench = json.load(f)
+    examples = [e for c in bench["controllers"].values() for cell in c["cells"].values()
+                for e in cell["examples"].values() if e is not None]
+    assert len(state["videos"]) == len(examples) == 5
     with open(bench_dir / "report.html") as f:
         page = f.read()
     assert not re.search(r'(src|href)="(https?:)?//', page)  # nothing from the network
