@@ -60,7 +60,8 @@ if(TARGET vsgrasp_cli AND TARGET vsgrasp_program)
       ":CliRunBadInput.EachCaseExitsTwoNamingTheProblemAndChangesNothing:CliDeterminism.*:CliOracle.*"
       ":*CliClosedLoopDeterminism.*:CliParallelRuns.ShardsMergedEqualTheUnshardedRun"
       ":CliParallelRuns.TwoJobsWriteTheBytesOfOneJob:CliSweep.*:CliRunOutputLock.AFolderAnotherProcessWritesIsLeftAlone"
-      ":CliIbvs.DefaultLookLitWithShadowsAndTheModelDetectorGrasps:*CliFaults.*:*CliWorkerFaults.*:*CliSignalFaults.*")
+      ":CliIbvs.DefaultLookLitWithShadowsAndTheModelDetectorGrasps:*CliFaults.*:*CliWorkerFaults.*:*CliSignalFaults.*"
+      ":CliBench.*:CliBenchBadInput.ResumingAFolderOfAnotherSuite:CliBenchBadInput.AReportOverRunFoldersOfTwoSuites")
   string(REPLACE ";" "" slow_cli_tests "${slow_cli_tests}")
   vsgrasp_add_unit_tests(cli_tests SLOW "${slow_cli_tests}" LIBS vsgrasp_cli_test_support nlohmann_json::nlohmann_json SOURCES
     cli/determinism_test.cpp
@@ -74,10 +75,12 @@ if(TARGET vsgrasp_cli AND TARGET vsgrasp_program)
     cli/video_test.cpp
     cli/config_test.cpp
     cli/still_test.cpp
-    cli/faults_test.cpp)
+    cli/faults_test.cpp
+    cli/bench_test.cpp)
   add_dependencies(cli_tests vsgrasp_program vsgrasp_egl_fails_in_one_process)
   target_compile_definitions(cli_tests PRIVATE
-                             VSGRASP_EGL_FAULT_LIBRARY="$<TARGET_FILE:vsgrasp_egl_fails_in_one_process>")
+                             VSGRASP_EGL_FAULT_LIBRARY="$<TARGET_FILE:vsgrasp_egl_fails_in_one_process>"
+                             VSGRASP_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
   vsgrasp_add_unit_tests(golden_tests LIBS vsgrasp_cli_test_support vsgrasp_scenario SOURCES
                          golden/trajectory_golden_test.cpp golden/golden_table.cpp)

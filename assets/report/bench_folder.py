@@ -184,6 +184,8 @@ def _check_bench(d: _Doc) -> tuple:
             d.get(cell, "median_time_to_grasp_s", cw, "number-or-null")
             d.get(cell, "median_tracking_err_px", cw, "number-or-null")
             d.get(cell, "run_folder", cw, "str")
+            d.get(cell, "scenario_hash", cw, "str")
+            d.get(cell, "seed", cw, "int")
             examples = d.get(cell, "examples", cw, "object")
             for kind in ("success", "failure"):
                 d.get(examples, kind, f"{cw}.examples", "int-or-null")
@@ -282,16 +284,22 @@ def _run_folder(folder: str, bench_path: str, controller: str, cell: Dict[str, A
     manifest_path = os.path.join(path, "manifest.json")
     d = _Doc(manifest_path, _read_json(manifest_path, "a run folder's manifest"))
     identity = d.get(d.doc, "identity", "", "object")
-    if d.get(identity, "scenario_hash", "identity", "str") != cell["scenario_hash"]:
-        raise d.fail("identity.scenario_hash", f"\"{identity['scenario_hash']}\", but {bench_path} has "
-                     f"\"{cell['scenario_hash']}\" for cell {cell['name']}: the run is of another scenario")
-    if d.get(identity, "controller", "identity", "str") != controller:
-        raise d.fail("identity.controller", f"\"{identity['controller']}\", but the folder is "
-                     f"{bench_path}'s run of controller {controller}")
-    suite = d.doc.get("suite")
-    if isinstance(suite, dict) and "hash" in suite and suite["hash"] != suite_hash:
-        raise d.fail("suite.hash", f"{_describe(suite['hash'])}, but {bench_path} has \"{suite_hash}\": "
+    # a bench's run folder names its suite, cell and controller; its identity, the scenario and seed it ran
+    named = d.get(d.doc, "bench", "", "object")
+    hash_found = d.get(d.get(named, "suite", "bench", "object"), "hash", "bench.suite", "str")
+    if hash_found != suite_hash:
+        raise d.fail("bench.suite.hash", f"\"{hash_found}\", but {bench_path} has \"{suite_hash}\": "
                      "the run is of another suite")
+    for name, wanted in (("cell", cell["name"]), ("controller", controller)):
+        if d.get(named, name, "bench", "str") != wanted:
+            raise d.fail(f"bench.{name}", f"\"{named[name]}\", but the folder is {bench_path}'s run of "
+                         f"{cell['name']} x {controller}")
+    if d.get(identity, "scenario_hash", "identity", "str") != entry["scenario_hash"]:
+        raise d.fail("identity.scenario_hash", f"\"{identity['scenario_hash']}\", but {bench_path} has "
+                     f"\"{entry['scenario_hash']}\" for {key}: the run is of another scenario")
+    if identity.get("seed") != entry["seed"]:
+        raise d.fail("identity.seed", f"{_describe(identity.get('seed'))}, but {bench_path} has {entry['seed']} "
+                     f"for {key}: the run is of other episodes")
     renderer = d.get(d.get(d.doc, "gl", "", "object"), "gl_renderer", "gl", "str")
     results = _read_results(os.path.join(path, "results.jsonl"))
     run = RunFolder(path, renderer, identity.get("fig7") is True)

@@ -286,6 +286,12 @@ void merge_bench(const std::string& out_text, const std::vector<std::string>& di
     manifest["merged_from"] = dirs;
     manifest["merged_at"] = utc_now();
     write_file_atomically(staging / "bench_manifest.json", manifest.dump(2) + "\n");
+    Json timing = Json::array();
+    for (const auto& d : dirs) {
+      std::ifstream t(fs::path(d) / "timing.json");
+      timing.push_back({{"dir", d}, {"timing", Json::parse(t, nullptr, false)}});
+    }
+    write_file_atomically(staging / "timing.json", Json{{"shards", timing}}.dump(2) + "\n");
     const Json bench = bench_scores(b->plan, staging.string());
     write_file_atomically(staging / "bench.json", bench.dump(2) + "\n");
     fs::remove_all(out);

@@ -122,7 +122,7 @@ void write_file(const std::filesystem::path& path, const std::string& text) {
 
 bool reproducible_output(const std::filesystem::path& relative_path) {
   const std::string name = relative_path.filename().string();
-  return name != "timing.json" && name != "manifest.json";
+  return name != "timing.json" && name != "manifest.json" && name != "bench_manifest.json";
 }
 
 std::vector<std::string> paper_run_args(const std::string& controller, const std::string& out,
