@@ -75,8 +75,10 @@ TEST_F(CliBench, TwoJobsWriteTheBytesOfOneJob) {
 TEST_F(CliBench, FourShardsMergedEqualTheUnshardedBench) {
   std::vector<std::string> merge = {"merge", "merged"};
   for (int i = 0; i < 4; ++i) {
-    const std::string shard = "s" + std::to_string(i);
-    const CliResult r = run_cli(dir_->path(), bench_args(shard, {"--shard", std::to_string(i) + "/4"}));
+    std::string shard = "s", of = std::to_string(i);  // += : GCC 12's -Wrestrict is wrong about "s" + ...
+    shard += of;
+    of += "/4";
+    const CliResult r = run_cli(dir_->path(), bench_args(shard, {"--shard", of}));
     ASSERT_EQ(r.exit_code, 0) << r.describe();
     EXPECT_FALSE(fs::exists(dir_->path() / shard / "bench.json")) << "a shard has no score of its own";
     merge.push_back(shard);
@@ -94,7 +96,10 @@ TEST_F(CliBench, KilledAtARandomPointAndResumedEqualsTheUninterruptedBench) {
   SCOPED_TRACE(trace);
   std::string cmd = "cd ";
   cmd += shell_quote(dir_->path().string()) + " && exec setsid " + shell_quote(cli_path());
-  for (const auto& a : bench_args("killed", {"--jobs", "2"})) cmd += " " + shell_quote(a);
+  for (const auto& a : bench_args("killed", {"--jobs", "2"})) {
+    cmd += ' ';
+    cmd += shell_quote(a);
+  }
   const pid_t pid = ::fork();
   ASSERT_GE(pid, 0);
   if (pid == 0) {
