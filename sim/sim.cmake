@@ -8,6 +8,8 @@ add_library(vsgrasp_sim STATIC
   ${CMAKE_CURRENT_LIST_DIR}/urdf_strict.cpp
   ${CMAKE_CURRENT_LIST_DIR}/tray_motion.cpp
   ${CMAKE_CURRENT_LIST_DIR}/joint_reference.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/joint_speed_limit.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/speed_limit_solver.cpp
   ${CMAKE_CURRENT_LIST_DIR}/multibody_builder.cpp
   ${CMAKE_CURRENT_LIST_DIR}/world.cpp
   ${CMAKE_CURRENT_LIST_DIR}/world_builder.cpp

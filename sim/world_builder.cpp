@@ -60,7 +60,7 @@ void WorldScene::build() {
   collision_config = std::make_unique<btDefaultCollisionConfiguration>();
   dispatcher = std::make_unique<btCollisionDispatcher>(collision_config.get());
   broadphase = std::make_unique<btDbvtBroadphase>();
-  solver = std::make_unique<btMultiBodyConstraintSolver>();
+  solver = std::make_unique<SpeedLimitSolver>();
   world = std::make_unique<btMultiBodyDynamicsWorld>(dispatcher.get(), broadphase.get(), solver.get(),
                                                      collision_config.get());
   world->setGravity(btVector3(0, 0, -ph.gravity_mps2));
@@ -192,6 +192,7 @@ void WorldScene::add_joints() {
   finger_names[1] = robot.links[static_cast<size_t>(joints[6].link)].name;
   add_motors();
   add_finger_gear();
+  add_speed_limits();
   set_pads();
   set_initial_state();
 }
@@ -244,6 +245,19 @@ void WorldScene::add_finger_gear() {
   gear = g.get();
   world->addMultiBodyConstraint(g.get());
   constraints.push_back(std::move(g));
+}
+
+// arm joints: a speed stop each at the Table 1 speed plus kSpeedStopMargin (joint_speed_limit.h), solved
+// by the solver. The motors' rhs clamp only bounds the speed they ask for; a motor at its effort bound
+// holds nothing, and under random actions its joint was measured at up to 3x its speed (docs/sim.md).
+// The fingers keep their motors' wider clamp.
+void WorldScene::add_speed_limits() {
+  for (int i = 0; i < kNumArmJoints; ++i) {
+    const DrivenJoint& j = joints[static_cast<size_t>(i)];
+    speed_limits.push_back(
+        std::make_unique<JointSpeedLimit>(arm.body.get(), j.k, (1 + kSpeedStopMargin) * j.limits.max_speed));
+    solver->add_stop(speed_limits.back().get());
+  }
 }
 
 // pads: the grasp settings of docs/design.md §5

@@ -1,11 +1,10 @@
 // The Bullet scene of a World (docs/design.md §5), built from its WorldConfig and RobotModel: the
 // collision world and solver, ground, table, kinematic tray and cube with their collision groups, the arm
 // as a multibody (multibody_builder.h), and the driven joints (motors on the reference, Coulomb friction,
-// the fingers' gear coupling, the pads' contact settings, the initial state). World (world.cpp) steps and
-// reads it. Internal to sim/: includes Bullet.
+// the fingers' gear coupling, the arm joints' speed stops, the pads' contact settings, the initial state).
+// World (world.cpp) steps and reads it. Internal to sim/: includes Bullet.
 #pragma once
 
-#include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
 #include <BulletDynamics/Featherstone/btMultiBodyJointMotor.h>
 
 #include <memory>
@@ -14,6 +13,7 @@
 
 #include "sim/joint_reference.h"
 #include "sim/multibody_builder.h"
+#include "sim/speed_limit_solver.h"
 #include "sim/urdf_model.h"
 #include "sim/world_config.h"
 
@@ -43,13 +43,14 @@ struct WorldScene {
   std::unique_ptr<btDefaultCollisionConfiguration> collision_config;
   std::unique_ptr<btCollisionDispatcher> dispatcher;
   std::unique_ptr<btDbvtBroadphase> broadphase;
-  std::unique_ptr<btMultiBodyConstraintSolver> solver;
+  std::unique_ptr<SpeedLimitSolver> solver;
   std::unique_ptr<btMultiBodyDynamicsWorld> world;
 
   std::vector<std::unique_ptr<btCollisionShape>> shapes;
   std::unique_ptr<btRigidBody> ground, table, tray, cube;
   BuiltMultiBody arm;
   std::vector<std::unique_ptr<btMultiBodyConstraint>> constraints;  // motors, gear
+  std::vector<std::unique_ptr<JointSpeedLimit>> speed_limits;       // solved by `solver`, not in the world
 
   std::vector<std::string> names;   // collision objects by user index
   std::vector<DrivenJoint> joints;  // 5 arm joints, then left and right finger
@@ -78,6 +79,7 @@ struct WorldScene {
   DrivenJoint make_joint(const std::string& joint_name);
   void add_motors();
   void add_finger_gear();
+  void add_speed_limits();
   void set_pads();
   void set_initial_state();
 };

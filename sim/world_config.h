@@ -10,6 +10,11 @@
 
 namespace vsgrasp::sim {
 
+/// Each arm joint's speed stop holds |q̇| <= (1 + kSpeedStopMargin) x its Table 1 speed (docs/sim.md,
+/// Motors). The margin is the motors' own overshoot of a rate-limited reference in normal motion (worst
+/// 0.5 %, J4): the stop catches what a motor at its effort bound cannot hold, not the motors' tracking.
+inline constexpr double kSpeedStopMargin = 0.005;
+
 /// Physics stepping (docs/design.md §5: 240 Hz, 50 solver iterations, one fixed step per step()).
 struct PhysicsConfig {
   double dt_s = 1.0 / 240.0;

@@ -8,6 +8,7 @@
 #include "common/user_input_error.h"
 #include "python/bindings/convert.h"
 #include "runs/api/env.h"
+#include "sim/world_config.h"
 
 namespace vsgrasp::python {
 namespace {
@@ -97,6 +98,10 @@ void bind_env(py::module_& m) {
       .def_property_readonly("scenario_name", [](const Env& e) { return e.scenario().name; })
       .def_property_readonly("max_speed_radps",
                              [](const Env& e) { return to_array(e.arm().max_speed_radps(), true); })
+      .def_property_readonly("joint_speed_bound_radps",
+                             [](const Env& e) {
+                               return to_array((1 + sim::kSpeedStopMargin) * e.arm().max_speed_radps(), true);
+                             })
       .def_property_readonly("joint_lower_rad",
                              [](const Env& e) { return to_array(e.arm().lower_rad(), true); })
       .def_property_readonly("joint_upper_rad",

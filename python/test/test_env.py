@@ -81,6 +81,27 @@ def test_every_observation_within_its_space(paper):
                 obs, _ = env.reset()
 
 
+@pytest.mark.parametrize("seed", [3, 4, 9])
+def test_random_actions_keep_every_joint_within_table_1(paper, seed):
+    # action_space.sample() reverses joints at full speed every frame and drives the fingers onto the
+    # table: the simulator's speed stops hold every joint to Table 1 (+0.5 %, docs/sim.md), and so every
+    # observation stays in its space
+    with vsgrasp.Env(paper) as env:
+        table1 = env._core.max_speed_radps
+        env.action_space.seed(seed)
+        obs, _ = env.reset(seed=seed)
+        worst = np.zeros(5)
+        for i in range(1500):
+            a = env.action_space.sample()
+            a[5] = 0.0
+            obs, _, terminated, truncated, _ = env.step(a)
+            assert env.observation_space.contains(obs), (i, obs["qdot_radps"], obs["q_rad"])
+            worst = np.maximum(worst, np.abs(obs["qdot_radps"]) / table1)
+            if terminated or truncated:
+                obs, _ = env.reset()
+    assert np.all(worst <= 1.005 + 1e-12), worst
+
+
 def test_image_is_a_view_of_one_buffer(paper):
     with vsgrasp.Env(paper, render_mode="rgb_array") as env:
         obs, _ = env.reset(seed=1)

@@ -25,6 +25,7 @@ class EnvCore:
     timeout_s: float
     scenario_name: str
     max_speed_radps: npt.NDArray[np.float64]
+    joint_speed_bound_radps: npt.NDArray[np.float64]
     joint_lower_rad: npt.NDArray[np.float64]
     joint_upper_rad: npt.NDArray[np.float64]
     def __init__(self, scenario: str, sets: List[str], urdf: str) -> None: ...

@@ -58,17 +58,17 @@ class Env:
         self.metadata = dict(self.metadata, render_fps=round(1.0 / self._core.frame_period_s))
         c = self._core
         w, h = c.width, c.height
-        # a joint reading may pass its range by the solver's tolerance, its speed the motor's overshoot
-        # (docs/api.md: measured bounds)
-        q_margin, speed_factor = np.deg2rad(1.0), 1.5
+        # a joint reading may pass its range by the solver's tolerance; its speed is held by the
+        # simulator's speed stops, Table 1 plus the motors' overshoot, to the solver's rounding (a reading
+        # was seen one ulp above the stop) (docs/api.md: measured bounds)
+        q_margin, speed_bound = np.deg2rad(1.0), c.joint_speed_bound_radps * (1 + 1e-12)
         self.observation_space = Dict({
             "image": Box(0, 255, (h, w, 3), np.uint8),
             "corners_px": Box(-1.0, np.tile([w - 1.0, h - 1.0], (4, 1)), (4, 2), np.float64),
             "corners_visible": Box(0, 1, (4,), np.int8),
             "face_found": Box(0, 1, (), np.int8),
             "q_rad": Box(c.joint_lower_rad - q_margin, c.joint_upper_rad + q_margin, (5,), np.float64),
-            "qdot_radps": Box(-speed_factor * c.max_speed_radps, speed_factor * c.max_speed_radps, (5,),
-                              np.float64),
+            "qdot_radps": Box(-speed_bound, speed_bound, (5,), np.float64),
             "time_s": Box(0.0, c.timeout_s + c.frame_period_s, (), np.float64),
         })
         self.action_space = Box(np.append(-c.max_speed_radps, 0.0), np.append(c.max_speed_radps, 1.0), (6,),

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <random>
 
 #include "sim/joint_reference.h"
 #include "sim/test/rvm2_analytic.h"
@@ -114,6 +115,36 @@ TEST(JointLimits, CommandsBeyondLimitsNeverExceedTable1) {
   }
   std::cout << "worst speed / limit: " << worst_speed_ratio.transpose()
             << "\nworst range excess [deg]: " << (worst_excess * 180 / M_PI).transpose() << "\n";
+}
+
+// Random speed targets within Table 1, a new one per 5 steps (the camera frame), as a random policy sends
+// them: joints reverse at full speed together and the fingers hit the table and tray. The motors alone
+// (bounded by their effort) let joints be dragged to 1.6-5x their speed here; the speed stops hold them.
+TEST(JointLimits, RandomSpeedTargetsStayWithinTable1) {
+  World world;
+  const auto& lim = world.arm_limits();
+  std::mt19937_64 rng(5);
+  Eigen::VectorXd worst = Eigen::VectorXd::Zero(5);  // |qd| / Table 1
+  for (int frame = 0; frame < 3000; ++frame) {
+    Eigen::VectorXd qd(5);
+    for (int i = 0; i < 5; ++i) {
+      const double v = lim[static_cast<size_t>(i)].max_speed;
+      qd[i] = std::uniform_real_distribution<double>(-v, v)(rng);
+    }
+    world.set_velocity_targets(qd);
+    for (int s = 0; s < 5; ++s) {
+      world.step();
+      const Eigen::VectorXd v = world.joint_velocities();
+      for (int i = 0; i < 5; ++i)
+        worst[i] = std::max(worst[i], std::abs(v[i]) / lim[static_cast<size_t>(i)].max_speed);
+    }
+  }
+  ASSERT_FALSE(world.diverged());
+  for (int i = 0; i < 5; ++i) {
+    SCOPED_TRACE(world.arm_joint_names()[static_cast<size_t>(i)]);
+    EXPECT_LE(worst[i], 1 + kSpeedStopMargin + 1e-12);
+  }
+  std::cout << "random speed targets, worst speed / limit: " << worst.transpose() << "\n";
 }
 
 TEST(JointLimits, SizeChecked) {
