@@ -7,6 +7,7 @@ Jacobian, s_dot_target the Kalman estimate of the corners' own image velocity (f
 saturated as a whole vector at Table 1's speeds.
 
     PYTHONPATH=build/python python3 examples/python/numpy_ibvs.py --episodes 50 --seed 11
+    PYTHONPATH=build/python python3 examples/python/numpy_ibvs.py --bench assets/suites/v1.yaml --jobs 2
 """
 
 import argparse
@@ -57,7 +58,14 @@ def main():
     p.add_argument("--seed", type=int, default=11)
     p.add_argument("--jobs", type=int, default=1)
     p.add_argument("--out", default="out/numpy_ibvs")
+    p.add_argument("--bench", metavar="SUITE", help="run this benchmark suite's test split instead (docs/bench.md)")
+    p.add_argument("--max-episodes", type=int, default=0, help="--bench: cap every cell (a smoke run)")
     a = p.parse_args()
+    if a.bench:
+        bench = vsgrasp.bench(a.bench, [NumpyIbvs()], jobs=a.jobs, out=a.out, max_episodes=a.max_episodes,
+                              overwrite=True)
+        print(f"numpy_ibvs: score {bench.score('numpy_ibvs'):.3f} -> {bench.folder}/bench.json")
+        return
     result = vsgrasp.run(a.scenario, controller=NumpyIbvs(), episodes=a.episodes, seed=a.seed, jobs=a.jobs,
                          out=a.out, overwrite=True, quiet=True)
     print(f"numpy_ibvs: {result.successes}/{result.episodes} grasped -> {result.folder}")

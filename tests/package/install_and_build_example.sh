@@ -30,3 +30,13 @@ r = [json.loads(l) for l in open(sys.argv[1])]
 assert len(r) == 1 and r[0]["outcome"] == "success", r
 print("p_servo episode 0:", r[0]["outcome"], "in", round(r[0]["time_to_grasp_s"], 2), "s")
 PY
+# the plug-in runs the installed benchmark suite as the shipped controllers do (a capped smoke run)
+"$work/example/p_servo" bench "$prefix/share/vsgrasp/assets/suites/v1.yaml" --max-episodes 1 --quiet \
+  --controllers "p_servo:controller.align_err_px=6" --out "$work/bench"
+python3 - "$work/bench/bench.json" <<'PY'
+import json, sys
+b = json.load(open(sys.argv[1]))
+c = b["controllers"]["p_servo:controller.align_err_px=6"]
+assert b["capped"] and b["suite"]["name"] == "vsgrasp-v1" and len(c["cells"]) == len(b["cells"]), b
+print("p_servo bench (capped at 1 episode a cell): score", round(c["score"]["mean"], 3))
+PY

@@ -70,8 +70,10 @@ def test_a_corrupt_bench_json_is_refused_and_the_older_report_stays(folder):
      ["key controllers.ibvs.cells.base.run_folder", "is not a folder inside"]),
     (lambda b: b["controllers"]["ibvs"]["cells"]["fast"]["examples"].update(failure=0),  # fast: 2/2 grasped
      ["key controllers.ibvs.cells.fast.examples.failure: episode 0", "is a success"]),
-    (lambda b: b["cells"][1].update(scenario_hash="0123456789abcdef"),
+    (lambda b: b["controllers"]["ibvs"]["cells"]["fast"].update(scenario_hash="0123456789abcdef"),
      ["cells/fast/ibvs/manifest.json: key identity.scenario_hash", "0123456789abcdef"]),
+    (lambda b: b["controllers"]["still"]["cells"]["base"].update(seed=12),
+     ["cells/base/still/manifest.json: key identity.seed", "other episodes"]),
 ])
 def test_a_bad_bench_json_is_refused_naming_the_key(folder, change, words):
     edit_json(folder / "bench.json", change)
@@ -88,8 +90,8 @@ def test_a_manifest_of_another_suite_is_refused(folder):
 
 def test_a_run_folder_of_another_suite_is_refused(folder):
     edit_json(folder / "cells" / "base" / "still" / "manifest.json",
-              lambda m: m.update(suite={"name": "other", "version": 1, "hash": "0000000000000000"}))
-    assert_refused(folder, report(folder), "cells/base/still/manifest.json: key suite.hash", "another suite")
+              lambda m: m["bench"].update(suite={"name": "other", "version": 1, "hash": "0000000000000000"}))
+    assert_refused(folder, report(folder), "cells/base/still/manifest.json: key bench.suite.hash", "another suite")
 
 
 def test_a_run_folder_without_gl_renderer_is_refused(folder):
