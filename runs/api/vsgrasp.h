@@ -20,6 +20,7 @@
 #include "runs/api/action_controller.h"
 #include "runs/api/env.h"
 #include "runs/api/user_controllers.h"
+#include "runs/bench/run_bench.h"
 #include "runs/controllers/episode_controller.h"
 #include "runs/study/merge_shards.h"
 #include "runs/study/run_batch.h"
