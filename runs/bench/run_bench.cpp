@@ -147,10 +147,7 @@ Json new_manifest(const PreparedBench& b) {
 /// Creates the bench folder, or checks a resumed one is this bench; writes bench_manifest.json.
 void open_bench_folder(const PreparedBench& b, const BenchRequest& request) {
   const fs::path dir = b.out;
-  if (!request.resume_dir.empty()) {
-    if (!fs::is_directory(dir))
-      throw ScenarioError("--resume " + b.out + ": no such bench folder (start the bench with --out " +
-                          b.out + ")");
+  if (!request.resume_dir.empty() && fs::exists(dir)) {  // --resume of no folder starts the bench
     Json m = read_bench_manifest(dir);
     const std::string differences = identity_mismatch(m["identity"], b.identity, b.out);
     if (!differences.empty())
