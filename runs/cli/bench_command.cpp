@@ -28,7 +28,7 @@ void add_bench_command(CLI::App& app) {
   cmd->add_option(
          "--resume", args->resume_dir,
          "the folder of an interrupted bench of the same suite, split, controllers and cap: finished "
-         "cells are kept, the interrupted one continues")
+         "cells are kept, the interrupted one continues (starts the bench if the folder does not exist)")
       ->check(kNonEmpty);
   cmd->add_flag("--overwrite", args->overwrite, "replace an existing bench folder");
   cmd->add_option("--shard", args->shard,
