@@ -47,7 +47,7 @@ for ((i = 0; i < VSGRASP_SHARDS; i++)); do shards+=("$VSGRASP_OUT/shard_$i"); do
 # Only a folder that looks like a vsgrasp run folder is replaced; anything else there is an error.
 args=(merge)
 if [[ -e "$merged" ]]; then
-  [[ -f "$merged/manifest.json" || -f "$merged/summary.json" ]] \
+  [[ -f "$merged/manifest.json" || -f "$merged/summary.json" || -f "$merged/bench_manifest.json" ]] \
     || die "$merged exists and is not a vsgrasp run folder; move it away or set VSGRASP_MERGED"
   echo "merge.sbatch: replacing the earlier merge in $merged"
   args+=(--overwrite)

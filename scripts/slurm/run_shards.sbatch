@@ -28,6 +28,9 @@
 #                       else 1. Ask for the same number of CPUs: sbatch --cpus-per-task=J.
 #   LP_NUM_THREADS      Mesa llvmpipe render threads per worker; default: the task's CPUs / VSGRASP_JOBS
 #   VSGRASP_RUN_ARGS    extra `vsgrasp run` arguments, split on spaces (e.g. "--predictor none"); optional
+#   VSGRASP_SUITE       a bench instead (docs/bench.md): `vsgrasp bench $VSGRASP_SUITE --controllers
+#                       $VSGRASP_CONTROLLERS --split $VSGRASP_SPLIT --resume OUT/shard_<i> --shard i/N`; then
+#                       VSGRASP_SCENARIO, _CONTROLLER, _EPISODES and _SEED are not used
 #   VSGRASP_REQUEUE_ON_SIGNAL=1   optional: with `sbatch --signal=B:USR1@300` the task requeues itself 5 min
 #                       before its time limit, and the requeued task resumes the shard (see docs/cluster.md)
 #
@@ -46,7 +49,9 @@
 set -euo pipefail
 
 die() { echo "run_shards.sbatch: $*" >&2; exit 2; }
-for v in VSGRASP_BIN VSGRASP_SCENARIO VSGRASP_CONTROLLER VSGRASP_EPISODES VSGRASP_SEED VSGRASP_OUT; do
+required=(VSGRASP_BIN VSGRASP_SCENARIO VSGRASP_CONTROLLER VSGRASP_EPISODES VSGRASP_SEED VSGRASP_OUT)
+[[ -n "${VSGRASP_SUITE:-}" ]] && required=(VSGRASP_BIN VSGRASP_SUITE VSGRASP_CONTROLLERS VSGRASP_OUT)
+for v in "${required[@]}"; do
   [[ -n "${!v:-}" ]] || die "$v is not set (see the top of this file)"
 done
 [[ -n "${SLURM_ARRAY_TASK_ID:-}" ]] || die "not an array task: submit with sbatch --array=0-<N-1>"
@@ -56,8 +61,13 @@ task="$SLURM_ARRAY_TASK_ID"
 shard_dir="$VSGRASP_OUT/shard_$task"
 jobs="${VSGRASP_JOBS:-${SLURM_CPUS_PER_TASK:-1}}"
 
-args=(run --scenario "$VSGRASP_SCENARIO" --controller "$VSGRASP_CONTROLLER"
-      --episodes "$VSGRASP_EPISODES" --seed "$VSGRASP_SEED" --jobs "$jobs" --resume "$shard_dir")
+if [[ -n "${VSGRASP_SUITE:-}" ]]; then
+  args=(bench "$VSGRASP_SUITE" --controllers "$VSGRASP_CONTROLLERS" --split "${VSGRASP_SPLIT:-test}"
+        --jobs "$jobs" --resume "$shard_dir")
+else
+  args=(run --scenario "$VSGRASP_SCENARIO" --controller "$VSGRASP_CONTROLLER"
+        --episodes "$VSGRASP_EPISODES" --seed "$VSGRASP_SEED" --jobs "$jobs" --resume "$shard_dir")
+fi
 if [[ -n "${VSGRASP_SHARDS:-}" ]]; then
   (( task >= 0 && task < VSGRASP_SHARDS )) || die "array task $task is outside 0..$((VSGRASP_SHARDS - 1))"
   args+=(--shard "$task/$VSGRASP_SHARDS")

@@ -418,5 +418,21 @@ for f in summary.json results.jsonl; do
   fi
 done
 ((ok)) || exit 1
+say "2 Slurm shards + merge == the unsharded run ($controller, $episodes episodes, seed $seed)"
+
+# ---- 5. a bench through scripts/slurm: 2 shard tasks of the report's two-cell suite, merged --------------
+suite="$SRC/tests/report/fixture_suite.yaml"
+ids="$(cd "$TMP/work" && bash "$SRC/scripts/slurm/submit.sh" --bin "$BIN" --suite "$suite" --controllers oracle \
+         --shards 2 --jobs 1 --out "$TMP/work/bench")" || fail "scripts/slurm/submit.sh --suite failed (exit $?)"
+array_id="$(sed -n 's/^array_job_id=//p' <<<"$ids")"
+merge_id="$(sed -n 's/^merge_job_id=//p' <<<"$ids")"
+say "bench: array job $array_id, merge job $merge_id"
+"$BIN" bench "$suite" --controllers oracle --out "$TMP/work/bench_unsharded" --quiet >"$TMP/work/bench.log" 2>&1 \
+  || fail "the unsharded bench failed: $(tail -n 20 "$TMP/work/bench.log")"
+wait_jobs "$array_id" "$merge_id" || { show_jobs "$array_id" "$merge_id"; fail "bench jobs not finished within $timeout_s s"; }
+all_completed "$array_id" && all_completed "$merge_id" || { show_jobs "$array_id" "$merge_id"; fail "a bench job did not complete with exit 0"; }
+cmp "$TMP/work/bench/merged/bench.json" "$TMP/work/bench_unsharded/bench.json" \
+  || fail "the merged bench's bench.json differs from the unsharded bench's"
+say "the bench's 2 Slurm shards + merge give the unsharded bench's bench.json, byte for byte"
 status=PASS
-say "PASS: 2 Slurm shards + merge == the unsharded run ($controller, $episodes episodes, seed $seed)"
+say "PASS: 2 Slurm shards + merge == the unsharded run ($controller, $episodes episodes, seed $seed), and the same for a bench"
