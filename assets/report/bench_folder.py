@@ -113,10 +113,7 @@ def _read_json(path: str, what: str) -> Any:
         raise BadInput(f"{path}: cannot be read ({e})") from None
 
 
-def _check_bench(d: _Doc) -> tuple:
-    b = d.doc
-    if not isinstance(b, dict):
-        raise BadInput(f"{d.path}: not a JSON object")
+def _check_header(d: _Doc, b: Dict[str, Any]) -> None:
     if d.get(b, "format", "", "str") != BENCH_FORMAT:
         raise d.fail("format", f"{_describe(b['format'])}, expected \"{BENCH_FORMAT}\"")
     suite = d.get(b, "suite", "", "object")
@@ -130,6 +127,9 @@ def _check_bench(d: _Doc) -> tuple:
     d.get(b, "vsgrasp_version", "", "str")
     stats = d.get(b, "statistics", "", "object")
     d.get(stats, "confidence", "statistics", "fraction")
+
+
+def _check_cells(d: _Doc, b: Dict[str, Any]) -> List[str]:
     cells = d.get(b, "cells", "", "list")
     if not cells:
         raise d.fail("cells", "empty: a bench has at least one cell")
@@ -146,13 +146,45 @@ def _check_bench(d: _Doc) -> tuple:
             d.get(cell, key, where, "str")
         d.get(cell, "episodes", where, "int")
         d.get(cell, "scenario_hash", where, "str")
+    return names
+
+
+def _check_controller_cell(d: _Doc, cell: Dict[str, Any], cw: str) -> None:
+    episodes = d.get(cell, "episodes", cw, "int")
+    successes = d.get(cell, "successes", cw, "int")
+    if not 0 <= successes <= episodes:
+        raise d.fail(f"{cw}.successes", f"{successes} is not from 0 to episodes ({episodes})")
+    rate = d.get(cell, "success_rate", cw, "fraction")
+    if episodes and abs(rate - successes / episodes) > 1e-9:
+        raise d.fail(f"{cw}.success_rate", f"{rate} is not successes / episodes = {successes}/{episodes}")
+    low, high = d.get(cell, "wilson95", cw, "interval")
+    if not 0.0 <= low <= rate <= high <= 1.0:
+        raise d.fail(f"{cw}.wilson95", f"{_describe([low, high])} does not hold success_rate {rate}")
+    outcomes = d.get(cell, "outcomes", cw, "object")
+    for outcome in outcomes:
+        d.get(outcomes, outcome, f"{cw}.outcomes", "int")
+    if sum(outcomes.values()) != episodes:
+        raise d.fail(f"{cw}.outcomes", f"the counts add up to {sum(outcomes.values())}, not episodes ({episodes})")
+    if outcomes.get("success", 0) != successes:
+        raise d.fail(f"{cw}.outcomes.success", f"{outcomes.get('success', 0)} is not successes ({successes})")
+    d.get(cell, "median_time_to_grasp_s", cw, "number-or-null")
+    d.get(cell, "median_tracking_err_px", cw, "number-or-null")
+    d.get(cell, "run_folder", cw, "str")
+    d.get(cell, "scenario_hash", cw, "str")
+    d.get(cell, "seed", cw, "int")
+    examples = d.get(cell, "examples", cw, "object")
+    for kind in ("success", "failure"):
+        d.get(examples, kind, f"{cw}.examples", "int-or-null")
+
+
+def _check_controllers(d: _Doc, b: Dict[str, Any], names: List[str]) -> Dict[str, Any]:
     controllers = d.get(b, "controllers", "", "object")
     if not controllers:
         raise d.fail("controllers", "empty: a bench has at least one controller")
     for c, entry in controllers.items():
         where = f"controllers.{c}"
-        if not NAME.fullmatch(c):
-            raise d.fail(where, f"\"{c}\" is not a controller name (letters, digits, _ . + -)")
+        if not c.strip():  # a label: a name and its options (firl:rule=paper)
+            raise d.fail(where, "an empty controller label")
         for key in ("score", "iqm"):
             d.get(d.get(entry, key, where, "object"), "mean", f"{where}.{key}", "number")
             d.get(entry[key], "ci95", f"{where}.{key}", "interval")
@@ -161,34 +193,11 @@ def _check_bench(d: _Doc) -> tuple:
             d.get(point, "fraction", f"{where}.profile[{i}]", "fraction")
         per_cell = d.get(entry, "cells", where, "object")
         for name in names:
-            cw = f"{where}.cells.{name}"
-            cell = d.get(per_cell, name, f"{where}.cells", "object")
-            episodes = d.get(cell, "episodes", cw, "int")
-            successes = d.get(cell, "successes", cw, "int")
-            if not 0 <= successes <= episodes:
-                raise d.fail(f"{cw}.successes", f"{successes} is not from 0 to episodes ({episodes})")
-            rate = d.get(cell, "success_rate", cw, "fraction")
-            if episodes and abs(rate - successes / episodes) > 1e-9:
-                raise d.fail(f"{cw}.success_rate", f"{rate} is not successes / episodes = {successes}/{episodes}")
-            low, high = d.get(cell, "wilson95", cw, "interval")
-            if not 0.0 <= low <= rate <= high <= 1.0:
-                raise d.fail(f"{cw}.wilson95", f"{_describe([low, high])} does not hold success_rate {rate}")
-            outcomes = d.get(cell, "outcomes", cw, "object")
-            for outcome, count in outcomes.items():
-                d.get(outcomes, outcome, f"{cw}.outcomes", "int")
-            if sum(outcomes.values()) != episodes:
-                raise d.fail(f"{cw}.outcomes",
-                             f"the counts add up to {sum(outcomes.values())}, not episodes ({episodes})")
-            if outcomes.get("success", 0) != successes:
-                raise d.fail(f"{cw}.outcomes.success", f"{outcomes.get('success', 0)} is not successes ({successes})")
-            d.get(cell, "median_time_to_grasp_s", cw, "number-or-null")
-            d.get(cell, "median_tracking_err_px", cw, "number-or-null")
-            d.get(cell, "run_folder", cw, "str")
-            d.get(cell, "scenario_hash", cw, "str")
-            d.get(cell, "seed", cw, "int")
-            examples = d.get(cell, "examples", cw, "object")
-            for kind in ("success", "failure"):
-                d.get(examples, kind, f"{cw}.examples", "int-or-null")
+            _check_controller_cell(d, d.get(per_cell, name, f"{where}.cells", "object"), f"{where}.cells.{name}")
+    return controllers
+
+
+def _check_pairs(d: _Doc, b: Dict[str, Any], names: List[str], controllers: Dict[str, Any]) -> None:
     for i, pair in enumerate(d.get(b, "pairs", "", "list")):
         where = f"pairs[{i}]"
         for key in ("a", "b"):
@@ -207,6 +216,16 @@ def _check_bench(d: _Doc) -> tuple:
             d.get(cell, "a_only", cw, "int")
             d.get(cell, "b_only", cw, "int")
             d.get(cell, "mcnemar_p", cw, "fraction")
+
+
+def _check_bench(d: _Doc) -> tuple:
+    b = d.doc
+    if not isinstance(b, dict):
+        raise BadInput(f"{d.path}: not a JSON object")
+    _check_header(d, b)
+    names = _check_cells(d, b)
+    controllers = _check_controllers(d, b, names)
+    _check_pairs(d, b, names, controllers)
     return names, list(controllers)
 
 

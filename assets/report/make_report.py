@@ -140,12 +140,13 @@ def _context(b: BenchFolder, copier: _Copier) -> Dict[str, Any]:
         for c in b.controllers:
             entry = bench["controllers"][c]["cells"][name]
             shown = []
+            folder = os.path.basename(b.runs[c][name].path)  # the label as a folder name (firl_rule-paper)
             for kind in ("success", "failure"):
                 e = b.runs[c][name].examples[kind]
                 shown.append((kind, None if e is None else {
                     "index": e.index, "outcome": e.outcome, "reason": e.reason,
-                    "fig7": copier.copy(e.fig7, name, c, e), "plot": copier.copy(e.plot, name, c, e),
-                    "video": copier.copy(e.video, name, c, e),
+                    "fig7": copier.copy(e.fig7, name, folder, e), "plot": copier.copy(e.plot, name, folder, e),
+                    "video": copier.copy(e.video, name, folder, e),
                     "no_fig7": "no servoing frame in this episode" if b.runs[c][name].fig7_recorded
                     else "the run was made without --fig7"}))
             rows.append({"controller": c, "successes": entry["successes"], "episodes": entry["episodes"],

@@ -110,6 +110,33 @@ Json pair_json(const BenchPlan& plan, std::size_t a, std::size_t b,
   return pair;
 }
 
+/// One controller's figures per cell, score, IQM and profile; its outcomes per cell into `per_cell`.
+Json controller_json(const BenchPlan& plan, const BenchController& controller, const std::string& folder,
+                     CellOutcomes& per_cell) {
+  Json figures = Json::object();
+  for (const auto& cell : plan.suite->cells) {
+    const std::string run_folder = plan.run_folder(cell, controller);
+    const CellRun run = read_cell_run(fs::path(folder) / run_folder, plan.episodes(cell));
+    std::ifstream manifest(fs::path(folder) / run_folder / "manifest.json");
+    const Json identity = manifest ? Json::parse(manifest).value("identity", Json::object()) : Json::object();
+    figures[cell.name] = cell_figures(run, run_folder, identity.value("scenario_hash", std::string()),
+                                      cell_seed(cell, *plan.split));
+    per_cell.push_back(run.successes);
+  }
+  const Scores scores = bootstrap_scores(per_cell, kBootstrapResamples, kBootstrapSeed);
+  Json c;
+  c["score"] = estimate_json(scores.mean);
+  c["iqm"] = estimate_json(scores.iqm);
+  Json profile = Json::array();
+  const std::vector<double> taus = profile_taus();
+  const std::vector<double> fractions = performance_profile(cell_rates(per_cell), taus);
+  for (std::size_t i = 0; i < taus.size(); ++i)
+    profile.push_back({{"tau", taus[i]}, {"fraction", fractions[i]}});
+  c["profile"] = profile;
+  c["cells"] = figures;
+  return c;
+}
+
 }  // namespace
 
 int BenchPlan::episodes(const SuiteCell& cell) const {
@@ -149,29 +176,7 @@ Json bench_scores(const BenchPlan& plan, const std::string& folder) {
   Json controllers = Json::object();
   for (const auto& controller : plan.controllers) {
     CellOutcomes per_cell;
-    Json figures = Json::object();
-    for (const auto& cell : suite.cells) {
-      const std::string run_folder = plan.run_folder(cell, controller);
-      const CellRun run = read_cell_run(fs::path(folder) / run_folder, plan.episodes(cell));
-      std::ifstream manifest(fs::path(folder) / run_folder / "manifest.json");
-      const Json identity =
-          manifest ? Json::parse(manifest).value("identity", Json::object()) : Json::object();
-      figures[cell.name] = cell_figures(run, run_folder, identity.value("scenario_hash", std::string()),
-                                        cell_seed(cell, *plan.split));
-      per_cell.push_back(run.successes);
-    }
-    const Scores scores = bootstrap_scores(per_cell, kBootstrapResamples, kBootstrapSeed);
-    Json c;
-    c["score"] = estimate_json(scores.mean);
-    c["iqm"] = estimate_json(scores.iqm);
-    Json profile = Json::array();
-    const std::vector<double> taus = profile_taus();
-    const std::vector<double> fractions = performance_profile(cell_rates(per_cell), taus);
-    for (std::size_t i = 0; i < taus.size(); ++i)
-      profile.push_back({{"tau", taus[i]}, {"fraction", fractions[i]}});
-    c["profile"] = profile;
-    c["cells"] = figures;
-    controllers[controller.label] = c;
+    controllers[controller.label] = controller_json(plan, controller, folder, per_cell);
     outcomes.push_back(per_cell);
   }
   j["controllers"] = controllers;

@@ -184,6 +184,34 @@ void print_scores(const Json& bench) {
               << std::defaultfloat << std::right;
 }
 
+/// The shards' manifests: one bench (identity equal but for the shard), shards 0..N-1 each once. Returns
+/// the first one's.
+Json check_bench_shards(const std::vector<std::string>& dirs) {
+  std::vector<Json> manifests;
+  for (const auto& d : dirs) manifests.push_back(read_bench_manifest(d));
+  const Json identity = manifests.front()["identity"];
+  std::vector<bool> seen;
+  for (std::size_t i = 0; i < dirs.size(); ++i) {
+    Json other = manifests[i]["identity"];
+    const Shard shard = parse_shard(other.value("shard", std::string("0/1")));
+    other["shard"] = identity["shard"];
+    const std::string differences = identity_mismatch(other, identity, dirs.front());
+    if (!differences.empty())
+      throw ScenarioError("merge: " + dirs[i] + " is a shard of another bench than " + dirs.front() + ":" +
+                          differences);
+    seen.resize(shard.count, false);
+    if (static_cast<int>(seen.size()) != shard.count || seen[shard.index])
+      throw ScenarioError("merge: " + dirs[i] + " is shard " + to_string(shard) +
+                          ", given twice or of another shard count");
+    seen[shard.index] = true;
+  }
+  for (std::size_t k = 0; k < seen.size(); ++k)
+    if (!seen[k])
+      throw ScenarioError("merge: shard " + std::to_string(k) + "/" + std::to_string(seen.size()) +
+                          " is missing");
+  return manifests.front();
+}
+
 }  // namespace
 
 std::string check_bench_request(const BenchRequest& request) { return prepare(request)->suite.hash; }
@@ -231,30 +259,10 @@ BenchResult run_bench(const BenchRequest& request) {
 
 void merge_bench(const std::string& out_text, const std::vector<std::string>& dirs, bool overwrite) {
   const std::string out = output_folder_path(out_text, "merge OUT").string();
-  std::vector<Json> manifests;
-  for (const auto& d : dirs) manifests.push_back(read_bench_manifest(d));
-  Json identity = manifests.front()["identity"];
-  std::vector<bool> seen;
-  for (std::size_t i = 0; i < dirs.size(); ++i) {
-    Json other = manifests[i]["identity"];
-    const Shard shard = parse_shard(other.value("shard", std::string("0/1")));
-    other["shard"] = identity["shard"];
-    const std::string differences = identity_mismatch(other, identity, dirs.front());
-    if (!differences.empty())
-      throw ScenarioError("merge: " + dirs[i] + " is a shard of another bench than " + dirs.front() + ":" +
-                          differences);
-    seen.resize(shard.count, false);
-    if (static_cast<int>(seen.size()) != shard.count || seen[shard.index])
-      throw ScenarioError("merge: " + dirs[i] + " is shard " + to_string(shard) +
-                          ", given twice or of another shard count");
-    seen[shard.index] = true;
-  }
-  for (std::size_t k = 0; k < seen.size(); ++k)
-    if (!seen[k])
-      throw ScenarioError("merge: shard " + std::to_string(k) + "/" + std::to_string(seen.size()) +
-                          " is missing");
+  const Json first = check_bench_shards(dirs);
+  const Json& identity = first["identity"];
   BenchRequest request;
-  request.suite_file = manifests.front()["suite"].value("file", std::string());
+  request.suite_file = first["suite"].value("file", std::string());
   request.split = identity.value("split", std::string());
   for (const auto& label : identity["controllers"]) request.controllers.push_back(label.get<std::string>());
   request.max_episodes = identity.value("max_episodes", 0);
@@ -277,7 +285,7 @@ void merge_bench(const std::string& out_text, const std::vector<std::string>& di
         fs::create_directories((staging / b->plan.run_folder(cell, controller)).parent_path());
         merge_shards((staging / b->plan.run_folder(cell, controller)).string(), parts, false);
       }
-    Json manifest = manifests.front();
+    Json manifest = first;
     manifest["identity"]["shard"] = "0/1";
     manifest["shard"] = "0/1";
     manifest["merged_from"] = dirs;

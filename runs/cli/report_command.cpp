@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "common/assets_dir.h"
+#include "common/child_spawn.h"
 
 extern char** environ;
 
@@ -51,21 +52,13 @@ std::string python_program() {
 /// child gets an empty signal mask and SIGPIPE's default action); its exit status, 128 + n when killed by
 /// signal n.
 int run_report_script(const std::string& python, const std::string& script, const std::string& folder) {
-  posix_spawnattr_t attr;
-  posix_spawnattr_init(&attr);
-  sigset_t signals;
-  sigemptyset(&signals);
-  posix_spawnattr_setsigmask(&attr, &signals);
-  sigaddset(&signals, SIGPIPE);
-  posix_spawnattr_setsigdefault(&attr, &signals);
-  posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETSIGMASK | POSIX_SPAWN_SETSIGDEF);
+  const ChildSpawnAttributes attr;
   std::vector<std::string> args{python, script, folder};
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
   pid_t pid = -1;
-  const int rc = ::posix_spawn(&pid, python.c_str(), nullptr, &attr, argv.data(), environ);
-  posix_spawnattr_destroy(&attr);
+  const int rc = ::posix_spawn(&pid, python.c_str(), nullptr, attr.get(), argv.data(), environ);
   if (rc != 0) {
     throw std::runtime_error("cannot start " + python + ": " + std::strerror(rc) + "; " + kPythonHint);
   }

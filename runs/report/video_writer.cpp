@@ -16,6 +16,7 @@
 #include <stdexcept>
 #include <string_view>
 
+#include "common/child_spawn.h"
 #include "common/fd_write.h"
 
 extern char** environ;
@@ -76,23 +77,15 @@ pid_t spawn(const std::string& program, const std::vector<std::string>& args, in
     }
   }
   posix_spawn_file_actions_addclosefrom_np(&files, 3);
-  posix_spawnattr_t attr;
-  posix_spawnattr_init(&attr);
-  sigset_t signals;
-  sigemptyset(&signals);
-  posix_spawnattr_setsigmask(&attr, &signals);
-  sigaddset(&signals, SIGPIPE);
-  posix_spawnattr_setsigdefault(&attr, &signals);
-  posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETSIGMASK | POSIX_SPAWN_SETSIGDEF);
+  const ChildSpawnAttributes attr;
 
   std::vector<char*> argv;
   argv.push_back(const_cast<char*>(program.c_str()));
   for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
   argv.push_back(nullptr);
   pid_t pid = -1;
-  const int rc = ::posix_spawn(&pid, program.c_str(), &files, &attr, argv.data(), environ);
+  const int rc = ::posix_spawn(&pid, program.c_str(), &files, attr.get(), argv.data(), environ);
   posix_spawn_file_actions_destroy(&files);
-  posix_spawnattr_destroy(&attr);
   if (rc != 0) {
     std::string message = "cannot start ";
     message += program;

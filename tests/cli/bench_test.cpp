@@ -4,7 +4,6 @@
 // exits 2 naming the file, cell and key, and writes nothing.
 #include <gtest/gtest.h>
 #include <signal.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -94,23 +93,12 @@ TEST_F(CliBench, KilledAtARandomPointAndResumedEqualsTheUninterruptedBench) {
   std::string trace = "killed after ";
   trace += std::to_string(delay_ms) + " ms";
   SCOPED_TRACE(trace);
-  std::string cmd = "cd ";
-  cmd += shell_quote(dir_->path().string()) + " && exec setsid " + shell_quote(cli_path());
-  for (const auto& a : bench_args("killed", {"--jobs", "2"})) {
-    cmd += ' ';
-    cmd += shell_quote(a);
+  {
+    BackgroundRun run(dir_->path(), bench_args("killed", {"--jobs", "2"}));
+    std::this_thread::sleep_for(std::chrono::milliseconds(delay_ms));
+    ::kill(-run.pid(), SIGKILL);  // the bench and its workers: a process group of its own
+    run.wait();
   }
-  const pid_t pid = ::fork();
-  ASSERT_GE(pid, 0);
-  if (pid == 0) {
-    ::execl("/bin/sh", "sh", "-c", (cmd + " 2>/dev/null").c_str(), static_cast<char*>(nullptr));
-    ::_exit(127);
-  }
-  std::this_thread::sleep_for(std::chrono::milliseconds(delay_ms));
-  ::kill(-pid, SIGKILL);
-  ::kill(pid, SIGKILL);
-  int status = 0;
-  ::waitpid(pid, &status, 0);
   const CliResult resumed = run_cli(dir_->path(), bench_args("killed", {"--resume", "killed"}));
   ASSERT_EQ(resumed.exit_code, 0) << resumed.describe();
   expect_same_run(reference(), dir_->path() / "killed", "killed + --resume vs the uninterrupted bench");
