@@ -1,8 +1,11 @@
-// The detectors' blob choice: the largest blob of a segmentation and the size of the second largest (a
-// second piece of comparable size means the face is split, e.g. by a finger across it).
+// The detectors' blob choice: the face is the largest blob of a segmentation (near where the face was last
+// seen, when the detector is given that), and the size of the second largest blob near it (a second piece of
+// comparable size beside the face means the face is split, e.g. by a finger across it; a blob farther off is
+// another object, such as a box of the cube's colour elsewhere on the table).
 #pragma once
 
 #include <opencv2/core.hpp>
+#include <optional>
 #include <vector>
 
 namespace vsgrasp::perception {
@@ -13,8 +16,15 @@ using Contours = std::vector<std::vector<cv::Point>>;
 /// contour runs through the boundary pixels' centres).
 double blob_area(const std::vector<cv::Point>& contour);
 
+/// Where the face was last seen (e.g. the tracked corners' centre) and how far from it a blob may lie and
+/// still be the face [px, the segmentation's pixels].
+struct BlobFocus {
+  cv::Point2d centre_px;
+  double radius_px = 0;
+};
+
 struct BlobRanking {
-  int largest = -1;  // index of the largest blob; -1 when there is none
+  int largest = -1;  // index of the face's blob (the largest candidate); -1 when there is none
   double largest_area = -1, second_area = 0;
 
   /// No blob, or the largest below min_area_px: nothing face-sized.
@@ -25,12 +35,20 @@ struct BlobRanking {
   }
 };
 
-/// The largest and second-largest contour by blob_area.
-BlobRanking rank_contours(const Contours& contours);
+/// The face: the largest contour by blob_area, among those within focus->radius_px of focus->centre_px
+/// when a focus is given and a contour lies there (else among all); second_area: the largest other
+/// contour whose bounding box comes within the face's bounding box's longer side of the face's.
+BlobRanking rank_contours(const Contours& contours, const std::optional<BlobFocus>& focus = std::nullopt);
 /// The same over the outer contours of a cv::RETR_CCOMP hierarchy (holes passed over).
-BlobRanking rank_outer_contours(const Contours& contours, const std::vector<cv::Vec4i>& hierarchy);
+BlobRanking rank_outer_contours(const Contours& contours, const std::vector<cv::Vec4i>& hierarchy,
+                                const std::optional<BlobFocus>& focus = std::nullopt);
 /// The same over the labels 1 .. count − 1 of cv::connectedComponentsWithStats by their pixel count.
-BlobRanking rank_components(const cv::Mat& stats, int count);
+BlobRanking rank_components(const cv::Mat& stats, int count,
+                            const std::optional<BlobFocus>& focus = std::nullopt);
+
+/// A focus in another pixel grid: (centre − offset) / scale, radius / scale.
+std::optional<BlobFocus> focus_in(const std::optional<BlobFocus>& focus, cv::Point2d offset,
+                                  double scale = 1);
 
 /// Whether an outer contour of a cv::RETR_CCOMP hierarchy has a hole larger than limit_px (blob_area).
 bool has_hole_over(const Contours& contours, const std::vector<cv::Vec4i>& hierarchy, int outer,

@@ -233,6 +233,12 @@ CornerDetector::CornerDetector(const CornerDetectorOptions& options)
   if (options_.method == CornerMethod::kModel) model_.emplace(options_);
 }
 
+void CornerDetector::set_focus(const std::optional<BlobFocus>& focus) {
+  focus_ = focus;
+  if (shaded_) shaded_->set_focus(focus);
+  if (model_) model_->set_focus(focus);
+}
+
 CornerDetection CornerDetector::detect(const RgbImageView& image, const Eigen::Vector3d& up_in_camera) {
   if (!model_) return detect(image);
   image.check();
@@ -257,7 +263,7 @@ CornerDetection CornerDetector::detect_top_colour(const RgbImageView& image) {
   Contours contours;
   std::vector<cv::Vec4i> hierarchy;
   cv::findContours(mask_(*roi), contours, hierarchy, cv::RETR_CCOMP, cv::CHAIN_APPROX_SIMPLE, roi->tl());
-  const BlobRanking blobs = rank_outer_contours(contours, hierarchy);
+  const BlobRanking blobs = rank_outer_contours(contours, hierarchy, focus_);
   if (blobs.too_small(options_.min_area_px))
     return refused(std::move(det), FaceStatus::kNotFound, "largest face-coloured blob below min_area_px");
   const std::vector<cv::Point>& face = contours[blobs.largest];

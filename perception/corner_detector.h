@@ -9,6 +9,7 @@
 #include <optional>
 #include <vector>
 
+#include "perception/blob_ranking.h"
 #include "perception/corner_detection.h"
 #include "perception/corner_detector_options.h"
 #include "perception/image_view.h"
@@ -34,6 +35,11 @@ class CornerDetector {
   /// give it (kModel uses it; the other methods ignore it).
   CornerDetection detect(const RgbImageView& image, const Eigen::Vector3d& up_in_camera);
 
+  /// Where the face was last seen (image pixels; e.g. the tracked corners' centre and the face's diagonal),
+  /// or nothing: the next calls take the face's blob near it, so that another object of the face's colour
+  /// elsewhere in view is neither taken for the face nor for a piece of it (blob_ranking.h).
+  void set_focus(const std::optional<BlobFocus>& focus);
+
   /// The binary face mask of the last detect() call (255 = face colour; kShading: the top face), for
   /// overlays and tests.
   /// (kModel: the silhouette).
@@ -56,6 +62,7 @@ class CornerDetector {
   CornerDetectorOptions options_;
   std::vector<std::uint8_t> lut_;  // 32×32×32 colour classes, 255 = face
   cv::Mat mask_;
+  std::optional<BlobFocus> focus_;
   std::optional<ShadedCornerDetector> shaded_;  // present for CornerMethod::kShading
   std::optional<ModelCornerDetector> model_;    // present for CornerMethod::kModel
 };

@@ -1,5 +1,6 @@
 #include "perception/corner_tracker.h"
 
+#include <algorithm>
 #include <limits>
 
 namespace vsgrasp::perception {
@@ -37,6 +38,14 @@ CornerDetection CornerTracker::update(const CornerDetection& detection,
   has_reference_ = true;
   last_shift_ = shift;
   return out;
+}
+
+std::optional<BlobFocus> face_focus(const CornerTracker& tracker) {
+  if (!tracker.has_reference()) return std::nullopt;
+  const auto& c = tracker.reference();
+  const Eigen::Vector2d centre = 0.25 * (c[0] + c[1] + c[2] + c[3]);
+  const double diagonal = std::max((c[0] - c[2]).norm(), (c[1] - c[3]).norm());
+  return BlobFocus{cv::Point2d(centre.x(), centre.y()), diagonal};
 }
 
 void CornerTracker::reset() {

@@ -7,6 +7,7 @@
 #include <array>
 #include <optional>
 
+#include "perception/blob_ranking.h"
 #include "perception/corner_detection.h"
 
 namespace vsgrasp::perception {
@@ -37,6 +38,8 @@ class CornerTracker {
   /// Forgets the identities.
   void reset();
   bool has_reference() const { return has_reference_; }
+  /// The last complete detection's corners by identity (meaningful while has_reference()).
+  const std::array<Eigen::Vector2d, 4>& reference() const { return reference_; }
   int lost_frames() const { return lost_frames_; }
   /// The cyclic shift applied to the last complete detection.
   int last_shift() const { return last_shift_; }
@@ -48,5 +51,9 @@ class CornerTracker {
   int lost_frames_ = 0;
   int last_shift_ = 0;
 };
+
+/// Where the tracked face was last seen, for CornerDetector::set_focus: the centre of the reference
+/// corners and the face's longer diagonal as the radius; nothing without a reference.
+std::optional<BlobFocus> face_focus(const CornerTracker& tracker);
 
 }  // namespace vsgrasp::perception

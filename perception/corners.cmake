@@ -16,4 +16,5 @@ list(APPEND PERCEPTION_TEST_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/test/corner_detector_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/test/corner_tracker_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/test/shaded_corner_detector_test.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/test/model_corner_detector_test.cpp)
+  ${CMAKE_CURRENT_LIST_DIR}/test/model_corner_detector_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/test/distractor_test.cpp)

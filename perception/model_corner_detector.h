@@ -29,6 +29,8 @@ class ModelCornerDetector {
   /// intrinsics'.
   CornerDetection detect(const RgbImageView& image, const Eigen::Vector3d& up_in_camera);
 
+  /// Where the face was last seen, for the blob choice of the next calls (blob_ranking.h).
+  void set_focus(const std::optional<BlobFocus>& focus) { segmenter_.set_focus(focus); }
   /// The last call's segmentation and, when it got that far, fitted pose (for overlays, tests, logs).
   const ShadedSegmentation& segmentation() const { return segmenter_.last(); }
   const CuboidFit& last_fit() const { return fit_; }

@@ -23,6 +23,8 @@ class ShadedCornerDetector {
   /// Same contract as CornerDetector::detect (the image is already checked).
   CornerDetection detect(const RgbImageView& image);
 
+  /// Where the face was last seen, for the blob choice of the next calls (blob_ranking.h).
+  void set_focus(const std::optional<BlobFocus>& focus) { segmenter_.set_focus(focus); }
   /// The last call's segmentation (roi-sized masks), for overlays, tests and logs.
   const ShadedSegmentation& segmentation() const { return segmenter_.last(); }
   /// The last call's top-face mask at full image size (255 = top face).

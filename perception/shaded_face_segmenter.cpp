@@ -122,7 +122,7 @@ void ShadedFaceSegmenter::coarse_region(const RgbImageView& image) {
     }
   }
   const int n = cv::connectedComponentsWithStats(coarse_mask_, labels_, stats_, centroids_, 8, CV_32S);
-  const BlobRanking blobs = rank_components(stats_, n);
+  const BlobRanking blobs = rank_components(stats_, n, focus_in(focus_, cv::Point2d(0, 0), f));
   seg_.reason = "no pixel of the object colour";
   if (blobs.largest < 0) return;
   seg_.reason = "largest object-coloured blob below min_area_px";
@@ -165,7 +165,7 @@ bool ShadedFaceSegmenter::silhouette_blob() {
   Contours contours;
   std::vector<cv::Vec4i> hierarchy;
   cv::findContours(raw_mask, contours, hierarchy, cv::RETR_CCOMP, cv::CHAIN_APPROX_SIMPLE);
-  const BlobRanking blobs = rank_outer_contours(contours, hierarchy);
+  const BlobRanking blobs = rank_outer_contours(contours, hierarchy, focus_in(focus_, roi.tl()));
   seg_.status = FaceStatus::kNotFound;
   seg_.reason = "largest object-coloured blob below min_area_px";
   if (blobs.too_small(min_area_px_)) return false;

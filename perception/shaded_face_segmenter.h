@@ -2,11 +2,14 @@
 // brightness (light from above: the top is the brightest face), on a Gaussian-smoothed region of interest.
 #pragma once
 
+#include <optional>
+
 #include <Eigen/Core>
 #include <opencv2/core.hpp>
 #include <string_view>
 #include <vector>
 
+#include "perception/blob_ranking.h"
 #include "perception/corner_detection.h"
 #include "perception/corner_detector_options.h"
 #include "perception/image_view.h"
@@ -46,6 +49,8 @@ class ShadedFaceSegmenter {
   /// The silhouette and the noise only (kModel): top, side_core and top_contour stay empty.
   const ShadedSegmentation& segment_silhouette(const RgbImageView& image);
   const ShadedSegmentation& last() const { return seg_; }
+  /// Where the face was last seen (image pixels), for the next calls' blob choice (blob_ranking.h).
+  void set_focus(const std::optional<BlobFocus>& focus) { focus_ = focus; }
 
   /// The per-pixel silhouette test on one RGB value (0..255 per channel).
   bool is_object(float r, float g, float b) const;
@@ -74,6 +79,7 @@ class ShadedFaceSegmenter {
   float to_grey_sq_ = 0;
   std::vector<std::uint8_t> coarse_lut_;  // 32×32×32 silhouette classes for the coarse pass
   ShadedSegmentation seg_;
+  std::optional<BlobFocus> focus_;
   cv::Mat coarse_mask_, labels_, stats_, centroids_, scratch_, eroded_, mask_brightness_;
   std::vector<std::uint16_t> row_sum_;
   std::vector<int> hist_;

@@ -60,7 +60,8 @@ endif()
 vsgrasp_add_unit_tests(runs_tests LIBS vsgrasp_cli SOURCES
   scenario/test/scenario_test.cpp scenario/test/seeding_test.cpp scenario/test/episode_setup_test.cpp
   scenario/test/scenario_yaml_test.cpp scenario/test/scenario_warnings_test.cpp scenario/test/scenario_keys_test.cpp
+  scenario/test/clutter_setup_test.cpp
   controllers/test/firl_servo_test.cpp controllers/test/firl_settings_test.cpp controllers/test/arm_checks_test.cpp
-  episode/test/judge_test.cpp episode/test/judge_decides_test.cpp
+  episode/test/judge_test.cpp episode/test/judge_decides_test.cpp episode/test/clutter_collision_test.cpp
   batch/test/run_summary_test.cpp batch/test/shard_test.cpp batch/test/run_folder_test.cpp
   study/test/run_request_test.cpp cli/test/critic_command_test.cpp)

@@ -12,6 +12,10 @@ inline constexpr const char* kCubeName = "cube";
 inline constexpr const char* kTrayName = "tray";
 inline constexpr const char* kTableName = "table";
 inline constexpr const char* kGroundName = "ground";
+/// Clutter boxes are named clutter_0, clutter_1, ... (WorldConfig::clutter's order).
+inline constexpr const char* kClutterPrefix = "clutter_";
+inline std::string clutter_name(std::size_t index) { return kClutterPrefix + std::to_string(index); }
+inline bool is_clutter_name(const std::string& body) { return body.rfind(kClutterPrefix, 0) == 0; }
 
 /// One contact point of the last step (a Bullet manifold point).
 struct Contact {

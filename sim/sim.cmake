@@ -28,6 +28,7 @@ vsgrasp_add_unit_tests(sim_tests
     ${CMAKE_CURRENT_LIST_DIR}/test/kinematics_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/test/joint_limits_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/test/tray_test.cpp
+    ${CMAKE_CURRENT_LIST_DIR}/test/clutter_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/test/grasp_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/test/determinism_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/test/grip_test.cpp)

@@ -58,6 +58,7 @@ struct World::Impl : WorldScene {
   using WorldScene::WorldScene;
 
   void place_tray(double time);
+  void place_clutter(double time);
   void check_divergence();
   Eigen::Isometry3d link_pose(int link) const {
     return com_pose(*arm.body, arm.bt_index[static_cast<size_t>(link)]) *
@@ -73,6 +74,17 @@ void World::Impl::place_tray(double time) {
   btTransform tf = tray->getWorldTransform();
   tf.setOrigin(btVector3(p.x(), p.y(), tray_z));
   tray->setWorldTransform(tf);
+}
+
+void World::Impl::place_clutter(double time) {
+  for (std::size_t i = 0; i < clutter.size(); ++i) {
+    const ClutterBoxConfig& b = cfg.clutter[i];
+    if (!b.kinematic) continue;
+    const Eigen::Vector2d p = b.motion.position_xy(time);
+    btTransform tf = clutter[i]->getWorldTransform();
+    tf.setOrigin(btVector3(p.x(), p.y(), tf.getOrigin().z()));
+    clutter[i]->setWorldTransform(tf);
+  }
 }
 
 void World::Impl::check_divergence() {
@@ -107,6 +119,7 @@ void World::step() {
   btMultiBody& mb = *w.arm.body;
   // tray: pose at t + dt; Bullet turns the displacement into the tray's velocity for this step
   w.place_tray(w.t + w.dt);
+  w.place_clutter(w.t + w.dt);
   // joints: advance the references, set the motors, apply viscous damping -b qd
   mb.clearForcesAndTorques();
   const double gain = w.cfg.physics.motor_position_gain;
@@ -239,6 +252,11 @@ Eigen::Vector3d World::tray_velocity() const {
   const Eigen::Vector2d v = impl_->cfg.tray.motion.velocity_xy(impl_->t);
   return Eigen::Vector3d(v.x(), v.y(), 0);
 }
+std::size_t World::clutter_count() const { return impl_->clutter.size(); }
+Eigen::Isometry3d World::clutter_pose(std::size_t index) const {
+  return to_eigen(impl_->clutter.at(index)->getWorldTransform());
+}
+
 double World::tray_top_z_m() const { return impl_->cfg.table.top_z_m + impl_->cfg.tray.size_m.z(); }
 
 Eigen::Isometry3d World::frame_pose(const std::string& name) const {
@@ -386,6 +404,12 @@ render::Scene World::visual_scene() const {
   box(kCubeName, w.cfg.cube.size_m, cube_pose(), w.cfg.cube.rgb);
   scene.primitives.back().has_top_rgb = true;
   scene.primitives.back().top_rgb = w.cfg.cube.top_rgb;
+  for (std::size_t i = 0; i < w.clutter.size(); ++i) {
+    const std::string name = clutter_name(i);
+    box(name.c_str(), w.cfg.clutter[i].size_m, clutter_pose(i), w.cfg.clutter[i].rgb);
+    scene.primitives.back().has_top_rgb = true;
+    scene.primitives.back().top_rgb = w.cfg.clutter[i].top_rgb;
+  }
   return scene;
 }
 

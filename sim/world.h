@@ -124,6 +124,10 @@ class World {
                       const Eigen::Vector3d& angular_radps = Eigen::Vector3d::Zero());
   Eigen::Isometry3d tray_pose() const;    // world_T_tray (centre of the box)
   Eigen::Vector3d tray_velocity() const;  // [m/s], from the trajectory
+  /// Clutter boxes (WorldConfig::clutter, named clutter_<index>): how many, and world_T_box of one
+  /// (throws std::out_of_range for an index past the last).
+  std::size_t clutter_count() const;
+  Eigen::Isometry3d clutter_pose(std::size_t index) const;
   /// Height of the tray's top surface [m].
   double tray_top_z_m() const;
   /// World pose of a URDF link frame or a massless frame (e.g. "tcp", "camera_optical", "hand_link").
@@ -131,7 +135,8 @@ class World {
   Eigen::Isometry3d frame_pose(const std::string& name) const;
 
   // --- contacts --------------------------------------------------------------------------------
-  /// Every contact point of the last step. Bodies: URDF link names, "table", "tray", "cube", "ground".
+  /// Every contact point of the last step. Bodies: URDF link names, "table", "tray", "cube", "ground",
+  /// "clutter_<index>".
   std::vector<Contact> contacts() const;
   /// The points between bodies a and b, oriented so that body_a == a (normal on b points toward a).
   std::vector<Contact> contacts_between(const std::string& a, const std::string& b) const;
@@ -148,7 +153,8 @@ class World {
 
   // --- rendering, model ------------------------------------------------------------------------
   /// Every visual primitive with its world pose and colour: URDF <visual>s (box, cylinder; spheres
-  /// are skipped: render::Shape has none), the table, the tray and the cube (top face coloured).
+  /// are skipped: render::Shape has none), the table, the tray, the cube (top face coloured) and the clutter
+  /// boxes (likewise).
   render::Scene visual_scene() const;
   const RobotModel& robot() const;
   const WorldConfig& config() const;

@@ -17,11 +17,14 @@ constexpr int kGroupTray = 2;       // kinematic tray
 constexpr int kGroupRobotBase = 4;  // the fixed base column
 constexpr int kGroupRobot = 8;      // moving links
 constexpr int kGroupCube = 16;
-constexpr int kMaskEnv = kGroupRobot | kGroupCube;
-constexpr int kMaskTray = kGroupRobot | kGroupCube;
-constexpr int kMaskRobotBase = kGroupCube;
-constexpr int kMaskRobot = kGroupEnv | kGroupTray | kGroupCube;
-constexpr int kMaskCube = kGroupEnv | kGroupTray | kGroupRobot | kGroupRobotBase;
+constexpr int kGroupClutter = 32;  // clutter boxes (none unless WorldConfig::clutter has some)
+constexpr int kMaskEnv = kGroupRobot | kGroupCube | kGroupClutter;
+constexpr int kMaskTray = kGroupRobot | kGroupCube | kGroupClutter;
+constexpr int kMaskRobotBase = kGroupCube | kGroupClutter;
+constexpr int kMaskRobot = kGroupEnv | kGroupTray | kGroupCube | kGroupClutter;
+constexpr int kMaskCube = kGroupEnv | kGroupTray | kGroupRobot | kGroupRobotBase | kGroupClutter;
+constexpr int kMaskClutter =
+    kGroupEnv | kGroupTray | kGroupRobotBase | kGroupRobot | kGroupCube | kGroupClutter;
 
 // user indices of the scene bodies (WorldScene::names); robot links use kRobotOffset + link index
 constexpr int kIdGround = 0, kIdTable = 1, kIdTray = 2, kIdCube = 3, kRobotOffset = 4;
@@ -40,6 +43,7 @@ WorldScene::~WorldScene() {
   if (!world) return;
   for (auto& c : constraints) world->removeMultiBodyConstraint(c.get());
   remove_multibody(arm, *world);
+  for (auto& b : clutter) world->removeRigidBody(b.get());
   for (btRigidBody* b : {cube.get(), tray.get(), table.get(), ground.get()}) {
     if (b) world->removeRigidBody(b);
   }
@@ -68,11 +72,14 @@ void WorldScene::build() {
 
   names = {kGroundName, kTableName, kTrayName, kCubeName};
   for (const auto& l : robot.links) names.push_back(l.name);
+  clutter_id0 = static_cast<int>(names.size());
+  for (std::size_t i = 0; i < cfg.clutter.size(); ++i) names.push_back(clutter_name(i));
 
   add_scene();
   arm = build_multibody(robot, Eigen::Isometry3d::Identity(), *world,
                         {kGroupRobotBase, kMaskRobotBase, kGroupRobot, kMaskRobot}, kRobotOffset);
   add_joints();
+  add_clutter();  // last: with no clutter the world is built as before, object for object
 }
 
 void WorldScene::add_scene() {
@@ -122,6 +129,35 @@ void WorldScene::add_scene() {
   cb->setActivationState(DISABLE_DEACTIVATION);  // it would fall asleep on a slow tray
   const Eigen::Vector2d v0 = tr.motion.velocity_xy(0);
   cb->setLinearVelocity(btVector3(v0.x(), v0.y(), 0));  // start moving with the tray: no slip transient
+}
+
+// clutter boxes on the table top: dynamic (mass_kg) or kinematic along their motion, like the tray
+void WorldScene::add_clutter() {
+  for (std::size_t i = 0; i < cfg.clutter.size(); ++i) {
+    const ClutterBoxConfig& b = cfg.clutter[i];
+    const std::string field = "clutter[" + std::to_string(i) + "]";
+    require(b.size_m.minCoeff() > 0, field + ".size_m must be positive");
+    require(b.kinematic || b.mass_kg > 0, field + ".mass_kg must be > 0 for a dynamic box");
+    shapes.push_back(make_shape({GeometryType::kBox, b.size_m}));
+    btCollisionShape* shape = shapes.back().get();
+    const double mass = b.kinematic ? 0.0 : b.mass_kg;
+    btVector3 inertia(0, 0, 0);
+    if (mass > 0) shape->calculateLocalInertia(mass, inertia);
+    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+    pose.linear() = Eigen::AngleAxisd(b.yaw_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    const Eigen::Vector2d p0 = b.motion.position_xy(0);
+    pose.translation() << p0.x(), p0.y(), cfg.table.top_z_m + 0.5 * b.size_m.z();
+    btRigidBody::btRigidBodyConstructionInfo info(mass, nullptr, shape, inertia);
+    info.m_startWorldTransform = to_bt(pose);
+    auto body = std::make_unique<btRigidBody>(info);
+    body->setUserIndex(clutter_id0 + static_cast<int>(i));
+    body->setFriction(b.friction);
+    if (b.kinematic)
+      body->setCollisionFlags(body->getCollisionFlags() | btCollisionObject::CF_KINEMATIC_OBJECT);
+    body->setActivationState(DISABLE_DEACTIVATION);
+    world->addRigidBody(body.get(), kGroupClutter, kMaskClutter);
+    clutter.push_back(std::move(body));
+  }
 }
 
 btRigidBody* WorldScene::add_rigid(const Geometry& g, double mass, const Eigen::Isometry3d& pose, int id,

@@ -48,6 +48,7 @@ struct WorldScene {
 
   std::vector<std::unique_ptr<btCollisionShape>> shapes;
   std::unique_ptr<btRigidBody> ground, table, tray, cube;
+  std::vector<std::unique_ptr<btRigidBody>> clutter;  // cfg.clutter's order
   BuiltMultiBody arm;
   std::vector<std::unique_ptr<btMultiBodyConstraint>> constraints;  // motors, gear
 
@@ -57,6 +58,7 @@ struct WorldScene {
   std::vector<JointLimits> arm_limits;
   std::string finger_names[2];
   double tray_z = 0;
+  int clutter_id0 = 0;  // user index of clutter_0 (after the robot's links)
   btMultiBodyConstraint* gear = nullptr;
 
   WorldScene(const WorldConfig& c, const RobotModel& r) : cfg(c), robot(r) {}
@@ -72,6 +74,7 @@ struct WorldScene {
 
  private:
   void add_scene();
+  void add_clutter();
   btRigidBody* add_rigid(const Geometry& g, double mass, const Eigen::Isometry3d& pose, int id, int group,
                          int mask);
   void add_joints();

@@ -62,6 +62,20 @@ struct CubeConfig {
   Eigen::Vector3f top_rgb = Eigen::Vector3f(0.95f, 0.95f, 0.95f);  // +z face, the one with the 4 features
 };
 
+/// A clutter box (docs/sim.md, "Clutter"): a box resting on the table top, named clutter_<index>. With
+/// kinematic false a dynamic body of mass_kg (the hand can push it, the tray can shove it); with kinematic
+/// true it slides along `motion` like the tray (nothing pushes it back).
+struct ClutterBoxConfig {
+  Eigen::Vector3d size_m = Eigen::Vector3d(0.050, 0.050, 0.030);
+  double mass_kg = 0.1;
+  double friction = 1.0;
+  double yaw_rad = 0.0;
+  bool kinematic = false;
+  TrayMotion motion = TrayMotion::stationary(Eigen::Vector2d(0.45, 0.25));  // its centre in world xy
+  Eigen::Vector3f rgb = Eigen::Vector3f(0.85f, 0.75f, 0.10f);
+  Eigen::Vector3f top_rgb = Eigen::Vector3f(0.85f, 0.75f, 0.10f);  // +z face
+};
+
 /// The parallel gripper (finger_left_joint / finger_right_joint, coupled 1:1 by a gear constraint).
 struct GripperConfig {
   /// Squeeze force of each finger [N] (capped by the URDF effort, 15 N for the RV-M2 hand).
@@ -94,7 +108,8 @@ struct WorldConfig {
   TrayConfig tray;
   CubeConfig cube;
   GripperConfig gripper;
-  bool ground_plane = true;  // a static floor at z = 0 (body "ground")
+  std::vector<ClutterBoxConfig> clutter;  // none by default
+  bool ground_plane = true;               // a static floor at z = 0 (body "ground")
 };
 
 }  // namespace vsgrasp::sim

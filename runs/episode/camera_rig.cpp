@@ -188,6 +188,7 @@ const CameraFrame& CameraRig::capture(const sim::World& world) {
   }
   // the camera's attitude as the arm knows it: forward kinematics of the joint readings (kModel uses it)
   const Eigen::Matrix3d world_R_camera = arm_.base_T_camera(world.joint_positions()).linear();
+  detector_.set_focus(perception::face_focus(tracker_));  // the face near where it was last seen
   frame_.detection = tracker_.update(detector_.detect(view, world_R_camera.transpose().col(2)));
   frame_.measurement.time_s = frame_.time_s;
   for (int i = 0; i < 4; ++i) {

@@ -33,8 +33,8 @@ sim::WorldConfig world_config(const Scenario& scenario, const EpisodeSetup& setu
   sim::WorldConfig c;
   c.urdf_path = urdf_path;
   // a table large enough for every path the workspace bands allow
-  c.table.centre_xy_m = Eigen::Vector2d(0.42, 0.0);
-  c.table.size_xy_m = Eigen::Vector2d(0.54, 1.2);
+  c.table.centre_xy_m = kTableCentreXyM;
+  c.table.size_xy_m = kTableSizeXyM;
   c.tray.motion = tray_motion(setup, scenario.motion.type);
   c.cube.size_m = Eigen::Vector3d(scenario.cube.size_m[0], scenario.cube.size_m[1], scenario.cube.size_m[2]);
   c.cube.mass_kg = scenario.cube.mass_kg;
@@ -42,13 +42,37 @@ sim::WorldConfig world_config(const Scenario& scenario, const EpisodeSetup& setu
   c.cube.yaw_rad = setup.cube_yaw_rad;
   c.gripper.force_n = scenario.grasp.close_force_n;
   apply_scene_colours(scenario.scene, c);
+  const ClutterSpec& k = scenario.clutter;
+  for (const ClutterBoxSetup& b : setup.clutter) {
+    sim::ClutterBoxConfig box;
+    box.size_m = Eigen::Vector3d(k.size_m[0], k.size_m[1], k.size_m[2]);
+    box.mass_kg = k.mass_kg;
+    box.yaw_rad = b.yaw_rad;
+    box.kinematic = k.motion == "line";
+    const Eigen::Vector2d heading(std::cos(b.heading_rad), std::sin(b.heading_rad));
+    box.motion = box.kinematic ? sim::TrayMotion::line(b.start_xy, heading, b.speed_mps)
+                               : sim::TrayMotion::stationary(b.start_xy);
+    const Eigen::Vector3f other = Eigen::Vector3d(k.rgb[0], k.rgb[1], k.rgb[2]).cast<float>();
+    box.rgb = k.colour == "cube" ? c.cube.rgb : other;
+    box.top_rgb = k.colour == "cube" ? c.cube.top_rgb : box.rgb;
+    c.clutter.push_back(box);
+  }
   return c;
 }
 
+bool is_finger(const sim::World& world, const std::string& body) {
+  return body == world.finger_link_name(sim::Finger::kLeft) ||
+         body == world.finger_link_name(sim::Finger::kRight);
+}
+
 bool is_arm_link(const sim::World& world, const std::string& body) {
-  return body != world.finger_link_name(sim::Finger::kLeft) &&
-         body != world.finger_link_name(sim::Finger::kRight) && body != "cube" && body != "tray" &&
-         body != "table" && body != "ground";
+  return !is_finger(world, body) && body != "cube" && body != "tray" && body != "table" && body != "ground" &&
+         !sim::is_clutter_name(body);
+}
+
+/// Any link of the robot, fingers included.
+bool is_robot_link(const sim::World& world, const std::string& body) {
+  return is_finger(world, body) || is_arm_link(world, body);
 }
 
 /// An arm link (not a finger) touching the table, tray, cube or ground: a collision.
@@ -56,7 +80,22 @@ std::optional<std::string> arm_collision(const sim::World& world) {
   for (const auto& c : world.contacts()) {
     if (c.distance_m > 0.0) continue;
     const bool a_arm = is_arm_link(world, c.body_a), b_arm = is_arm_link(world, c.body_b);
-    if (a_arm != b_arm) return (a_arm ? c.body_a : c.body_b) + " hit " + (a_arm ? c.body_b : c.body_a);
+    if (a_arm != b_arm && !sim::is_clutter_name(a_arm ? c.body_b : c.body_a))
+      return (a_arm ? c.body_a : c.body_b) + " hit " + (a_arm ? c.body_b : c.body_a);
+  }
+  return std::nullopt;
+}
+
+/// Any robot link, a finger too, touching a clutter box: a collision (the hand went for the wrong box or
+/// swept into one).
+std::optional<std::string> clutter_collision(const sim::World& world) {
+  if (world.clutter_count() == 0) return std::nullopt;
+  for (const auto& c : world.contacts()) {
+    if (c.distance_m > 0.0) continue;
+    if (sim::is_clutter_name(c.body_a) && is_robot_link(world, c.body_b))
+      return c.body_b + " hit " + c.body_a + " (a clutter box)";
+    if (sim::is_clutter_name(c.body_b) && is_robot_link(world, c.body_a))
+      return c.body_a + " hit " + c.body_b + " (a clutter box)";
   }
   return std::nullopt;
 }
@@ -275,6 +314,16 @@ class EpisodeLoop {
     result_.extra["draws"] = setup_.draws;
     if (setup_.shuttle) result_.extra["shuttle_stroke_m"] = {setup_.shuttle_back_m, setup_.shuttle_forward_m};
     result_.extra["speed_mps"] = setup_.speed_mps;
+    if (!setup_.clutter.empty()) {  // absent without clutter: results as they were
+      nlohmann::ordered_json boxes = nlohmann::ordered_json::array();
+      for (const ClutterBoxSetup& b : setup_.clutter)
+        boxes.push_back({{"start_xy_m", {b.start_xy.x(), b.start_xy.y()}},
+                         {"distance_m", (b.start_xy - setup_.cube_start_xy).norm()},
+                         {"yaw_rad", b.yaw_rad},
+                         {"heading_rad", b.heading_rad},
+                         {"speed_mps", b.speed_mps}});
+      result_.extra["clutter"] = boxes;
+    }
     if (scenario_.scene.lighting == "lit") {
       constexpr double kToDeg = 180.0 / std::numbers::pi;
       result_.extra["light_elevation_deg"] = setup_.light.elevation_rad * kToDeg;
@@ -380,6 +429,10 @@ class EpisodeLoop {
                     "the controller ended the episode without a hold for the judge to watch");
     if (phase() == GraspPhase::kApproach || phase() == GraspPhase::kDescend) {
       if (auto hit = arm_collision(world_)) return finish(EpisodeOutcome::kCollision, *hit);
+    }
+    if (phase() == GraspPhase::kApproach || phase() == GraspPhase::kDescend ||
+        phase() == GraspPhase::kClose) {
+      if (auto hit = clutter_collision(world_)) return finish(EpisodeOutcome::kCollision, *hit);
     }
     if (world_.diverged()) return finish(EpisodeOutcome::kPhysicsDiverged, "non-finite or exploding state");
     if (world_.time_s() >= scenario_.episode_timeout_s)

@@ -4,6 +4,6 @@
 vsgrasp_room(scenario
   SOURCES yaml_reader.cpp yaml_documents.cpp scenario_keys.cpp scenario_section.cpp scenario_key_reference.cpp
           scenario.cpp scenario_overrides.cpp scenario_yaml.cpp scenario_warnings.cpp
-          episode_setup.cpp
+          episode_setup.cpp clutter_setup.cpp
   LIBS Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json vsgrasp_sim vsgrasp_render vsgrasp_sensor
        vsgrasp_perception vsgrasp_common)

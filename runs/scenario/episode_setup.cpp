@@ -84,14 +84,20 @@ EpisodeSetup draw_episode_setup(const Scenario& scenario, std::uint64_t seed) {
       s.shuttle = true;
       s.shuttle_forward_m = reach_band(w).stroke(s.cube_start_xy, d);
       s.shuttle_back_m = reach_band(w).stroke(s.cube_start_xy, -d);
-      if (s.shuttle_back_m + s.shuttle_forward_m >= 0.02) return s;
+      if (s.shuttle_back_m + s.shuttle_forward_m >= 0.02) {
+        s.clutter = draw_clutter(scenario, s, seed);
+        return s;
+      }
       continue;
     }
     bool fits = true;
     for (double t = 0; t <= w.path_check_s && fits; t += 0.1) {
       fits = reach_band(w).contains(path_position(s, scenario.motion.type, t));
     }
-    if (fits) return s;
+    if (fits) {
+      s.clutter = draw_clutter(scenario, s, seed);
+      return s;
+    }
   }
   if (w.boundary == "shuttle")
     throw ScenarioError(

@@ -3,7 +3,9 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <vector>
 
+#include "runs/scenario/clutter_setup.h"
 #include "runs/scenario/scenario.h"
 #include "sim/tray_motion.h"
 
@@ -32,6 +34,7 @@ struct EpisodeSetup {
   bool shuttle = false;  // workspace.boundary shuttle: the tray reverses at the band's edge
   double shuttle_back_m = 0, shuttle_forward_m = 0;  // its stroke behind / ahead of the start
   EpisodeLight light;                                // scene.lighting lit only
+  std::vector<ClutterBoxSetup> clutter;              // clutter.boxes, drawn after the cube (clutter_setup.h)
 };
 
 /// The tray's motion for a setup (sim::TrayMotion; the cube rides on the tray).

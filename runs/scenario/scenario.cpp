@@ -146,6 +146,18 @@ void read_controller(ScenarioSection m, ControllerSpec& c) {
   m.finish();
 }
 
+void read_clutter(ScenarioSection m, ClutterSpec& c) {
+  c.boxes = m.integer("boxes", c.boxes);
+  c.colour = m.choice("colour", c.colour);
+  c.rgb = m.numbers("rgb", c.rgb);
+  c.motion = m.choice("motion", c.motion);
+  c.speed_mps = m.interval("speed_mps", c.speed_mps);
+  c.size_m = m.numbers("size_m", c.size_m);
+  c.distance_m = m.interval("distance_m", c.distance_m);
+  c.mass_kg = m.number("mass_kg", c.mass_kg);
+  m.finish();
+}
+
 // Chromaticity (r, g, b) / (r + g + b): what the colour segmentation compares (shading-invariant).
 Eigen::Vector3d chromaticity(const std::vector<double>& rgb) {
   const Eigen::Vector3d c(rgb[0], rgb[1], rgb[2]);
@@ -218,6 +230,14 @@ void validate_camera_and_scene(const Scenario& s, const std::string& where) {
                           "scene.cube_top_rgb: same");
     check_colour_apart(where, "scene.cube_rgb", sc.cube_rgb, "scene.tray_rgb", sc.tray_rgb);
     check_colour_apart(where, "scene.cube_rgb", sc.cube_rgb, "scene.table_rgb", sc.table_rgb);
+  }
+  // clutter.colour other: a colour no detector takes for the cube's
+  if (s.clutter.boxes > 0 && s.clutter.colour == "other") {
+    check_colour_apart(where, "clutter.rgb", s.clutter.rgb, "scene.cube_rgb", sc.cube_rgb,
+                       sc.lighting == "lit" ? kLitTopColourWhitening : 0.0);
+    if (!sc.cube_top_rgb.empty())
+      check_colour_apart(where, "clutter.rgb", s.clutter.rgb, "scene.cube_top_rgb", sc.cube_top_rgb,
+                         sc.lighting == "lit" ? kLitTopColourWhitening : 0.0);
   }
 }
 
@@ -311,6 +331,7 @@ Scenario read_scenario(const YAML::Node& tree, const std::string& path, const st
   read_grasp(root.section("grasp"), s.grasp);
   read_judge(root.section("judge"), s.judge);
   read_controller(root.section("controller"), s.controller);
+  read_clutter(root.section("clutter"), s.clutter);
   root.finish();
   s.resolved = root.resolved();
   validate(s);

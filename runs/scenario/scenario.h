@@ -123,6 +123,26 @@ struct GraspSpec : control::GraspMotion {
   double close_force_n = 15.0;
 };
 
+/// clutter.*: boxes other than the cube on the table, in view of the cameras and in the physics
+/// (docs/sim.md, "Clutter"; docs/perception.md, "Distractors"). Each box is drawn per episode from a
+/// random stream of its own (runs/scenario/episode_setup.h), so boxes: 0 leaves every episode as it was.
+struct ClutterSpec {
+  int boxes = 0;
+  /// "other": the colour `rgb`, which must differ from the cube's colours; "cube": the cube's colours
+  /// (scene.cube_rgb, the top scene.cube_top_rgb), the detectors' hard case.
+  std::string colour = "other";
+  std::vector<double> rgb{0.85, 0.75, 0.1};  // a yellow apart from the cube's, the tray's and the table's
+  /// "static": each box rests on the table (a dynamic body the hand can push); "line": each box slides
+  /// along a straight line of its own at speed_mps (kinematic, like the tray).
+  std::string motion = "static";
+  Interval speed_mps{0.01, 0.01};
+  std::vector<double> size_m{0.05, 0.05, 0.03};
+  /// Centre distance from the cube's start [m]; draws whose box would touch the tray (or another box) in
+  /// the first workspace.path_check_s are redrawn.
+  Interval distance_m{0.2, 0.26};
+  double mass_kg = 0.1;
+};
+
 struct JudgeSpec {
   double min_finger_force_n = 0.2;  // a finger touches the cube with at least this normal force
   double opposing_dot = -0.9;       // n_L . n_R below this
@@ -189,6 +209,7 @@ struct Scenario {
   GraspSpec grasp;
   JudgeSpec judge;
   ControllerSpec controller;
+  ClutterSpec clutter;
 };
 
 /// The physics rate of every episode (sim::PhysicsConfig default, docs/design.md §5).

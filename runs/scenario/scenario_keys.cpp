@@ -321,6 +321,33 @@ void add_controller_firl_keys(const std::function<void(ScenarioKey)>& add) {
               "the paper rule learns with 5 and not with 1 (docs/firl.md, \"The paper rule, studied\")"));
 }
 
+void add_clutter_keys(const std::function<void(ScenarioKey)>& add) {
+  add(whole("clutter.boxes", "", 0, 3, "boxes besides the cube on the table, drawn per episode (0: none)")
+          .with_note("their draws come from a random stream of their own: the cube's start, yaw, heading and "
+                     "speed are those of `clutter.boxes: 0` (docs/sim.md, \"Clutter\")"));
+  add(choice("clutter.colour", {"other", "cube"},
+             "other: the colour `clutter.rgb`; cube: the cube's own colours (scene.cube_rgb, its top "
+             "scene.cube_top_rgb)")
+          .with_note("`cube` is the detectors' hard case (docs/perception.md, \"Distractors\")"));
+  add(numbers("clutter.rgb", "linear RGB", 3, 0.0, 1.0, "colour other: the boxes' colour")
+          .with_constraint("≥ 0.14 in chromaticity from `scene.cube_rgb` and `scene.cube_top_rgb` (in a lit "
+                           "scene from their whitened shades too)"));
+  add(choice(
+      "clutter.motion", {"static", "line"},
+      "static: each box rests on the table (a dynamic body the hand can push); line: each box "
+      "slides along a straight line of its own, heading drawn per episode (kinematic, like the tray)"));
+  add(interval("clutter.speed_mps", "m/s", 0.0, 0.2, "motion line: the boxes' speed, drawn per episode"));
+  add(numbers("clutter.size_m", "m", 3, 0.01, 0.1, "each box's edge lengths x, y, z"));
+  add(interval(
+          "clutter.distance_m", "m", 0.05, 0.6,
+          "each box's centre distance from the cube's start, drawn per episode (with its bearing and yaw)")
+          .with_note(
+              "a draw whose box would touch the tray (0.30 × 0.30 m, centred on the cube's start) or "
+              "another box, or leave the table, within `workspace.path_check_s` is redrawn; a distance "
+              "no draw in 1000 fits is refused (exit 2)"));
+  add(number("clutter.mass_kg", "kg", 0.005, 2.0, "motion static: each box's mass"));
+}
+
 std::vector<ScenarioKey> make_table() {
   std::vector<ScenarioKey> t;
   const std::function<void(ScenarioKey)> add = [&t](ScenarioKey k) { t.push_back(std::move(k)); };
@@ -336,6 +363,7 @@ std::vector<ScenarioKey> make_table() {
   add_controller_keys(add);
   add_controller_kalman_keys(add);
   add_controller_firl_keys(add);
+  add_clutter_keys(add);
   return t;
 }
 
