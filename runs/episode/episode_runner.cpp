@@ -9,6 +9,7 @@
 #include <numbers>
 #include <optional>
 
+#include "common/pinhole_camera.h"
 #include "control/arm_kinematics.h"
 #include "runs/controllers/command_check.h"
 #include "runs/controllers/controller_registry.h"
@@ -391,8 +392,21 @@ class EpisodeLoop {
     return std::nullopt;
   }
 
+  // ground truth for the results only: whether a clutter box's top centre lies in the eye-in-hand image
+  bool clutter_in_view(const CameraFrame& shot) const {
+    const Eigen::Isometry3d optical_T_world = shot.camera.world_T_optical.inverse();
+    for (std::size_t i = 0; i < world_.clutter_count(); ++i) {
+      const Eigen::Isometry3d box = world_.clutter_pose(i);
+      const Eigen::Vector3d top = box * Eigen::Vector3d(0, 0, 0.5 * scenario_.clutter.size_m[2]);
+      const auto px = project_optical(shot.camera.intrinsics, optical_T_world * top);
+      if (px && in_image(shot.camera.intrinsics, *px)) return true;
+    }
+    return false;
+  }
+
   void record_frame(const CameraFrame& shot) {
     if (options_.fig7) fig7_.observe(shot, cmd_);
+    if (world_.clutter_count() > 0 && clutter_in_view(shot)) ++clutter_frames_in_view_;
     if (shot.detection.complete) ++detected_frames_;
     if (const auto err = detection_error_px(shot)) {
       det_err_sum_ += *err;
@@ -449,6 +463,7 @@ class EpisodeLoop {
     result_.extra["camera_frames"] = frame_index_;
     result_.extra["frames_with_face"] = detected_frames_;
     result_.extra["mean_detection_error_px"] = det_err_count_ ? det_err_sum_ / det_err_count_ : kNaN;
+    if (world_.clutter_count() > 0) result_.extra["clutter_frames_in_view"] = clutter_frames_in_view_;
     if (log_) log_->close();  // a trajectory the disk could not take stops the run, it is no outcome
     if (eye_video_) {         // ffmpeg's failures throw (the run stops), they are no outcome
       const auto te = Clock::now();
@@ -499,6 +514,7 @@ class EpisodeLoop {
   int detected_frames_ = 0;
   double det_err_sum_ = 0;
   int det_err_count_ = 0;
+  int clutter_frames_in_view_ = 0;  // camera frames with a clutter box's top centre in the image
 };
 
 Episode::Episode(const Scenario& scenario, const RunOptions& options, const EpisodeResources& resources,

@@ -139,7 +139,7 @@ struct ClutterSpec {
   std::vector<double> size_m{0.05, 0.05, 0.03};
   /// Centre distance from the cube's start [m]; draws whose box would touch the tray (or another box) in
   /// the first workspace.path_check_s are redrawn.
-  Interval distance_m{0.2, 0.26};
+  Interval distance_m{0.18, 0.24};
   double mass_kg = 0.1;
 };
 
