@@ -20,19 +20,36 @@ double gap_between(const cv::Rect& a, const cv::Rect& b) {
 }
 
 // The ranking over the candidates i in [first, end) that `counts` admits, by area_of(i): the face is the
-// largest (near the focus, if any is), the second the largest other within reach of the face's box.
+// largest (near the focus, if any is; else on the support, if any comparable one is), the second the
+// largest other within reach of the face's box.
 template <class AreaOf, class RectOf, class Counts>
 BlobRanking rank_by_area(int first, int end, AreaOf area_of, RectOf rect_of, Counts counts,
-                         const std::optional<BlobFocus>& focus) {
+                         const std::optional<BlobFocus>& focus, const OnSupport& on_support) {
   const auto near_focus = [&](int i) {
     return distance_to_rect(focus->centre_px, rect_of(i)) <= focus->radius_px;
   };
   bool any_near = false;
   if (focus)
     for (int i = first; i < end && !any_near; ++i) any_near = counts(i) && near_focus(i);
+  // without a focus: the comparable blobs on the support, when there are any
+  std::vector<char> supported;
+  if (!any_near && on_support) {
+    double largest = 0;
+    for (int i = first; i < end; ++i)
+      if (counts(i)) largest = std::max(largest, area_of(i));
+    supported.assign(static_cast<std::size_t>(std::max(0, end - first)), 0);
+    bool any = false;
+    for (int i = first; i < end; ++i) {
+      if (!counts(i) || area_of(i) < 0.25 * largest) continue;
+      supported[static_cast<std::size_t>(i - first)] = on_support(rect_of(i)) ? 1 : 0;
+      any = any || supported[static_cast<std::size_t>(i - first)];
+    }
+    if (!any) supported.clear();
+  }
   BlobRanking r;
   for (int i = first; i < end; ++i) {
     if (!counts(i) || (any_near && !near_focus(i))) continue;
+    if (!supported.empty() && !supported[static_cast<std::size_t>(i - first)]) continue;
     const double a = area_of(i);
     if (a > r.largest_area) {
       r.largest_area = a;
@@ -55,28 +72,30 @@ double blob_area(const std::vector<cv::Point>& contour) {
   return cv::contourArea(contour) + 0.5 * cv::arcLength(contour, true);
 }
 
-BlobRanking rank_contours(const Contours& contours, const std::optional<BlobFocus>& focus) {
+BlobRanking rank_contours(const Contours& contours, const std::optional<BlobFocus>& focus,
+                          const OnSupport& on_support) {
   return rank_by_area(
       0, static_cast<int>(contours.size()), [&](int i) { return blob_area(contours[i]); },
-      [&](int i) { return cv::boundingRect(contours[i]); }, [](int) { return true; }, focus);
+      [&](int i) { return cv::boundingRect(contours[i]); }, [](int) { return true; }, focus, on_support);
 }
 
 BlobRanking rank_outer_contours(const Contours& contours, const std::vector<cv::Vec4i>& hierarchy,
-                                const std::optional<BlobFocus>& focus) {
+                                const std::optional<BlobFocus>& focus, const OnSupport& on_support) {
   return rank_by_area(
       0, static_cast<int>(contours.size()), [&](int i) { return blob_area(contours[i]); },
       [&](int i) { return cv::boundingRect(contours[i]); }, [&](int i) { return hierarchy[i][3] < 0; },
-      focus);  // [3] >= 0: a hole
+      focus, on_support);  // [3] >= 0: a hole
 }
 
-BlobRanking rank_components(const cv::Mat& stats, int count, const std::optional<BlobFocus>& focus) {
+BlobRanking rank_components(const cv::Mat& stats, int count, const std::optional<BlobFocus>& focus,
+                            const OnSupport& on_support) {
   return rank_by_area(
       1, count, [&](int i) { return static_cast<double>(stats.at<int>(i, cv::CC_STAT_AREA)); },
       [&](int i) {
         return cv::Rect(stats.at<int>(i, cv::CC_STAT_LEFT), stats.at<int>(i, cv::CC_STAT_TOP),
                         stats.at<int>(i, cv::CC_STAT_WIDTH), stats.at<int>(i, cv::CC_STAT_HEIGHT));
       },
-      [](int) { return true; }, focus);
+      [](int) { return true; }, focus, on_support);
 }
 
 std::optional<BlobFocus> focus_in(const std::optional<BlobFocus>& focus, cv::Point2d offset, double scale) {

@@ -4,6 +4,7 @@
 // another object, such as a box of the cube's colour elsewhere on the table).
 #pragma once
 
+#include <functional>
 #include <opencv2/core.hpp>
 #include <optional>
 #include <vector>
@@ -23,6 +24,10 @@ struct BlobFocus {
   double radius_px = 0;
 };
 
+/// Whether a blob, by its bounding box in the segmentation's pixels, sits on the cube's support (the tray;
+/// support_check.h). Empty: no such test.
+using OnSupport = std::function<bool(const cv::Rect&)>;
+
 struct BlobRanking {
   int largest = -1;  // index of the face's blob (the largest candidate); -1 when there is none
   double largest_area = -1, second_area = 0;
@@ -36,15 +41,19 @@ struct BlobRanking {
 };
 
 /// The face: the largest contour by blob_area, among those within focus->radius_px of focus->centre_px
-/// when a focus is given and a contour lies there (else among all); second_area: the largest other
-/// contour whose bounding box comes within the face's bounding box's longer side of the face's.
-BlobRanking rank_contours(const Contours& contours, const std::optional<BlobFocus>& focus = std::nullopt);
+/// when a focus is given and a contour lies there; else, with on_support, among the contours of at least a
+/// quarter of the largest's size that sit on the support, when there are any; else among all.
+/// second_area: the largest other contour whose bounding box comes within the face's bounding box's
+/// longer side of the face's.
+BlobRanking rank_contours(const Contours& contours, const std::optional<BlobFocus>& focus = std::nullopt,
+                          const OnSupport& on_support = {});
 /// The same over the outer contours of a cv::RETR_CCOMP hierarchy (holes passed over).
 BlobRanking rank_outer_contours(const Contours& contours, const std::vector<cv::Vec4i>& hierarchy,
-                                const std::optional<BlobFocus>& focus = std::nullopt);
+                                const std::optional<BlobFocus>& focus = std::nullopt,
+                                const OnSupport& on_support = {});
 /// The same over the labels 1 .. count − 1 of cv::connectedComponentsWithStats by their pixel count.
-BlobRanking rank_components(const cv::Mat& stats, int count,
-                            const std::optional<BlobFocus>& focus = std::nullopt);
+BlobRanking rank_components(const cv::Mat& stats, int count, const std::optional<BlobFocus>& focus = std::nullopt,
+                            const OnSupport& on_support = {});
 
 /// A focus in another pixel grid: (centre − offset) / scale, radius / scale.
 std::optional<BlobFocus> focus_in(const std::optional<BlobFocus>& focus, cv::Point2d offset,

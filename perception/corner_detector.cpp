@@ -10,6 +10,7 @@
 #include "perception/blob_ranking.h"
 #include "perception/detector_steps.h"
 #include "perception/polygon_geometry.h"
+#include "perception/support_check.h"
 #include "perception/whitened_chromaticity.h"
 
 namespace vsgrasp::perception {
@@ -263,7 +264,10 @@ CornerDetection CornerDetector::detect_top_colour(const RgbImageView& image) {
   Contours contours;
   std::vector<cv::Vec4i> hierarchy;
   cv::findContours(mask_(*roi), contours, hierarchy, cv::RETR_CCOMP, cv::CHAIN_APPROX_SIMPLE, roi->tl());
-  const BlobRanking blobs = rank_outer_contours(contours, hierarchy, focus_);
+  OnSupport on_tray;
+  if (options_.support_rgb.sum() > 0)
+    on_tray = [&](const cv::Rect& r) { return on_support(image, r, options_.support_rgb); };
+  const BlobRanking blobs = rank_outer_contours(contours, hierarchy, focus_, on_tray);
   if (blobs.too_small(options_.min_area_px))
     return refused(std::move(det), FaceStatus::kNotFound, "largest face-coloured blob below min_area_px");
   const std::vector<cv::Point>& face = contours[blobs.largest];

@@ -169,6 +169,10 @@ struct CornerDetectorOptions {
   /// noise pushed out of the face colour. No hole of a noise-free image is below it.
   double min_hole_fraction = 0.002;
   int min_hole_px = 6;
+  /// The colour of what the cube rides on (the tray), linear RGB, or zero: unknown. Without a focus
+  /// (CornerDetector::set_focus), a face-sized blob with this colour around it is preferred to one without
+  /// (support_check.h): a box of the cube's colour on the table is not taken for the cube. All methods.
+  Eigen::Vector3f support_rgb = Eigen::Vector3f::Zero();
 };
 
 }  // namespace vsgrasp::perception

@@ -1,6 +1,7 @@
 # Corner extraction and ordering (included by perception/CMakeLists.txt).
 list(APPEND PERCEPTION_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/blob_ranking.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/support_check.cpp
   ${CMAKE_CURRENT_LIST_DIR}/corner_detector.cpp
   ${CMAKE_CURRENT_LIST_DIR}/detector_steps.cpp
   ${CMAKE_CURRENT_LIST_DIR}/polygon_geometry.cpp

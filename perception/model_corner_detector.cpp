@@ -35,6 +35,7 @@ ModelCornerDetector::ModelCornerDetector(const CornerDetectorOptions& options)
     : options_(options),
       segmenter_(options.shading, options.min_area_px, options.second_blob_fraction,
                  options.min_hole_fraction, options.min_hole_px) {
+  segmenter_.set_support_rgb(options.support_rgb);
   const ModelOptions& m = options_.model;
   // the view's own checks (intrinsics, size), with a placeholder attitude
   CuboidView(m.intrinsics, m.cube_size_m, Eigen::Vector3d(0, -1, 0));

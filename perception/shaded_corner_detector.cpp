@@ -121,7 +121,9 @@ ShadedCornerDetector::ShadedCornerDetector(const CornerDetectorOptions& options)
     : options_(options),
       segmenter_(options.shading, options.min_area_px, options.second_blob_fraction,
                  options.min_hole_fraction, options.min_hole_px),
-      refiner_(options.shading) {}
+      refiner_(options.shading) {
+  segmenter_.set_support_rgb(options.support_rgb);
+}
 
 CornerDetection ShadedCornerDetector::detect(const RgbImageView& image) {
   const ShadingOptions& opt = options_.shading;

@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "perception/blob_ranking.h"
+#include "perception/support_check.h"
 
 namespace vsgrasp::perception {
 namespace {
@@ -122,7 +123,12 @@ void ShadedFaceSegmenter::coarse_region(const RgbImageView& image) {
     }
   }
   const int n = cv::connectedComponentsWithStats(coarse_mask_, labels_, stats_, centroids_, 8, CV_32S);
-  const BlobRanking blobs = rank_components(stats_, n, focus_in(focus_, cv::Point2d(0, 0), f));
+  OnSupport on_tray;
+  if (support_rgb_.sum() > 0)
+    on_tray = [&](const cv::Rect& r) {
+      return on_support(image, cv::Rect(r.x * f, r.y * f, r.width * f, r.height * f), support_rgb_);
+    };
+  const BlobRanking blobs = rank_components(stats_, n, focus_in(focus_, cv::Point2d(0, 0), f), on_tray);
   seg_.reason = "no pixel of the object colour";
   if (blobs.largest < 0) return;
   seg_.reason = "largest object-coloured blob below min_area_px";

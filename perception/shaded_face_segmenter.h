@@ -51,6 +51,8 @@ class ShadedFaceSegmenter {
   const ShadedSegmentation& last() const { return seg_; }
   /// Where the face was last seen (image pixels), for the next calls' blob choice (blob_ranking.h).
   void set_focus(const std::optional<BlobFocus>& focus) { focus_ = focus; }
+  /// The support's colour (CornerDetectorOptions::support_rgb; zero: no support test).
+  void set_support_rgb(const Eigen::Vector3f& rgb) { support_rgb_ = rgb; }
 
   /// The per-pixel silhouette test on one RGB value (0..255 per channel).
   bool is_object(float r, float g, float b) const;
@@ -80,6 +82,7 @@ class ShadedFaceSegmenter {
   std::vector<std::uint8_t> coarse_lut_;  // 32×32×32 silhouette classes for the coarse pass
   ShadedSegmentation seg_;
   std::optional<BlobFocus> focus_;
+  Eigen::Vector3f support_rgb_ = Eigen::Vector3f::Zero();
   cv::Mat coarse_mask_, labels_, stats_, centroids_, scratch_, eroded_, mask_brightness_;
   std::vector<std::uint16_t> row_sum_;
   std::vector<int> hist_;

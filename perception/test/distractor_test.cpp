@@ -133,7 +133,7 @@ TEST(Distractors, ABoxOfAnotherColourChangesNoDetectorsOutput) {
 }
 
 // A same-coloured box is another object, not a piece of the face: the face is still found (it is the
-// largest blob here), and with the focus on the face it is found even beside a larger twin.
+// largest blob here), and beside a larger twin it is found by the tray around it or by the focus on it.
 TEST(Distractors, ABoxOfTheCubesColourIsNoPieceOfTheFaceAndTheFocusKeepsTheFace) {
   std::string why;
   auto renderer = test::try_renderer(why);
@@ -154,6 +154,13 @@ TEST(Distractors, ABoxOfTheCubesColourIsNoPieceOfTheFaceAndTheFocusKeepsTheFace)
     const CornerDetection lost = detect(unfocused, img, cam);
     EXPECT_FALSE(lost.complete && worst_corner_error_px(lost, larger, cam) < 1.0)
         << "without a focus the largest blob is the twin's";
+    // nor without a focus when the detector knows the tray's colour: the twin stands on the table
+    CornerDetectorOptions with_tray = options_for(c.method, cam);
+    with_tray.support_rgb = test::kTrayRgb;
+    CornerDetector on_tray(with_tray);
+    const CornerDetection found = detect(on_tray, img, cam);
+    ASSERT_TRUE(found.complete) << found.reason;
+    EXPECT_LT(worst_corner_error_px(found, larger, cam), 1.0);
     CornerTracker tracker;
     tracker.update(det);
     d.set_focus(face_focus(tracker));

@@ -128,6 +128,7 @@ perception::CornerDetectorOptions detector_options(const Scenario& scenario) {
       options.occluder_grey_tolerance = 0.07;          // shadows and dim sides are dark but coloured
     }
   }
+  options.support_rgb = rgb_of(scene.tray_rgb);  // the cube rides on the tray (a cell knows its fixtures)
   return options;
 }
 
