@@ -31,30 +31,30 @@ BlobRanking rank_by_area(int first, int end, AreaOf area_of, RectOf rect_of, Cou
   bool any_near = false;
   if (focus)
     for (int i = first; i < end && !any_near; ++i) any_near = counts(i) && near_focus(i);
-  // without a focus: the comparable blobs on the support, when there are any
-  std::vector<char> supported;
+  // without a focus: the comparable blobs not seen off the support
+  std::vector<char> allowed;
   if (!any_near && on_support) {
     double largest = 0;
     for (int i = first; i < end; ++i)
       if (counts(i)) largest = std::max(largest, area_of(i));
-    supported.assign(static_cast<std::size_t>(std::max(0, end - first)), 0);
-    bool any = false;
+    allowed.assign(static_cast<std::size_t>(std::max(0, end - first)), 0);
     for (int i = first; i < end; ++i) {
       if (!counts(i) || area_of(i) < 0.25 * largest) continue;
-      supported[static_cast<std::size_t>(i - first)] = on_support(rect_of(i)) ? 1 : 0;
-      any = any || supported[static_cast<std::size_t>(i - first)];
+      allowed[static_cast<std::size_t>(i - first)] = on_support(rect_of(i)).value_or(true) ? 1 : 0;
     }
-    if (!any) supported.clear();
   }
   BlobRanking r;
   for (int i = first; i < end; ++i) {
     if (!counts(i) || (any_near && !near_focus(i))) continue;
-    if (!supported.empty() && !supported[static_cast<std::size_t>(i - first)]) continue;
+    if (!allowed.empty() && !allowed[static_cast<std::size_t>(i - first)]) continue;
     const double a = area_of(i);
     if (a > r.largest_area) {
       r.largest_area = a;
       r.largest = i;
     }
+  }
+  if (r.largest < 0 && !allowed.empty()) {
+    for (int i = first; i < end; ++i) r.none_on_support = r.none_on_support || counts(i);
   }
   if (r.largest < 0) return r;
   const cv::Rect face = rect_of(r.largest);
@@ -83,8 +83,8 @@ BlobRanking rank_outer_contours(const Contours& contours, const std::vector<cv::
                                 const std::optional<BlobFocus>& focus, const OnSupport& on_support) {
   return rank_by_area(
       0, static_cast<int>(contours.size()), [&](int i) { return blob_area(contours[i]); },
-      [&](int i) { return cv::boundingRect(contours[i]); }, [&](int i) { return hierarchy[i][3] < 0; },
-      focus, on_support);  // [3] >= 0: a hole
+      [&](int i) { return cv::boundingRect(contours[i]); }, [&](int i) { return hierarchy[i][3] < 0; }, focus,
+      on_support);  // [3] >= 0: a hole
 }
 
 BlobRanking rank_components(const cv::Mat& stats, int count, const std::optional<BlobFocus>& focus,

@@ -25,12 +25,14 @@ struct BlobFocus {
 };
 
 /// Whether a blob, by its bounding box in the segmentation's pixels, sits on the cube's support (the tray;
-/// support_check.h). Empty: no such test.
-using OnSupport = std::function<bool(const cv::Rect&)>;
+/// support_check.h); nothing when that cannot be told. Empty: no such test.
+using OnSupport = std::function<std::optional<bool>(const cv::Rect&)>;
 
 struct BlobRanking {
   int largest = -1;  // index of the face's blob (the largest candidate); -1 when there is none
   double largest_area = -1, second_area = 0;
+  /// Without a focus: every face-sized blob was seen off the support (largest = -1).
+  bool none_on_support = false;
 
   /// No blob, or the largest below min_area_px: nothing face-sized.
   bool too_small(double min_area_px) const { return largest < 0 || largest_area < min_area_px; }
@@ -42,7 +44,8 @@ struct BlobRanking {
 
 /// The face: the largest contour by blob_area, among those within focus->radius_px of focus->centre_px
 /// when a focus is given and a contour lies there; else, with on_support, among the contours of at least a
-/// quarter of the largest's size that sit on the support, when there are any; else among all.
+/// quarter of the largest's size not seen off the support (none of them: largest -1, none_on_support);
+/// else among all.
 /// second_area: the largest other contour whose bounding box comes within the face's bounding box's
 /// longer side of the face's.
 BlobRanking rank_contours(const Contours& contours, const std::optional<BlobFocus>& focus = std::nullopt,
@@ -52,7 +55,8 @@ BlobRanking rank_outer_contours(const Contours& contours, const std::vector<cv::
                                 const std::optional<BlobFocus>& focus = std::nullopt,
                                 const OnSupport& on_support = {});
 /// The same over the labels 1 .. count − 1 of cv::connectedComponentsWithStats by their pixel count.
-BlobRanking rank_components(const cv::Mat& stats, int count, const std::optional<BlobFocus>& focus = std::nullopt,
+BlobRanking rank_components(const cv::Mat& stats, int count,
+                            const std::optional<BlobFocus>& focus = std::nullopt,
                             const OnSupport& on_support = {});
 
 /// A focus in another pixel grid: (centre − offset) / scale, radius / scale.

@@ -268,6 +268,8 @@ CornerDetection CornerDetector::detect_top_colour(const RgbImageView& image) {
   if (options_.support_rgb.sum() > 0)
     on_tray = [&](const cv::Rect& r) { return on_support(image, r, options_.support_rgb); };
   const BlobRanking blobs = rank_outer_contours(contours, hierarchy, focus_, on_tray);
+  if (blobs.none_on_support)
+    return refused(std::move(det), FaceStatus::kNotFound, "face-coloured blobs, none on the tray");
   if (blobs.too_small(options_.min_area_px))
     return refused(std::move(det), FaceStatus::kNotFound, "largest face-coloured blob below min_area_px");
   const std::vector<cv::Point>& face = contours[blobs.largest];

@@ -129,7 +129,8 @@ void ShadedFaceSegmenter::coarse_region(const RgbImageView& image) {
       return on_support(image, cv::Rect(r.x * f, r.y * f, r.width * f, r.height * f), support_rgb_);
     };
   const BlobRanking blobs = rank_components(stats_, n, focus_in(focus_, cv::Point2d(0, 0), f), on_tray);
-  seg_.reason = "no pixel of the object colour";
+  seg_.reason =
+      blobs.none_on_support ? "object-coloured blobs, none on the tray" : "no pixel of the object colour";
   if (blobs.largest < 0) return;
   seg_.reason = "largest object-coloured blob below min_area_px";
   if (blobs.largest_area * f * f < min_area_px_ / 2) return;

@@ -4,8 +4,8 @@
 
 namespace vsgrasp::perception {
 
-bool on_support(const RgbImageView& image, const cv::Rect& blob_px, const Eigen::Vector3f& support_rgb,
-                double tolerance, double min_fraction) {
+std::optional<bool> on_support(const RgbImageView& image, const cv::Rect& blob_px,
+                               const Eigen::Vector3f& support_rgb, double tolerance, double min_fraction) {
   const Eigen::Vector3d support = (support_rgb / support_rgb.sum()).cast<double>();
   const double cx = blob_px.x + 0.5 * (blob_px.width - 1), cy = blob_px.y + 0.5 * (blob_px.height - 1);
   const double hx = blob_px.width, hy = blob_px.height;  // half sides of the box scaled by 2
@@ -16,10 +16,18 @@ bool on_support(const RgbImageView& image, const cv::Rect& blob_px, const Eigen:
     const double t = (i % 8) / 8.0 * 2.0 - 1.0;
     double u = cx, v = cy;
     switch (i / 8) {
-      case 0: u += t * hx, v -= hy; break;
-      case 1: u += hx, v += t * hy; break;
-      case 2: u -= t * hx, v += hy; break;
-      default: u -= hx, v -= t * hy; break;
+      case 0:
+        u += t * hx, v -= hy;
+        break;
+      case 1:
+        u += hx, v += t * hy;
+        break;
+      case 2:
+        u -= t * hx, v += hy;
+        break;
+      default:
+        u -= hx, v -= t * hy;
+        break;
     }
     const int iu = static_cast<int>(std::lround(u)), iv = static_cast<int>(std::lround(v));
     if (iu < 0 || iv < 0 || iu >= image.width || iv >= image.height) continue;
@@ -29,7 +37,8 @@ bool on_support(const RgbImageView& image, const cv::Rect& blob_px, const Eigen:
     ++judged;
     on += (Eigen::Vector3d(p[0], p[1], p[2]) / s - support).norm() <= tolerance;
   }
-  return judged >= 8 && on >= min_fraction * judged;
+  if (judged < 8) return std::nullopt;
+  return on >= min_fraction * judged;
 }
 
 }  // namespace vsgrasp::perception

@@ -170,5 +170,29 @@ TEST(Distractors, ABoxOfTheCubesColourIsNoPieceOfTheFaceAndTheFocusKeepsTheFace)
   }
 }
 
+// Only the twin in view, the cube out of it: without the tray's colour the twin is taken for the face; with
+// it the twin is refused (it has the table around it), so the search goes on.
+TEST(Distractors, ATwinAloneOnTheTableIsNoFaceWhenTheTraysColourIsKnown) {
+  std::string why;
+  auto renderer = test::try_renderer(why);
+  if (!renderer) GTEST_SKIP() << why;
+  for (const Case& c : kCases) {
+    SCOPED_TRACE(::testing::Message() << "method " << static_cast<int>(c.method));
+    const CubeScene s = scene_with_box(c.look, false, &test::kBodyRgb, 0.3, 0.25, test::kCubeEdge);
+    const render::Camera cam =
+        test::look_at(Eigen::Vector3d(0.3, 0.25, test::kCubeHeight), 0.25, 0.0, 0.0, 0.1);
+    const auto img = renderer->render(s.scene, cam);
+    CornerDetector blind(options_for(c.method, cam));
+    EXPECT_TRUE(detect(blind, img, cam).complete) << "the twin looks like the cube";
+    CornerDetectorOptions with_tray = options_for(c.method, cam);
+    with_tray.support_rgb = test::kTrayRgb;
+    CornerDetector d(with_tray);
+    const CornerDetection det = detect(d, img, cam);
+    EXPECT_FALSE(det.complete);
+    EXPECT_EQ(det.status, FaceStatus::kNotFound);
+    EXPECT_NE(std::string(det.reason).find("none on the tray"), std::string::npos) << det.reason;
+  }
+}
+
 }  // namespace
 }  // namespace vsgrasp::perception
