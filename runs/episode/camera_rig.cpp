@@ -128,7 +128,9 @@ perception::CornerDetectorOptions detector_options(const Scenario& scenario) {
       options.occluder_grey_tolerance = 0.07;          // shadows and dim sides are dark but coloured
     }
   }
-  options.support_rgb = rgb_of(scene.tray_rgb);  // the cube rides on the tray (a cell knows its fixtures)
+  // the cube rides on the tray (a cell knows its fixtures): with other boxes on the table, a face-sized
+  // blob seen off the tray is none; without them, the detectors are as they were
+  if (scenario.clutter.boxes > 0) options.support_rgb = rgb_of(scene.tray_rgb);
   return options;
 }
 
