@@ -1,6 +1,7 @@
 # Corner extraction and ordering (included by perception/CMakeLists.txt).
 list(APPEND PERCEPTION_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/blob_ranking.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/support_check.cpp
   ${CMAKE_CURRENT_LIST_DIR}/corner_detector.cpp
   ${CMAKE_CURRENT_LIST_DIR}/detector_steps.cpp
   ${CMAKE_CURRENT_LIST_DIR}/polygon_geometry.cpp
@@ -16,4 +17,5 @@ list(APPEND PERCEPTION_TEST_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/test/corner_detector_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/test/corner_tracker_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/test/shaded_corner_detector_test.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/test/model_corner_detector_test.cpp)
+  ${CMAKE_CURRENT_LIST_DIR}/test/model_corner_detector_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/test/distractor_test.cpp)

@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "perception/blob_ranking.h"
+#include "perception/support_check.h"
 
 namespace vsgrasp::perception {
 namespace {
@@ -122,8 +123,14 @@ void ShadedFaceSegmenter::coarse_region(const RgbImageView& image) {
     }
   }
   const int n = cv::connectedComponentsWithStats(coarse_mask_, labels_, stats_, centroids_, 8, CV_32S);
-  const BlobRanking blobs = rank_components(stats_, n);
-  seg_.reason = "no pixel of the object colour";
+  OnSupport on_tray;
+  if (support_rgb_.sum() > 0)
+    on_tray = [&](const cv::Rect& r) {
+      return on_support(image, cv::Rect(r.x * f, r.y * f, r.width * f, r.height * f), support_rgb_);
+    };
+  const BlobRanking blobs = rank_components(stats_, n, focus_in(focus_, cv::Point2d(0, 0), f), on_tray);
+  seg_.reason =
+      blobs.none_on_support ? "object-coloured blobs, none on the tray" : "no pixel of the object colour";
   if (blobs.largest < 0) return;
   seg_.reason = "largest object-coloured blob below min_area_px";
   if (blobs.largest_area * f * f < min_area_px_ / 2) return;
@@ -165,7 +172,7 @@ bool ShadedFaceSegmenter::silhouette_blob() {
   Contours contours;
   std::vector<cv::Vec4i> hierarchy;
   cv::findContours(raw_mask, contours, hierarchy, cv::RETR_CCOMP, cv::CHAIN_APPROX_SIMPLE);
-  const BlobRanking blobs = rank_outer_contours(contours, hierarchy);
+  const BlobRanking blobs = rank_outer_contours(contours, hierarchy, focus_in(focus_, roi.tl()));
   seg_.status = FaceStatus::kNotFound;
   seg_.reason = "largest object-coloured blob below min_area_px";
   if (blobs.too_small(min_area_px_)) return false;

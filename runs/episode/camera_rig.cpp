@@ -128,6 +128,9 @@ perception::CornerDetectorOptions detector_options(const Scenario& scenario) {
       options.occluder_grey_tolerance = 0.07;          // shadows and dim sides are dark but coloured
     }
   }
+  // the cube rides on the tray (a cell knows its fixtures): with other boxes on the table, a face-sized
+  // blob seen off the tray is none; without them, the detectors are as they were
+  if (scenario.clutter.boxes > 0) options.support_rgb = rgb_of(scene.tray_rgb);
   return options;
 }
 
@@ -188,6 +191,7 @@ const CameraFrame& CameraRig::capture(const sim::World& world) {
   }
   // the camera's attitude as the arm knows it: forward kinematics of the joint readings (kModel uses it)
   const Eigen::Matrix3d world_R_camera = arm_.base_T_camera(world.joint_positions()).linear();
+  detector_.set_focus(perception::face_focus(tracker_));  // the face near where it was last seen
   frame_.detection = tracker_.update(detector_.detect(view, world_R_camera.transpose().col(2)));
   frame_.measurement.time_s = frame_.time_s;
   for (int i = 0; i < 4; ++i) {

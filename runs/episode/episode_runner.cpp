@@ -9,6 +9,7 @@
 #include <numbers>
 #include <optional>
 
+#include "common/pinhole_camera.h"
 #include "control/arm_kinematics.h"
 #include "runs/controllers/command_check.h"
 #include "runs/controllers/controller_registry.h"
@@ -33,8 +34,8 @@ sim::WorldConfig world_config(const Scenario& scenario, const EpisodeSetup& setu
   sim::WorldConfig c;
   c.urdf_path = urdf_path;
   // a table large enough for every path the workspace bands allow
-  c.table.centre_xy_m = Eigen::Vector2d(0.42, 0.0);
-  c.table.size_xy_m = Eigen::Vector2d(0.54, 1.2);
+  c.table.centre_xy_m = kTableCentreXyM;
+  c.table.size_xy_m = kTableSizeXyM;
   c.tray.motion = tray_motion(setup, scenario.motion.type);
   c.cube.size_m = Eigen::Vector3d(scenario.cube.size_m[0], scenario.cube.size_m[1], scenario.cube.size_m[2]);
   c.cube.mass_kg = scenario.cube.mass_kg;
@@ -42,13 +43,37 @@ sim::WorldConfig world_config(const Scenario& scenario, const EpisodeSetup& setu
   c.cube.yaw_rad = setup.cube_yaw_rad;
   c.gripper.force_n = scenario.grasp.close_force_n;
   apply_scene_colours(scenario.scene, c);
+  const ClutterSpec& k = scenario.clutter;
+  for (const ClutterBoxSetup& b : setup.clutter) {
+    sim::ClutterBoxConfig box;
+    box.size_m = Eigen::Vector3d(k.size_m[0], k.size_m[1], k.size_m[2]);
+    box.mass_kg = k.mass_kg;
+    box.yaw_rad = b.yaw_rad;
+    box.kinematic = k.motion == "line";
+    const Eigen::Vector2d heading(std::cos(b.heading_rad), std::sin(b.heading_rad));
+    box.motion = box.kinematic ? sim::TrayMotion::line(b.start_xy, heading, b.speed_mps)
+                               : sim::TrayMotion::stationary(b.start_xy);
+    const Eigen::Vector3f other = Eigen::Vector3d(k.rgb[0], k.rgb[1], k.rgb[2]).cast<float>();
+    box.rgb = k.colour == "cube" ? c.cube.rgb : other;
+    box.top_rgb = k.colour == "cube" ? c.cube.top_rgb : box.rgb;
+    c.clutter.push_back(box);
+  }
   return c;
 }
 
+bool is_finger(const sim::World& world, const std::string& body) {
+  return body == world.finger_link_name(sim::Finger::kLeft) ||
+         body == world.finger_link_name(sim::Finger::kRight);
+}
+
 bool is_arm_link(const sim::World& world, const std::string& body) {
-  return body != world.finger_link_name(sim::Finger::kLeft) &&
-         body != world.finger_link_name(sim::Finger::kRight) && body != "cube" && body != "tray" &&
-         body != "table" && body != "ground";
+  return !is_finger(world, body) && body != "cube" && body != "tray" && body != "table" && body != "ground" &&
+         !sim::is_clutter_name(body);
+}
+
+/// Any link of the robot, fingers included.
+bool is_robot_link(const sim::World& world, const std::string& body) {
+  return is_finger(world, body) || is_arm_link(world, body);
 }
 
 /// An arm link (not a finger) touching the table, tray, cube or ground: a collision.
@@ -56,7 +81,22 @@ std::optional<std::string> arm_collision(const sim::World& world) {
   for (const auto& c : world.contacts()) {
     if (c.distance_m > 0.0) continue;
     const bool a_arm = is_arm_link(world, c.body_a), b_arm = is_arm_link(world, c.body_b);
-    if (a_arm != b_arm) return (a_arm ? c.body_a : c.body_b) + " hit " + (a_arm ? c.body_b : c.body_a);
+    if (a_arm != b_arm && !sim::is_clutter_name(a_arm ? c.body_b : c.body_a))
+      return (a_arm ? c.body_a : c.body_b) + " hit " + (a_arm ? c.body_b : c.body_a);
+  }
+  return std::nullopt;
+}
+
+/// Any robot link, a finger too, touching a clutter box: a collision (the hand went for the wrong box or
+/// swept into one).
+std::optional<std::string> clutter_collision(const sim::World& world) {
+  if (world.clutter_count() == 0) return std::nullopt;
+  for (const auto& c : world.contacts()) {
+    if (c.distance_m > 0.0) continue;
+    if (sim::is_clutter_name(c.body_a) && is_robot_link(world, c.body_b))
+      return c.body_b + " hit " + c.body_a + " (a clutter box)";
+    if (sim::is_clutter_name(c.body_b) && is_robot_link(world, c.body_a))
+      return c.body_a + " hit " + c.body_b + " (a clutter box)";
   }
   return std::nullopt;
 }
@@ -275,6 +315,16 @@ class EpisodeLoop {
     result_.extra["draws"] = setup_.draws;
     if (setup_.shuttle) result_.extra["shuttle_stroke_m"] = {setup_.shuttle_back_m, setup_.shuttle_forward_m};
     result_.extra["speed_mps"] = setup_.speed_mps;
+    if (!setup_.clutter.empty()) {  // absent without clutter: results as they were
+      nlohmann::ordered_json boxes = nlohmann::ordered_json::array();
+      for (const ClutterBoxSetup& b : setup_.clutter)
+        boxes.push_back({{"start_xy_m", {b.start_xy.x(), b.start_xy.y()}},
+                         {"distance_m", (b.start_xy - setup_.cube_start_xy).norm()},
+                         {"yaw_rad", b.yaw_rad},
+                         {"heading_rad", b.heading_rad},
+                         {"speed_mps", b.speed_mps}});
+      result_.extra["clutter"] = boxes;
+    }
     if (scenario_.scene.lighting == "lit") {
       constexpr double kToDeg = 180.0 / std::numbers::pi;
       result_.extra["light_elevation_deg"] = setup_.light.elevation_rad * kToDeg;
@@ -342,8 +392,21 @@ class EpisodeLoop {
     return std::nullopt;
   }
 
+  // ground truth for the results only: whether a clutter box's top centre lies in the eye-in-hand image
+  bool clutter_in_view(const CameraFrame& shot) const {
+    const Eigen::Isometry3d optical_T_world = shot.camera.world_T_optical.inverse();
+    for (std::size_t i = 0; i < world_.clutter_count(); ++i) {
+      const Eigen::Isometry3d box = world_.clutter_pose(i);
+      const Eigen::Vector3d top = box * Eigen::Vector3d(0, 0, 0.5 * scenario_.clutter.size_m[2]);
+      const auto px = project_optical(shot.camera.intrinsics, optical_T_world * top);
+      if (px && in_image(shot.camera.intrinsics, *px)) return true;
+    }
+    return false;
+  }
+
   void record_frame(const CameraFrame& shot) {
     if (options_.fig7) fig7_.observe(shot, cmd_);
+    if (world_.clutter_count() > 0 && clutter_in_view(shot)) ++clutter_frames_in_view_;
     if (shot.detection.complete) ++detected_frames_;
     if (const auto err = detection_error_px(shot)) {
       det_err_sum_ += *err;
@@ -381,6 +444,10 @@ class EpisodeLoop {
     if (phase() == GraspPhase::kApproach || phase() == GraspPhase::kDescend) {
       if (auto hit = arm_collision(world_)) return finish(EpisodeOutcome::kCollision, *hit);
     }
+    if (phase() == GraspPhase::kApproach || phase() == GraspPhase::kDescend ||
+        phase() == GraspPhase::kClose) {
+      if (auto hit = clutter_collision(world_)) return finish(EpisodeOutcome::kCollision, *hit);
+    }
     if (world_.diverged()) return finish(EpisodeOutcome::kPhysicsDiverged, "non-finite or exploding state");
     if (world_.time_s() >= scenario_.episode_timeout_s)
       return finish(EpisodeOutcome::kTimeout, "phase " + to_string(phase()) + " at the timeout");
@@ -396,6 +463,7 @@ class EpisodeLoop {
     result_.extra["camera_frames"] = frame_index_;
     result_.extra["frames_with_face"] = detected_frames_;
     result_.extra["mean_detection_error_px"] = det_err_count_ ? det_err_sum_ / det_err_count_ : kNaN;
+    if (world_.clutter_count() > 0) result_.extra["clutter_frames_in_view"] = clutter_frames_in_view_;
     if (log_) log_->close();  // a trajectory the disk could not take stops the run, it is no outcome
     if (eye_video_) {         // ffmpeg's failures throw (the run stops), they are no outcome
       const auto te = Clock::now();
@@ -446,6 +514,7 @@ class EpisodeLoop {
   int detected_frames_ = 0;
   double det_err_sum_ = 0;
   int det_err_count_ = 0;
+  int clutter_frames_in_view_ = 0;  // camera frames with a clutter box's top centre in the image
 };
 
 Episode::Episode(const Scenario& scenario, const RunOptions& options, const EpisodeResources& resources,
