@@ -68,3 +68,18 @@ cells:
     description: a 36 x 36 x 24 mm cube
     scenario: ../scenarios/paper.yaml
     set: ["cube.size_m=[0.036, 0.036, 0.024]", name=cube-small]
+  - name: clutter-other
+    axis: clutter
+    description: a yellow box resting on the table beside the tray
+    scenario: ../scenarios/paper.yaml
+    set: [clutter.boxes=1, clutter.colour=other, name=clutter-other]
+  - name: clutter-twin
+    axis: clutter
+    description: a box of the cube's own colours (green top) resting on the table beside the tray
+    scenario: ../scenarios/paper.yaml
+    set: [clutter.boxes=1, clutter.colour=cube, name=clutter-twin]
+  - name: clutter-moving
+    axis: clutter
+    description: a yellow box sliding past on a line of its own at 10-30 mm/s
+    scenario: ../scenarios/paper.yaml
+    set: [clutter.boxes=1, clutter.colour=other, clutter.motion=line, "clutter.speed_mps={min: 0.01, max: 0.03}", name=clutter-moving]

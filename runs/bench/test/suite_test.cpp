@@ -33,6 +33,11 @@ Json first_episodes(const Suite& suite) {
                                   {"heading_rad", s.heading_rad},
                                   {"speed_mps", s.speed_mps},
                                   {"draws", s.draws}};
+      for (const auto& box : s.clutter)
+        j[split.name][cell.name]["clutter"].push_back({{"start_xy_m", {box.start_xy.x(), box.start_xy.y()}},
+                                                       {"yaw_rad", box.yaw_rad},
+                                                       {"heading_rad", box.heading_rad},
+                                                       {"speed_mps", box.speed_mps}});
     }
   return j;
 }
