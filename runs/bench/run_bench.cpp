@@ -58,6 +58,7 @@ RunRequest cell_request(const PreparedBench& b, const SuiteCell& cell, const Ben
   r.options = controller.options;
   r.options.fig7 = true;  // the report's first and last frame of each episode
   r.options.video = request.video;
+  r.resume_hint = "finish the bench with the same `vsgrasp bench` command plus --resume " + b.out;
   r.bench = {{"suite", {{"name", b.suite.name}, {"version", b.suite.version}, {"hash", b.suite.hash}}},
              {"split", b.plan.split->name},
              {"cell", cell.name},

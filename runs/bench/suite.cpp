@@ -73,13 +73,11 @@ SuiteCell read_cell(YamlMap& m, const std::string& suite_dir, const std::vector<
   cell.scenario_path = (fs::path(suite_dir) / cell.scenario).lexically_normal().string();
   cell.sets = suite_sets;  // the suite's own overrides first, then the cell's
   for (auto& s : m.texts("set")) cell.sets.push_back(std::move(s));
-  if (m.has("episodes")) {
-    YamlMap per_split = m.map("episodes");
-    for (const auto& split : splits)
-      if (per_split.has(split.name))
-        cell.episodes.emplace_back(split.name, per_split.integer(split.name, 0, 1, kMaxEpisodes));
-    per_split.finish();
-  }
+  YamlMap per_split = m.map("episodes");  // read even when absent: unknown-key messages list it
+  for (const auto& split : splits)
+    if (per_split.has(split.name))
+      cell.episodes.emplace_back(split.name, per_split.integer(split.name, 0, 1, kMaxEpisodes));
+  per_split.finish();
   m.finish();
   std::vector<ScenarioOverride> overrides;
   try {

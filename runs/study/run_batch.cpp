@@ -88,9 +88,12 @@ PreparedRun prepare(const RunRequest& args, bool warn) {
 std::string kept_episodes_note(const RunFolder& folder, std::size_t finished, const std::string& out,
                                const RunRequest& args) {
   return std::to_string(finished) + (finished == 1 ? " finished episode is" : " finished episodes are") +
-         " kept in " + folder.staging_dir().string() +
-         "; once that is fixed, finish the run with the same command" +
-         (args.resume_dir.empty() ? " plus --resume " + out : "") + " (nothing finished is run again)";
+         " kept in " + folder.staging_dir().string() + "; once that is fixed, " +
+         (!args.resume_hint.empty()
+              ? args.resume_hint
+              : "finish the run with the same command" +
+                    (args.resume_dir.empty() ? " plus --resume " + out : std::string())) +
+         " (nothing finished is run again)";
 }
 
 void print_timing(const Json& timing, const Json& parts) {
@@ -204,8 +207,8 @@ BatchResult run_batch(const RunRequest& args) {
     lines = keep_finished_episodes(folder.staging_dir(), p.episodes);
   const std::vector<int> remaining(p.episodes.begin() + static_cast<long>(lines.size()), p.episodes.end());
   const std::unique_ptr<EpisodePool> pool = start_pool(p, args, folder, remaining);
-  folder.write_manifest({p.identity, p.header, p.shard, &p.scenario, pool->jobs(), pool->gl_info(), args.bench},
-                        lines.size());
+  folder.write_manifest(
+      {p.identity, p.header, p.shard, &p.scenario, pool->jobs(), pool->gl_info(), args.bench}, lines.size());
 
   // a failure from here on (a worker killed, the disk full, the folder read-only) keeps what is finished
   const std::function<void()> keep_notice = [&] {

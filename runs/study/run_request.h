@@ -35,7 +35,9 @@ struct RunRequest {
   int jobs = 1;           // worker processes; 0: one per usable core
   bool quiet = false;     // no progress lines
   RunOptions options;
-  nlohmann::ordered_json bench;  // a bench's run: its suite, cell and controller, for manifest.json; null: none
+  nlohmann::ordered_json
+      bench;                // a bench's run: its suite, cell and controller, for manifest.json; null: none
+  std::string resume_hint;  // what an interrupted run's message says to do ("" = the run's own command)
 };
 
 /// Why `path` cannot be an input file ("" when it is a readable regular file). A folder, a FIFO (which would
