@@ -61,7 +61,8 @@ def heatmap(b: BenchFolder) -> Dict[str, Any]:
              "labelPadding": 8, "labelLimit": 220},
         ],
         legends=[{"fill": "colour", "type": "gradient", "title": "success rate", "direction": "vertical",
-                  "gradientLength": max(height - 30, 60), "format": ".1f"}],
+                  "gradientLength": max(height - 30, 60), "format": ".1f",
+                  "values": [0, 0.2, 0.4, 0.6, 0.8, 1]}],
         marks=[
             {"type": "rect", "from": {"data": "cells"}, "encode": {"enter": {
                 "x": {"scale": "x", "field": "controller"}, "width": {"scale": "x", "band": 1},
