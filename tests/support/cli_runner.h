@@ -62,7 +62,8 @@ std::vector<std::string> read_lines(const std::filesystem::path& path);
 std::vector<std::string> split_csv(const std::string& line);
 
 /// False for the files of a run folder that may differ between runs of one configuration: timing.json
-/// (wall-clock times), manifest.json and a bench's bench_manifest.json (host, start time, command line, jobs).
+/// (wall-clock times), manifest.json and a bench's bench_manifest.json (host, start time, command line,
+/// jobs).
 bool reproducible_output(const std::filesystem::path& relative_path);
 
 /// Sorted relative paths of every regular file under `root`.
