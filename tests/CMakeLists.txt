@@ -61,7 +61,8 @@ if(TARGET vsgrasp_cli AND TARGET vsgrasp_program)
       ":*CliClosedLoopDeterminism.*:CliParallelRuns.ShardsMergedEqualTheUnshardedRun"
       ":CliParallelRuns.TwoJobsWriteTheBytesOfOneJob:CliSweep.*:CliRunOutputLock.AFolderAnotherProcessWritesIsLeftAlone"
       ":CliIbvs.DefaultLookLitWithShadowsAndTheModelDetectorGrasps:*CliFaults.*:*CliWorkerFaults.*:*CliSignalFaults.*"
-      ":CliBench.*:CliBenchBadInput.ResumingAFolderOfAnotherSuite:CliBenchBadInput.AReportOverRunFoldersOfTwoSuites")
+      ":CliBench.*:CliBenchBadInput.ResumingAFolderOfAnotherSuite:CliBenchBadInput.AReportOverRunFoldersOfTwoSuites"
+      ":CliBenchBadInput.Joining*")
   string(REPLACE ";" "" slow_cli_tests "${slow_cli_tests}")
   vsgrasp_add_unit_tests(cli_tests SLOW "${slow_cli_tests}" LIBS vsgrasp_cli_test_support nlohmann_json::nlohmann_json SOURCES
     cli/determinism_test.cpp

@@ -31,6 +31,11 @@ def test_a_python_servo_law_runs_the_suite_as_the_program_runs_ibvs(paper, tmp_p
     pair = result.bench["pairs"][0]
     assert (pair["a"], pair["b"]) == ("ibvs", "py_shipped_ibvs")
     assert all(c["a_only"] == c["b_only"] == 0 for c in pair["cells"].values())
+    # benched apart, the Python law and the program's ibvs joined by `vsgrasp merge` give the same bench.json
+    vsgrasp.bench(s, [ShippedIbvs()], out=tmp_path / "py_only", quiet=True)
+    subprocess.run([CLI, "merge", str(tmp_path / "joined"), str(tmp_path / "cli"), str(tmp_path / "py_only")],
+                   check=True, capture_output=True)
+    assert (tmp_path / "joined" / "bench.json").read_text() == (tmp_path / "py" / "bench.json").read_text()
 
 
 def test_bench_refuses_what_the_program_refuses(paper, tmp_path):

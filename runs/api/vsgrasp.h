@@ -8,6 +8,8 @@
 //                 with `--controller NAME`
 //   batches       RunRequest, run_batch, check_run_request (runs/study/run_batch.h), merge_shards
 //                 (runs/study/merge_shards.h), TrainRequest and train (runs/study/training.h)
+//   benches       runs::BenchRequest, runs::run_bench (runs/bench/run_bench.h), runs::merge_bench (shards,
+//                 or benches of different controllers joined: runs/bench/merge_bench.h)
 //   interfaces    control::ServoLaw and control::IbvsOutput (control/servo_law.h), EpisodeController and
 //                 ControlCommand (runs/controllers/episode_controller.h), control::ControllerInput
 //   stepping      Env: one camera frame per step, Gymnasium-style (runs/api/env.h)
@@ -20,6 +22,7 @@
 #include "runs/api/action_controller.h"
 #include "runs/api/env.h"
 #include "runs/api/user_controllers.h"
+#include "runs/bench/merge_bench.h"
 #include "runs/bench/run_bench.h"
 #include "runs/controllers/episode_controller.h"
 #include "runs/study/merge_shards.h"

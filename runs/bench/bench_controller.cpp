@@ -70,6 +70,13 @@ BenchController parse_bench_controller(const std::string& text) {
   return c;
 }
 
+BenchController recorded_bench_controller(const std::string& label) {
+  BenchController c;
+  c.label = label;
+  c.folder = folder_of(label);
+  return c;
+}
+
 std::vector<BenchController> parse_bench_controllers(const std::vector<std::string>& texts) {
   std::vector<BenchController> out;
   std::set<std::string> folders;

@@ -21,6 +21,10 @@ struct BenchController {
 /// available ones).
 BenchController parse_bench_controller(const std::string& text);
 
+/// A controller of a finished bench read back by its label (bench_manifest.json): the label and its folder
+/// only, so a bench of a Python or plug-in controller merges in a `vsgrasp` that lacks the controller.
+BenchController recorded_bench_controller(const std::string& label);
+
 /// The list of --controllers (comma-separated, or repeated): each parsed, labels and folders unique.
 std::vector<BenchController> parse_bench_controllers(const std::vector<std::string>& texts);
 

@@ -15,8 +15,8 @@
 #include "runs/batch/output_paths.h"
 #include "runs/batch/run_manifest.h"
 #include "runs/batch/shard.h"
+#include "runs/bench/bench_manifest.h"
 #include "runs/bench/bench_scores.h"
-#include "runs/study/merge_shards.h"
 #include "runs/study/run_batch.h"
 
 namespace vsgrasp::runs {
@@ -106,25 +106,6 @@ std::unique_ptr<PreparedBench> prepare(const BenchRequest& request) {
   return b;
 }
 
-Json read_bench_manifest(const fs::path& dir) {
-  std::ifstream in(dir / "bench_manifest.json");
-  const Json m = in ? Json::parse(in, nullptr, false) : Json();
-  if (m.is_discarded() || !m.is_object() || !m.contains("identity") || !m["identity"].is_object())
-    throw ScenarioError((dir / "bench_manifest.json").string() +
-                        (in ? ": not a bench manifest (damaged?)" : ": missing: not a bench folder"));
-  return m;
-}
-
-/// "KEY: A in DIR, B in this bench" for every identity key that differs.
-std::string identity_mismatch(const Json& found, const Json& wanted, const std::string& dir) {
-  std::string out;
-  for (const auto& [key, value] : wanted.items())
-    if (!found.contains(key) || found[key] != value)
-      out += "\n  " + key + ": " + (found.contains(key) ? found[key].dump() : "absent") + " in " + dir +
-             ", " + value.dump() + " in this bench";
-  return out;
-}
-
 Json new_manifest(const PreparedBench& b) {
   char host[256] = {0};
   ::gethostname(host, sizeof host - 1);
@@ -174,45 +155,6 @@ void open_bench_folder(const PreparedBench& b, const BenchRequest& request) {
   write_file_atomically(dir / "bench_manifest.json", new_manifest(b).dump(2) + "\n");
 }
 
-void print_scores(const Json& bench) {
-  std::cerr << "vsgrasp: bench " << bench["suite"]["name"].get<std::string>() << " ("
-            << bench["split"].get<std::string>() << (bench["capped"].get<bool>() ? ", CAPPED" : "") << ")\n";
-  for (const auto& [label, c] : bench["controllers"].items())
-    std::cerr << std::fixed << std::setprecision(3) << "  " << std::left << std::setw(28) << label
-              << " score " << c["score"]["mean"].get<double>() << " [" << c["score"]["ci95"][0].get<double>()
-              << ", " << c["score"]["ci95"][1].get<double>() << "]  IQM " << c["iqm"]["mean"].get<double>()
-              << "\n"
-              << std::defaultfloat << std::right;
-}
-
-/// The shards' manifests: one bench (identity equal but for the shard), shards 0..N-1 each once. Returns
-/// the first one's.
-Json check_bench_shards(const std::vector<std::string>& dirs) {
-  std::vector<Json> manifests;
-  for (const auto& d : dirs) manifests.push_back(read_bench_manifest(d));
-  const Json identity = manifests.front()["identity"];
-  std::vector<bool> seen;
-  for (std::size_t i = 0; i < dirs.size(); ++i) {
-    Json other = manifests[i]["identity"];
-    const Shard shard = parse_shard(other.value("shard", std::string("0/1")));
-    other["shard"] = identity["shard"];
-    const std::string differences = identity_mismatch(other, identity, dirs.front());
-    if (!differences.empty())
-      throw ScenarioError("merge: " + dirs[i] + " is a shard of another bench than " + dirs.front() + ":" +
-                          differences);
-    seen.resize(shard.count, false);
-    if (static_cast<int>(seen.size()) != shard.count || seen[shard.index])
-      throw ScenarioError("merge: " + dirs[i] + " is shard " + to_string(shard) +
-                          ", given twice or of another shard count");
-    seen[shard.index] = true;
-  }
-  for (std::size_t k = 0; k < seen.size(); ++k)
-    if (!seen[k])
-      throw ScenarioError("merge: shard " + std::to_string(k) + "/" + std::to_string(seen.size()) +
-                          " is missing");
-  return manifests.front();
-}
-
 }  // namespace
 
 std::string check_bench_request(const BenchRequest& request) { return prepare(request)->suite.hash; }
@@ -253,61 +195,9 @@ BenchResult run_bench(const BenchRequest& request) {
   }
   const Json bench = bench_scores(b->plan, b->out);
   write_file_atomically(fs::path(b->out) / "bench.json", bench.dump(2) + "\n");
-  print_scores(bench);
+  print_bench_scores(bench);
   std::cerr << "vsgrasp: bench.json -> " << b->out << "\n";
   return {bench, b->out};
-}
-
-void merge_bench(const std::string& out_text, const std::vector<std::string>& dirs, bool overwrite) {
-  const std::string out = output_folder_path(out_text, "merge OUT").string();
-  const Json first = check_bench_shards(dirs);
-  const Json& identity = first["identity"];
-  BenchRequest request;
-  request.suite_file = first["suite"].value("file", std::string());
-  request.split = identity.value("split", std::string());
-  for (const auto& label : identity["controllers"]) request.controllers.push_back(label.get<std::string>());
-  request.max_episodes = identity.value("max_episodes", 0);
-  request.out_dir = out;
-  const std::unique_ptr<PreparedBench> b = prepare(request);
-  if (b->suite.hash != identity["suite"].value("hash", std::string()))
-    throw ScenarioError("merge: " + request.suite_file + " has changed since the shards ran (suite hash " +
-                        b->suite.hash + ", the shards' " + identity["suite"].value("hash", std::string()) +
-                        ")");
-  if (fs::exists(out) && !overwrite)
-    throw ScenarioError("merge: " + out + " exists; --overwrite replaces it");
-  const fs::path staging = out + ".partial";
-  fs::remove_all(staging);
-  try {
-    for (const auto& cell : b->suite.cells)
-      for (const auto& controller : b->plan.controllers) {
-        std::vector<std::string> parts;
-        for (const auto& d : dirs)
-          parts.push_back((fs::path(d) / b->plan.run_folder(cell, controller)).string());
-        fs::create_directories((staging / b->plan.run_folder(cell, controller)).parent_path());
-        merge_shards((staging / b->plan.run_folder(cell, controller)).string(), parts, false);
-      }
-    Json manifest = first;
-    manifest["identity"]["shard"] = "0/1";
-    manifest["shard"] = "0/1";
-    manifest["merged_from"] = dirs;
-    manifest["merged_at"] = utc_now();
-    write_file_atomically(staging / "bench_manifest.json", manifest.dump(2) + "\n");
-    Json timing = Json::array();
-    for (const auto& d : dirs) {
-      std::ifstream t(fs::path(d) / "timing.json");
-      timing.push_back({{"dir", d}, {"timing", Json::parse(t, nullptr, false)}});
-    }
-    write_file_atomically(staging / "timing.json", Json{{"shards", timing}}.dump(2) + "\n");
-    const Json bench = bench_scores(b->plan, staging.string());
-    write_file_atomically(staging / "bench.json", bench.dump(2) + "\n");
-    fs::remove_all(out);
-    fs::rename(staging, out);
-    print_scores(bench);
-  } catch (...) {
-    fs::remove_all(staging);
-    throw;
-  }
-  std::cerr << "vsgrasp: merged " << dirs.size() << " bench shards -> " << out << "\n";
 }
 
 }  // namespace vsgrasp::runs

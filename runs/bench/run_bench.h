@@ -1,6 +1,6 @@
 // Runs a bench (docs/bench.md): every cell of one split of a suite for every controller, one run folder a
 // cell × controller through run_batch, then bench.json. A bench folder can be resumed (finished cells are
-// kept, an interrupted one continues), split into shards, and the shards merged.
+// kept, an interrupted one continues) and split into shards (merged by runs/bench/merge_bench.h).
 #pragma once
 #include <nlohmann/json.hpp>
 #include <string>
@@ -36,10 +36,5 @@ std::string check_bench_request(const BenchRequest& request);
 
 /// Whether `dir` is a bench folder (it holds bench_manifest.json).
 bool is_bench_folder(const std::string& dir);
-
-/// One bench folder from the shards of a bench: the same suite, split, controllers and cap, shards 0..N-1
-/// each once. Writes OUT with the run folders merged and the bench.json of the unsharded bench. Throws
-/// ScenarioError naming the shard folder and the key that differs (nothing is left written).
-void merge_bench(const std::string& out, const std::vector<std::string>& shard_dirs, bool overwrite);
 
 }  // namespace vsgrasp::runs

@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 #include <memory>
 
+#include "runs/bench/merge_bench.h"
 #include "runs/bench/run_bench.h"
 #include "runs/scenario/scenario_error.h"
 #include "runs/study/merge_shards.h"
@@ -17,9 +18,13 @@ void add_merge_command(CLI::App& app) {
   };
   auto args = std::make_shared<Args>();
   CLI::App* cmd = app.add_subcommand(
-      "merge", "merge the shard folders of one run (or of one bench) into one run (bench) folder");
+      "merge",
+      "merge the shard folders of one run (or of one bench) into one run (bench) folder, or join "
+      "finished benches of one suite with different controllers into one bench");
   cmd->add_option("out", args->out, "output folder")->required();
-  cmd->add_option("shards", args->shards, "the shard folders (vsgrasp run/bench --shard i/N)")->required();
+  cmd->add_option("shards", args->shards,
+                  "the shard folders (vsgrasp run/bench --shard i/N), or the bench folders to join")
+      ->required();
   cmd->add_flag("--overwrite", args->overwrite, "replace an existing output folder");
   cmd->callback([args] {
     int benches = 0;

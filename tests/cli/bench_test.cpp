@@ -1,7 +1,9 @@
 // `vsgrasp bench` as researchers run it: bench.json and every run folder the same with --jobs 1 and 2,
 // as 4 shards merged, and killed with SIGKILL at a random point then resumed; bad input (a suite key, a
 // cell `config` would refuse, a split, a resumed folder of another suite, a report over mixed folders)
-// exits 2 naming the file, cell and key, and writes nothing.
+// exits 2 naming the file, cell and key, and writes nothing. Benches of different controllers joined by
+// `vsgrasp merge` equal one bench of all; joining benches of two suites, a shared controller or an unfinished
+// bench is refused.
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <unistd.h>
@@ -104,6 +106,19 @@ TEST_F(CliBench, KilledAtARandomPointAndResumedEqualsTheUninterruptedBench) {
   expect_same_run(reference(), dir_->path() / "killed", "killed + --resume vs the uninterrupted bench");
 }
 
+TEST_F(CliBench, BenchesOfDifferentControllersJoinedEqualOneBenchOfAll) {
+  for (const char* controller : {"ibvs", "oracle"}) {
+    const CliResult r = run_cli(dir_->path(), bench_args(std::string("only_") + controller, {}, controller));
+    ASSERT_EQ(r.exit_code, 0) << r.describe();
+  }
+  const CliResult m = run_cli(dir_->path(), {"merge", "joined", "only_ibvs", "only_oracle"});
+  ASSERT_EQ(m.exit_code, 0) << m.describe();
+  expect_same_run(reference(), dir_->path() / "joined", "ibvs and oracle benched apart, joined");
+  const auto manifest = nlohmann::json::parse(read_file(dir_->path() / "joined/bench_manifest.json"));
+  EXPECT_EQ(manifest["joined_from"].size(), 2u) << "the joined manifest names its benches";
+  EXPECT_EQ(manifest["identity"]["controllers"], nlohmann::json::array({"ibvs", "oracle"}));
+}
+
 class CliBenchBadInput : public ::testing::Test {
  protected:
   ScratchDir dir{"bench_bad"};
@@ -160,6 +175,43 @@ TEST_F(CliBenchBadInput, AReportOverRunFoldersOfTwoSuites) {
   EXPECT_EQ(r.exit_code, 2) << r.describe();
   EXPECT_NE(r.err.find("cells/quick/ibvs"), std::string::npos) << r.describe();
   EXPECT_FALSE(fs::exists(dir / "a/report.html"));
+}
+
+/// Benches `controllers` into `out` on the suite `text`, capped at one episode a cell.
+void bench_capped(const ScratchDir& dir, const std::string& text, const std::string& out,
+                  const std::string& controllers) {
+  write_file(dir / "suite.yaml", text);
+  const CliResult r = run_cli(dir.path(), bench_args(out, {"--max-episodes", "1"}, controllers));
+  ASSERT_EQ(r.exit_code, 0) << r.describe();
+}
+
+/// `vsgrasp merge joined A B` exits 2 with every `words` in stderr and writes nothing.
+void expect_join_refused(const ScratchDir& dir, const std::vector<std::string>& words) {
+  const CliResult r = run_cli(dir.path(), {"merge", "joined", "a", "b"});
+  EXPECT_EQ(r.exit_code, 2) << r.describe();
+  for (const auto& w : words)
+    EXPECT_NE(r.err.find(w), std::string::npos) << "'" << w << "' in " << r.describe();
+  EXPECT_FALSE(fs::exists(dir / "joined")) << r.describe();
+  EXPECT_FALSE(fs::exists(dir / "joined.partial")) << r.describe();
+}
+
+TEST_F(CliBenchBadInput, JoiningBenchesOfTwoSuites) {
+  bench_capped(dir, suite_text(), "a", "ibvs");
+  bench_capped(dir, suite_text("", 32), "b", "oracle");
+  expect_join_refused(dir, {"b is a bench of another suite", "suite:"});
+}
+
+TEST_F(CliBenchBadInput, JoiningBenchesThatShareAController) {
+  bench_capped(dir, suite_text(), "a", "ibvs");
+  bench_capped(dir, suite_text(), "b", "ibvs,oracle");
+  expect_join_refused(dir, {"controller 'ibvs'", "in another of the benches"});
+}
+
+TEST_F(CliBenchBadInput, JoiningAnUnfinishedBench) {
+  bench_capped(dir, suite_text(), "a", "ibvs");
+  bench_capped(dir, suite_text(), "b", "oracle");
+  fs::remove(dir / "b/bench.json");
+  expect_join_refused(dir, {"b has no bench.json", "--resume b"});
 }
 
 }  // namespace
