@@ -16,9 +16,9 @@ namespace {
 using runs::Env;
 
 std::unique_ptr<Env> make_env(const std::string& scenario, const std::vector<std::string>& sets,
-                              const std::string& urdf) {
+                              const std::string& urdf, bool camera_image) {
   try {
-    return std::make_unique<Env>(runs::EnvConfig{scenario, sets, urdf});
+    return std::make_unique<Env>(runs::EnvConfig{scenario, sets, urdf, camera_image});
   } catch (const UserInputError& e) {
     throw py::value_error(e.message());
   }
@@ -59,7 +59,8 @@ py::object result_or_none(const std::optional<runs::EpisodeResult>& r) {
 
 void bind_env(py::module_& m) {
   py::class_<Env>(m, "EnvCore", "the C++ stepping environment under vsgrasp.Env (use vsgrasp.Env)")
-      .def(py::init(&make_env), py::arg("scenario"), py::arg("sets"), py::arg("urdf"))
+      .def(py::init(&make_env), py::arg("scenario"), py::arg("sets"), py::arg("urdf"),
+           py::arg("camera_image") = true)
       .def(
           "reset", [](Env& e, std::optional<std::uint64_t> seed) { return result_or_none(e.reset(seed)); },
           py::arg("seed") = py::none())
@@ -79,6 +80,7 @@ void bind_env(py::module_& m) {
            })
       .def("close", &Env::close)
       .def_property_readonly("closed", &Env::closed)
+      .def_property_readonly("camera_image", [](const Env& e) { return e.camera_image(); })
       .def_property_readonly("running", &Env::running)
       .def("image", &image_view)
       .def("observation",
@@ -95,6 +97,7 @@ void bind_env(py::module_& m) {
       .def_property_readonly("height", &Env::image_height)
       .def_property_readonly("frame_period_s", &Env::frame_period_s)
       .def_property_readonly("timeout_s", [](const Env& e) { return e.scenario().episode_timeout_s; })
+      .def_property_readonly("lift_m", [](const Env& e) { return e.scenario().grasp.lift_m; })
       .def_property_readonly("scenario_name", [](const Env& e) { return e.scenario().name; })
       .def_property_readonly("max_speed_radps",
                              [](const Env& e) { return to_array(e.arm().max_speed_radps(), true); })

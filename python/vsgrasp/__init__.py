@@ -1,7 +1,9 @@
 """vsgrasp: visual servoing and grasping of a moving cube with a simulated Mitsubishi RV-M2 (Bullet, EGL,
 OpenCV), from Python. See docs/api.md.
 
-    vsgrasp.Env(scenario, seed=..., **overrides)   Gymnasium-style stepping: camera image, corners, joints
+    vsgrasp.Env(scenario, seed=..., obs_mode=..., reward_mode=..., **overrides)
+                                                   Gymnasium-style stepping: camera image, corners, joints
+                                                   (or the privileged state), sparse or dense reward
     vsgrasp.run(scenario, controller=..., ...)     a batch with your servo law or controller, the same run
                                                    folder as `vsgrasp run`; a RunResult
     vsgrasp.train(scenario, rule=..., ...)         a FIRL training, as `vsgrasp train`; a TrainResult
@@ -15,6 +17,7 @@ from . import _vsgrasp
 from .batches import BenchResult, RunResult, TrainResult, bench, run, train
 from .controllers import Controller, ControllerError, ServoLaw
 from .env import Env
+from .rewards import DenseRewardWeights
 from .reports import report
 from .results import load_results, load_summary, load_trajectory
 from . import spaces
@@ -28,6 +31,6 @@ def version() -> str:
     return _vsgrasp.version_line()
 
 
-__all__ = ["Env", "run", "train", "bench", "report", "RunResult", "TrainResult", "BenchResult", "load_results",
+__all__ = ["Env", "DenseRewardWeights", "run", "train", "bench", "report", "RunResult", "TrainResult", "BenchResult", "load_results",
            "load_summary", "load_trajectory", "ServoLaw", "Controller", "ControllerError", "spaces", "version",
            "__version__"]

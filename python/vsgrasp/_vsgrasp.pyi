@@ -18,6 +18,7 @@ def bench_request(fields: Dict[str, Any]) -> Tuple[Optional[Dict[str, Any]], str
 
 class EnvCore:
     closed: bool
+    camera_image: bool
     running: bool
     episode: int
     base_seed: int
@@ -25,12 +26,13 @@ class EnvCore:
     height: int
     frame_period_s: float
     timeout_s: float
+    lift_m: float
     scenario_name: str
     max_speed_radps: npt.NDArray[np.float64]
     joint_speed_bound_radps: npt.NDArray[np.float64]
     joint_lower_rad: npt.NDArray[np.float64]
     joint_upper_rad: npt.NDArray[np.float64]
-    def __init__(self, scenario: str, sets: List[str], urdf: str) -> None: ...
+    def __init__(self, scenario: str, sets: List[str], urdf: str, camera_image: bool = ...) -> None: ...
     def reset(self, seed: Optional[int]) -> Optional[Dict[str, Any]]: ...
     def step(self, qdot_radps: npt.NDArray[np.float64], close: bool) -> Tuple[float, bool, bool, Optional[Dict[str, Any]]]: ...
     def close(self) -> None: ...

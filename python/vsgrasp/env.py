@@ -10,9 +10,13 @@ from typing import Any, Optional, Tuple, Union
 import numpy as np
 
 from . import _vsgrasp
+from .rewards import DenseRewardWeights, dense_terms, weighted_sum
 from .spaces import Box, Dict
 
 JOINTS = ("joint1_waist", "joint2_shoulder", "joint3_elbow", "joint4_wrist_pitch", "joint5_wrist_roll")
+OBS_MODES = ("rgb", "corners", "state")
+PRIVILEGED_OBS_MODES = ("state",)  # observations of the simulator's truth: never a perception result
+REWARD_MODES = ("sparse", "dense")
 
 
 Observation = dict[str, Any]
@@ -27,32 +31,55 @@ def _override(key: str, value: Any) -> str:
 class Env:
     """The arm, camera, perception and judge of a scenario, stepped by the caller.
 
-    Env(scenario=None, seed=None, render_mode=None, urdf=None, **overrides): scenario is a YAML file
+    Env(scenario=None, seed=None, render_mode=None, urdf=None, obs_mode="rgb", reward_mode="sparse",
+    reward_weights=None, **overrides): scenario is a YAML file
     (None: the built-in set-up); overrides are scenario keys, dotted keys through ** or with "__" for the
     dots: Env("paper.yaml", **{"motion.speed_mps": 0.02}) or Env("paper.yaml", motion__speed_mps=0.02).
     reset(seed=S) starts episode 0 of base seed S, each reset() without a seed the next episode: episode k
     is drawn exactly as episode k of `vsgrasp run --seed S`.
 
-    observation (a dict): image (H, W, 3) uint8, a read-only view of the camera buffer that the next step()
-    overwrites (copy it to keep it); corners_px (4, 2) float64, the detected top corners (-1 where not
-    found); corners_visible (4,) int8; face_found int8 (the detector found the whole face); q_rad,
-    qdot_radps (5,) float64, the joint readings; time_s. action: an array of 6, five joint speed targets
-    [rad/s] within Table 1 and the gripper (0 open, >= 0.5 closes, for good). reward: 1 on the step whose
-    judge declares success, else 0. terminated: the episode ended with an outcome other than timeout;
-    truncated: the scenario's episode timeout. info: phase, face_status, episode, seed, and when the episode
-    has ended outcome, reason and result (its results.jsonl line); info["ground_truth"] is the simulator's
-    truth (cube pose and velocity, TCP, finger forces, true corners), for logging and evaluation only."""
+    observation (a dict), by obs_mode:
+    - "rgb" (the default): image (H, W, 3) uint8, a read-only view of the camera buffer that the next step()
+      overwrites (copy it to keep it); corners_px (4, 2) float64, the detected top corners (-1 where not
+      found); corners_visible (4,) int8; face_found int8 (the detector found the whole face); q_rad,
+      qdot_radps (5,) float64, the joint readings; time_s.
+    - "corners": the same render and detector, without the image (the perception output and the joints).
+    - "state", PRIVILEGED: the simulator's truth, no render and no perception (the physics-only speed):
+      cube_position_m (3,), cube_quaternion_wxyz (4,), cube_velocity_mps (3,), true_corners_px (4, 2) (-1
+      where outside the image), true_corners_visible (4,) int8, q_rad, qdot_radps, time_s. A result of a
+      policy trained on it is not a perception result; info["privileged"] says so on every step.
+    action: an array of 6, five joint speed targets [rad/s] within Table 1 and the gripper (0 open, >= 0.5
+    closes, for good). reward, by reward_mode: "sparse" (the default) 1 on the step whose judge declares
+    success, else 0; "dense" the weighted sum of the terms of vsgrasp.rewards (image error, hand-to-cube
+    distance, grasp, lift, success; reward_weights={"lift": 5.0, ...} changes weights), each term in
+    info["reward_terms"]. terminated: the episode ended with an outcome other than timeout; truncated: the
+    scenario's episode timeout. info: obs_mode, privileged, phase, face_status, episode, seed, and when the
+    episode has ended outcome, reason and result (its results.jsonl line); info["ground_truth"] is the
+    simulator's truth (cube pose and velocity, TCP, finger forces, true corners), privileged: for logging,
+    rewards and evaluation, never for a controller."""
 
     metadata: dict[str, Any] = {"render_modes": ["rgb_array"]}
 
     def __init__(self, scenario: Union[str, "os.PathLike[str]", None] = None, seed: Optional[int] = None,
                  render_mode: Optional[str] = None, urdf: Union[str, "os.PathLike[str]", None] = None,
-                 **overrides: Any) -> None:
+                 obs_mode: str = "rgb", reward_mode: str = "sparse",
+                 reward_weights: Optional[dict[str, float]] = None, **overrides: Any) -> None:
         if render_mode not in (None, "rgb_array"):
             raise ValueError(f"render_mode {render_mode!r}: one of None, 'rgb_array'")
+        if obs_mode not in OBS_MODES:
+            raise ValueError(f"obs_mode {obs_mode!r}: one of {', '.join(map(repr, OBS_MODES))}")
+        if reward_mode not in REWARD_MODES:
+            raise ValueError(f"reward_mode {reward_mode!r}: one of {', '.join(map(repr, REWARD_MODES))}")
+        if render_mode == "rgb_array" and obs_mode == "state":
+            raise ValueError("render_mode 'rgb_array' needs the camera: obs_mode 'rgb' or 'corners'")
+        if reward_weights is not None and reward_mode != "dense":
+            raise ValueError("reward_weights: only with reward_mode 'dense'")
+        self.obs_mode, self.reward_mode = obs_mode, reward_mode
+        self.privileged = obs_mode in PRIVILEGED_OBS_MODES
+        self.reward_weights = DenseRewardWeights.from_mapping(reward_weights)
         sets = [_override(k, v) for k, v in overrides.items()]
         self._core = _vsgrasp.EnvCore("" if scenario is None else os.fspath(scenario), sets,
-                                      os.fspath(urdf) if urdf else "")
+                                      os.fspath(urdf) if urdf else "", obs_mode != "state")
         self.render_mode = render_mode
         self._seed = seed
         self.metadata = dict(self.metadata, render_fps=round(1.0 / self._core.frame_period_s))
@@ -62,18 +89,26 @@ class Env:
         # simulator's speed stops, Table 1 plus the motors' overshoot, to the solver's rounding (a reading
         # was seen one ulp above the stop) (docs/api.md: measured bounds)
         q_margin, speed_bound = np.deg2rad(1.0), c.joint_speed_bound_radps * (1 + 1e-12)
-        self.observation_space = Dict({
-            "image": Box(0, 255, (h, w, 3), np.uint8),
-            "corners_px": Box(-1.0, np.tile([w - 1.0, h - 1.0], (4, 1)), (4, 2), np.float64),
-            "corners_visible": Box(0, 1, (4,), np.int8),
-            "face_found": Box(0, 1, (), np.int8),
+        corners = Box(-1.0, np.tile([w - 1.0, h - 1.0], (4, 1)), (4, 2), np.float64)
+        joints = {
             "q_rad": Box(c.joint_lower_rad - q_margin, c.joint_upper_rad + q_margin, (5,), np.float64),
             "qdot_radps": Box(-speed_bound, speed_bound, (5,), np.float64),
             "time_s": Box(0.0, c.timeout_s + c.frame_period_s, (), np.float64),
-        })
+        }
+        camera = {"image": Box(0, 255, (h, w, 3), np.uint8)} if obs_mode == "rgb" else {}
+        if obs_mode == "state":
+            spaces = {"cube_position_m": Box(-np.inf, np.inf, (3,), np.float64),
+                      "cube_quaternion_wxyz": Box(-1.0, 1.0, (4,), np.float64),
+                      "cube_velocity_mps": Box(-np.inf, np.inf, (3,), np.float64),
+                      "true_corners_px": corners, "true_corners_visible": Box(0, 1, (4,), np.int8)}
+        else:
+            spaces = dict(camera, corners_px=corners, corners_visible=Box(0, 1, (4,), np.int8),
+                          face_found=Box(0, 1, (), np.int8))
+        self.observation_space = Dict(dict(spaces, **joints))
         self.action_space = Box(np.append(-c.max_speed_radps, 0.0), np.append(c.max_speed_radps, 1.0), (6,),
                                 np.float64)
         self._ended = False
+        self._start_cube_z_m = 0.0
         self._np_random: Optional[np.random.Generator] = None
 
     @property
@@ -97,7 +132,8 @@ class Env:
             self._np_random = np.random.default_rng(seed)
         result = self._core.reset(seed)
         self._ended = result is not None
-        return self._observation(), self._info(result)
+        self._start_cube_z_m = float(self._core.truth()["cube_position_m"][2])
+        return self._observation(), self._info(result, None)
 
     def step(self, action: Any) -> Tuple[Observation, float, bool, bool, Info]:
         """Applies the action for one camera frame; returns (observation, reward, terminated, truncated,
@@ -116,11 +152,21 @@ class Env:
             raise ValueError(f"action[5] (gripper) = {a[5]}: allowed [0, 1], >= 0.5 closes")
         reward, terminated, truncated, result = self._core.step(a[:5], bool(a[5] >= 0.5))
         self._ended = result is not None
-        return self._observation(), reward, terminated, truncated, self._info(result)
+        observation = self._observation()
+        terms = None
+        if self.reward_mode == "dense":
+            terms = self._dense_terms(observation, reward > 0)
+            reward = weighted_sum(terms, self.reward_weights)
+        return observation, reward, terminated, truncated, self._info(result, terms)
 
     def render(self) -> Optional[np.ndarray]:
         """The current eye-in-hand frame, (H, W, 3) uint8 (render_mode 'rgb_array'); None otherwise."""
         return self._core.image() if self.render_mode == "rgb_array" else None
+
+    @property
+    def lift_m(self) -> float:
+        """The scenario's lift height (grasp.lift_m) [m]: the dense reward's lift term is 1 there."""
+        return self._core.lift_m
 
     def close(self) -> None:
         """Frees the episode and the EGL context (another Env may be made afterwards)."""
@@ -139,21 +185,41 @@ class Env:
 
     def _observation(self) -> Observation:
         o = self._core.observation()
-        visible = o["corners_visible"].astype(np.int8)
-        return {
-            "image": self._core.image(),
-            "corners_px": o["corners_px"],
-            "corners_visible": visible,
-            "face_found": np.int8(o["face_status"] == "found"),
-            "q_rad": o["q_rad"],
-            "qdot_radps": o["qdot_radps"],
-            "time_s": np.float64(o["time_s"]),
-        }
+        joints = {"q_rad": o["q_rad"], "qdot_radps": o["qdot_radps"], "time_s": np.float64(o["time_s"])}
+        if self.obs_mode == "state":
+            t = self._core.truth()
+            px, visible = self._true_corners(t["true_corners_px"])
+            return dict({"cube_position_m": t["cube_position_m"], "cube_quaternion_wxyz": t["cube_quaternion_wxyz"],
+                         "cube_velocity_mps": t["cube_velocity_mps"], "true_corners_px": px,
+                         "true_corners_visible": visible}, **joints)
+        camera = {"image": self._core.image()} if self.obs_mode == "rgb" else {}
+        return dict(camera, corners_px=o["corners_px"], corners_visible=o["corners_visible"].astype(np.int8),
+                    face_found=np.int8(o["face_status"] == "found"), **joints)
 
-    def _info(self, result: Optional[dict[str, Any]]) -> Info:
+    def _true_corners(self, true_px: np.ndarray) -> Tuple[np.ndarray, np.ndarray]:
+        """The true corners inside the image, -1 elsewhere (behind the camera or off the image)."""
+        w, h = self._core.width, self._core.height
+        with np.errstate(invalid="ignore"):
+            inside = np.all(np.isfinite(true_px), axis=1) & np.all((true_px >= 0) & (true_px <= [w - 1, h - 1]),
+                                                                   axis=1)
+        return np.where(inside[:, None], true_px, -1.0), inside.astype(np.int8)
+
+    def _dense_terms(self, observation: Observation, success: bool) -> dict[str, float]:
+        truth = self._core.truth()
+        if self.obs_mode == "state":
+            px, visible = observation["true_corners_px"], observation["true_corners_visible"]
+        else:
+            px, visible = observation["corners_px"], observation["corners_visible"]
+        return dense_terms(truth, px, visible, self._core.width, self._core.height, self._start_cube_z_m,
+                           self._core.lift_m, success)
+
+    def _info(self, result: Optional[dict[str, Any]], reward_terms: Optional[dict[str, float]]) -> Info:
         o = self._core.observation()
-        info = {"phase": self._core.phase(), "face_status": o["face_status"], "episode": self._core.episode,
-                "seed": self._core.base_seed, "ground_truth": self._core.truth()}
+        info = {"obs_mode": self.obs_mode, "privileged": self.privileged, "phase": self._core.phase(),
+                "face_status": o["face_status"], "episode": self._core.episode, "seed": self._core.base_seed,
+                "ground_truth": self._core.truth()}
+        if reward_terms is not None:
+            info["reward_terms"] = reward_terms
         if result is not None:
             info.update(outcome=result["outcome"], reason=result["reason"], result=result)
         return info

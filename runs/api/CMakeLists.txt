@@ -4,4 +4,4 @@ vsgrasp_room(api
   SOURCES action_controller.cpp env.cpp user_controllers.cpp
   ROOMS bench study batch episode controllers report scenario)
 
-vsgrasp_add_unit_tests(api_tests LIBS vsgrasp_api SOURCES test/api_test.cpp)
+vsgrasp_add_unit_tests(api_tests LIBS vsgrasp_api SOURCES test/api_test.cpp test/env_test.cpp)

@@ -24,12 +24,13 @@ struct Env::Session {
 Env::Env(const EnvConfig& config)
     : urdf_path_(config.urdf_path),
       arm_(config.urdf_path.empty() ? control::ArmKinematics::rvm2()
-                                    : control::ArmKinematics::from_urdf_file(config.urdf_path)) {
+                                    : control::ArmKinematics::from_urdf_file(config.urdf_path)),
+      camera_image_(config.camera_image) {
   std::vector<ScenarioOverride> overrides;
   for (const auto& s : config.sets) overrides.push_back(parse_override(s));
   scenario_ = load_checked_scenario(config.scenario_file, overrides, config.urdf_path, false);
   options_.write_trajectory = false;  // no files: the caller has the frames
-  renderer_ = quiet_renderer();
+  if (camera_image_) renderer_ = quiet_renderer();
 }
 
 Env::~Env() = default;
@@ -83,6 +84,7 @@ bool Env::running() const { return session_ && !session_->ended; }
 void Env::close() {
   session_.reset();
   renderer_.reset();
+  closed_ = true;
 }
 
 const Env::Session& Env::session() const {
@@ -91,7 +93,10 @@ const Env::Session& Env::session() const {
   return *session_;
 }
 
-const std::uint8_t* Env::image_rgb() const { return session().episode->frame().image.rgb.data(); }
+const std::uint8_t* Env::image_rgb() const {
+  if (!camera_image_) throw std::logic_error("Env: no camera image (the environment renders no frames)");
+  return session().episode->frame().image.rgb.data();
+}
 
 std::string Env::face_status() const {
   const perception::CornerDetection& d = session().episode->frame().detection;

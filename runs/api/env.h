@@ -28,6 +28,9 @@ struct EnvConfig {
   std::string scenario_file;      // "" = the built-in set-up
   std::vector<std::string> sets;  // KEY=VALUE scenario overrides, as --set
   std::string urdf_path;          // "" = assets/rvm2/rvm2.urdf
+  /// false: no EGL context, no render and no perception: only the joint readings and the ground truth
+  /// (the privileged state observation); image_rgb() is then refused and face_status() "not_rendered".
+  bool camera_image = true;
 };
 
 /// What one step gives beside the observation.
@@ -55,12 +58,14 @@ class Env {
   EnvStep step(const Action& action);
   /// Frees the episode and the EGL context; afterwards only close() and closed() may be called.
   void close();
-  bool closed() const { return !renderer_; }
+  bool closed() const { return closed_; }
+  /// Whether frames are rendered and perceived (EnvConfig::camera_image).
+  bool camera_image() const { return camera_image_; }
 
   bool running() const;
   /// The current episode's state; throws std::logic_error before the first reset() or after close().
   /// The eye-in-hand image: height x width x 3 bytes, RGB, row-major (what perception saw, before lens
-  /// undistortion), overwritten in place by step().
+  /// undistortion), overwritten in place by step(). Throws std::logic_error without camera_image.
   const std::uint8_t* image_rgb() const;
   int image_width() const { return scenario_.camera.width; }
   int image_height() const { return scenario_.camera.height; }
@@ -88,8 +93,10 @@ class Env {
   RunOptions options_;
   std::string urdf_path_;
   control::ArmKinematics arm_;
-  std::unique_ptr<render::Renderer> renderer_;
+  bool camera_image_ = true;
+  std::unique_ptr<render::Renderer> renderer_;  // null without camera_image
   std::shared_ptr<Session> session_;
+  bool closed_ = false;
   std::uint64_t base_seed_ = 1;
   int episode_ = -1;
 };

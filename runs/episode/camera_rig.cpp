@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <stdexcept>
 
 #include "common/normal_quantiles.h"
 #include "sim/ground_truth.h"
@@ -134,7 +135,7 @@ perception::CornerDetectorOptions detector_options(const Scenario& scenario) {
   return options;
 }
 
-CameraRig::CameraRig(render::Renderer& renderer, const Scenario& scenario, const EpisodeLight& light,
+CameraRig::CameraRig(render::Renderer* renderer, const Scenario& scenario, const EpisodeLight& light,
                      std::uint64_t seed, const control::ArmKinematics& arm)
     : renderer_(renderer),
       arm_(arm),
@@ -174,11 +175,21 @@ const CameraFrame& CameraRig::capture(const sim::World& world) {
   frame_.time_s = world.time_s();
   frame_.camera.intrinsics = intrinsics_;
   frame_.camera.world_T_optical = world.frame_pose("camera_optical");
+  if (!renderer_) {  // no image: the camera pose and the true corners only
+    frame_.detection = perception::CornerDetection{};
+    frame_.detection.px.fill(Eigen::Vector2d::Constant(std::numeric_limits<double>::quiet_NaN()));
+    frame_.detection.reason = "not_rendered";
+    frame_.measurement = perception::CornerMeasurement{};
+    frame_.measurement.time_s = frame_.time_s;
+    frame_.true_px = sim::true_corner_pixels(world, frame_.camera);
+    ++timing_.frames;
+    return frame_;
+  }
   render::Scene scene = world.visual_scene();
   scene.lighting = lighting_;
   scene.light_dir = light_dir_;
   place_light(scene_spec_, frame_.camera, scene);
-  renderer_.render_into(scene, frame_.camera, render::RenderOutputs::kRgb, frame_.image);
+  renderer_->render_into(scene, frame_.camera, render::RenderOutputs::kRgb, frame_.image);
   add_noise(frame_.image.rgb, spec_.pixel_noise_std, noise_rng_);
   const auto ts = Clock::now();
   if (sensor_.spec().any()) sensor_.apply(frame_.image.rgb, exposure_shift(world, frame_.camera));
@@ -214,7 +225,8 @@ render::RenderResult CameraRig::overview(const sim::World& world) {
   scene.lighting = lighting_;
   scene.light_dir = light_dir_;
   place_light(scene_spec_, frame_.camera, scene);  // the ring light where the eye-in-hand camera last was
-  return renderer_.render(scene, overview_camera(intrinsics_), render::RenderOutputs::kRgb);
+  if (!renderer_) throw std::logic_error("CameraRig::overview: no renderer");
+  return renderer_->render(scene, overview_camera(intrinsics_), render::RenderOutputs::kRgb);
 }
 
 std::optional<double> detection_error_px(const CameraFrame& frame) {

@@ -57,15 +57,18 @@ struct CaptureTiming {
 
 class CameraRig {
  public:
-  /// `renderer` is shared over the run's episodes; `seed` drives the noise; `light` is the episode's.
-  /// `arm` gives the camera's attitude from the joint readings (perception.method model); it must outlive
-  /// the rig.
-  CameraRig(render::Renderer& renderer, const Scenario& scenario, const EpisodeLight& light,
+  /// `renderer` is shared over the run's episodes (nullptr: no camera image; see capture()); `seed` drives
+  /// the noise; `light` is the episode's. `arm` gives the camera's attitude from the joint readings
+  /// (perception.method model); it must outlive the rig.
+  CameraRig(render::Renderer* renderer, const Scenario& scenario, const EpisodeLight& light,
             std::uint64_t seed, const control::ArmKinematics& arm);
 
   /// Renders the eye-in-hand view of `world`, applies noise and the sensor model, undistorts (with the
-  /// calibrated lens) for perception, detects and tracks the corners.
+  /// calibrated lens) for perception, detects and tracks the corners. Without a renderer only the camera
+  /// pose and the true corners are filled: no image, and a detection that is not complete (reason
+  /// "not_rendered"): the privileged state observation of the stepping API.
   const CameraFrame& capture(const sim::World& world);
+  bool renders() const { return renderer_ != nullptr; }
   /// Renders the overview camera (for export only).
   render::RenderResult overview(const sim::World& world);
 
@@ -77,7 +80,7 @@ class CameraRig {
   /// The image motion of the cube's top centre during the exposure (the blur's one global shift).
   Eigen::Vector2d exposure_shift(const sim::World& world, const render::Camera& camera);
 
-  render::Renderer& renderer_;
+  render::Renderer* renderer_;
   const control::ArmKinematics& arm_;
   CameraSpec spec_;
   SceneSpec scene_spec_;

@@ -226,7 +226,7 @@ class EpisodeLoop {
         world_(world_config(scenario, setup_, resources.urdf_path)),
         arm_(resources.urdf_path.empty() ? control::ArmKinematics::rvm2()
                                          : control::ArmKinematics::from_urdf_file(resources.urdf_path)),
-        camera_(*resources.renderer, scenario, setup_.light, seed, arm_),
+        camera_(resources.renderer, scenario, setup_.light, seed, arm_),
         steps_per_frame_(camera_steps_per_frame(scenario.camera)),
         frame_dt_(steps_per_frame_ * world_.dt_s()) {
     result_.episode = episode;
