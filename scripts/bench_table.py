@@ -4,8 +4,10 @@ their 95 % intervals and the cells it grasps in at least 90 % of the episodes, t
 difference with its interval and the cells where McNemar's p < 0.05; under it the suite (name, version,
 hash), the split and the vsgrasp version, read from bench.json. --splice FILE writes the table into FILE
 between the lines `<!-- bench table: ... -->` and `<!-- end bench table -->` instead of printing it.
+--order A,B,... lists the controllers in that order (the others after them); --pair A B (repeatable) shows
+only those pairs (every pair otherwise), in the order given.
 
-    python3 scripts/bench_table.py out/bench-v1 [--splice README.md]
+    python3 scripts/bench_table.py out/bench-v1 [--splice README.md] [--order oracle,ibvs] [--pair ibvs firl]
 """
 
 import argparse
@@ -37,19 +39,55 @@ def interval(estimate, signed=False):
     return f"{fmt.format(estimate['mean'])} [{fmt.format(low)}, {fmt.format(high)}]"
 
 
-def table(bench):
+def ordered(bench, order):
+    labels = list(bench["controllers"])
+    for label in order:
+        if label not in labels:
+            fail(f"--order: no controller {label!r} in bench.json (it has {', '.join(labels)})")
+    return order + [label for label in labels if label not in order]
+
+
+def chosen_pairs(bench, wanted):
+    if not wanted:
+        return bench["pairs"]
+    by_names = {(p["a"], p["b"]): (p, 1) for p in bench["pairs"]}
+    by_names.update({(p["b"], p["a"]): (p, -1) for p in bench["pairs"]})
+    out = []
+    for a, b in wanted:
+        if (a, b) not in by_names:
+            fail(f"--pair {a} {b}: no such pair in bench.json (its controllers: {', '.join(bench['controllers'])})")
+        pair, sign = by_names[(a, b)]
+        out.append(pair if sign > 0 else flipped(pair))
+    return out
+
+
+def flipped(pair):
+    """The pair as b - a: differences negated, a's and b's episodes swapped, intervals reversed."""
+    neg = lambda e: {"mean": -e["mean"], "ci95": [-e["ci95"][1], -e["ci95"][0]]}
+    cells = {n: dict(c, difference=-c["difference"], a_only=c["b_only"], b_only=c["a_only"])
+             for n, c in pair["cells"].items()}
+    poi = pair["probability_of_improvement"]
+    return dict(pair, a=pair["b"], b=pair["a"], cells=cells, difference=neg(pair["difference"]),
+                probability_of_improvement={"mean": 1 - poi["mean"], "ci95": [1 - poi["ci95"][1], 1 - poi["ci95"][0]]})
+
+
+def table(bench, order=(), pairs=()):
     cells = [c["name"] for c in bench["cells"]]
     lines = ["| controller | score (95 % CI) | IQM (95 % CI) | cells ≥ 90 % |", "|---|---|---|---|"]
-    for label, c in bench["controllers"].items():
+    for label in ordered(bench, list(order)):
+        c = bench["controllers"][label]
         good = sum(c["cells"][n]["success_rate"] >= 0.9 for n in cells)
         lines.append(f"| {label} | {interval(c['score'])} | {interval(c['iqm'])} | {good} / {len(cells)} |")
-    lines += ["", "| a − b | difference (95 % CI) | cells a better, p < 0.05 | cells b better, p < 0.05 |",
-              "|---|---|---|---|"]
-    for p in bench["pairs"]:
+    lines += ["", "| a − b | difference (95 % CI) | cells a better, p < 0.05 | cells b better, p < 0.05 | "
+              "lowest McNemar p |", "|---|---|---|---|---|"]
+    for p in chosen_pairs(bench, pairs):
         better_a = [n for n in cells if p["cells"][n]["mcnemar_p"] < 0.05 and p["cells"][n]["difference"] > 0]
         better_b = [n for n in cells if p["cells"][n]["mcnemar_p"] < 0.05 and p["cells"][n]["difference"] < 0]
+        lowest = min(cells, key=lambda n: p["cells"][n]["mcnemar_p"])
+        p_low = p["cells"][lowest]["mcnemar_p"]
+        lowest_text = "1 (no discordant episode)" if p_low >= 1 else f"{p_low:.3g} ({lowest})"
         lines.append(f"| {p['a']} − {p['b']} | {interval(p['difference'], True)} | "
-                     f"{', '.join(better_a) or '–'} | {', '.join(better_b) or '–'} |")
+                     f"{', '.join(better_a) or '–'} | {', '.join(better_b) or '–'} | {lowest_text} |")
     episodes = sorted({c["episodes"] for c in bench["cells"]})
     suite = bench["suite"]
     lines += ["", f"{suite['name']} version {suite['version']} (suite hash {suite['hash']}), {bench['split']} split, "
@@ -76,10 +114,15 @@ def main():
     p.add_argument("folder", help="a bench folder (holds bench.json)")
     p.add_argument("--splice", metavar="FILE", help="write the table into FILE between the bench-table markers")
     p.add_argument("--generator", default="python3 scripts/bench_table.py", help="named in the first marker")
+    p.add_argument("--order", default="", help="controllers to list first, comma-separated")
+    p.add_argument("--pair", nargs=2, action="append", default=[], metavar=("A", "B"),
+                   help="show the pair A - B (repeatable; default: every pair)")
     a = p.parse_args()
-    lines = table(load(a.folder))
+    order = [x for x in a.order.split(",") if x]
+    lines = table(load(a.folder), order, a.pair)
     if a.splice:
-        splice(a.splice, lines, f"{a.generator} {a.folder}")
+        options = (f" --order {a.order}" if order else "") + "".join(f" --pair {x} {y}" for x, y in a.pair)
+        splice(a.splice, lines, f"{a.generator} {a.folder}{options}")
     else:
         print("\n".join(lines))
 

@@ -163,3 +163,18 @@ def test_bench_table_is_bench_json_in_markdown(bench_dir, tmp_path):
     assert bench["suite"]["hash"] in text
     missing = subprocess.run([sys.executable, script, str(tmp_path)], capture_output=True, text=True)
     assert missing.returncode == 2 and "bench.json" in missing.stderr
+    # --order and --pair: the pair shown the other way round is the same comparison negated
+    a, b = list(bench["controllers"])[:2]
+    pair = bench["pairs"][0]
+    assert (pair["a"], pair["b"]) == (a, b)
+    shown = subprocess.run([sys.executable, script, str(bench_dir), "--order", b, "--pair", b, a],
+                           capture_output=True, text=True)
+    assert shown.returncode == 0, shown.stderr
+    rows = [line for line in shown.stdout.splitlines() if line.startswith("| ")]
+    assert rows[1].startswith(f"| {b} |") and rows[2].startswith(f"| {a} |"), rows
+    d = pair["difference"]
+    assert f"| {b} − {a} | {-d['mean']:+.3f} [{-d['ci95'][1]:+.3f}, {-d['ci95'][0]:+.3f}]" in shown.stdout
+    assert f"| {a} − {b} |" not in shown.stdout
+    wrong = subprocess.run([sys.executable, script, str(bench_dir), "--pair", a, "telepathy"],
+                           capture_output=True, text=True)
+    assert wrong.returncode == 2 and "no such pair" in wrong.stderr
