@@ -2,6 +2,7 @@
 OpenCV), from Python. See docs/api.md.
 
     vsgrasp.Env(scenario, seed=..., **overrides)   Gymnasium-style stepping: camera image, corners, joints
+    vsgrasp.VectorEnv(scenario, num_envs=N, ...)   N Envs in worker processes, stepped as one batch
     vsgrasp.run(scenario, controller=..., ...)     a batch with your servo law or controller, the same run
                                                    folder as `vsgrasp run`; a RunResult
     vsgrasp.train(scenario, rule=..., ...)         a FIRL training, as `vsgrasp train`; a TrainResult
@@ -17,6 +18,7 @@ from .controllers import Controller, ControllerError, ServoLaw
 from .env import Env
 from .reports import report
 from .results import load_results, load_summary, load_trajectory
+from .vector_env import VectorEnv
 from . import spaces
 
 __version__ = _vsgrasp.__version__
@@ -28,6 +30,6 @@ def version() -> str:
     return _vsgrasp.version_line()
 
 
-__all__ = ["Env", "run", "train", "bench", "report", "RunResult", "TrainResult", "BenchResult", "load_results",
-           "load_summary", "load_trajectory", "ServoLaw", "Controller", "ControllerError", "spaces", "version",
-           "__version__"]
+__all__ = ["Env", "VectorEnv", "run", "train", "bench", "report", "RunResult", "TrainResult", "BenchResult",
+           "load_results", "load_summary", "load_trajectory", "ServoLaw", "Controller", "ControllerError", "spaces",
+           "version", "__version__"]
