@@ -138,6 +138,7 @@ def test_next_step_autoreset(paper, leftovers):
         kept_time = obs["time_s"]
         later, *_ = envs.step(zeros)
         assert np.shares_memory(later["image"], obs["image"]) and kept_time[k] > 0.0
+    assert int(obs["image"].sum()) > 0 and kept_time[k] > 0.0  # a view kept stays readable after close()
     with vsgrasp.Env(paper, **SHORT) as env:  # the reset observation is Env's next episode
         env.reset(seed=5 + k)
         expected, info = env.reset()

@@ -4,6 +4,7 @@ API (num_envs, single_/observation_space, single_/action_space, reset, step, clo
 
 from __future__ import annotations
 
+import mmap
 import multiprocessing
 import multiprocessing.connection
 import os
@@ -12,7 +13,7 @@ import time
 import traceback
 import weakref
 from multiprocessing.shared_memory import SharedMemory
-from typing import Any, Iterable, Optional, Sequence, Tuple, Union
+from typing import Any, Optional, Sequence, Tuple, Union
 
 import numpy as np
 
@@ -25,15 +26,13 @@ Seed = Union[int, Sequence[Optional[int]], None]
 CLOSE_WAIT_S = 5.0  # how long close() waits for a worker to leave before it kills it
 
 
-class _Block(SharedMemory):
-    """A shared-memory block whose mapping may outlive close(): while arrays that copy=False handed out
-    still view it, the mapping goes with the last of them (SharedMemory.__del__ would report it)."""
-
-    def close(self) -> None:
-        try:
-            super().close()
-        except BufferError:
-            pass
+def _mapping(block: SharedMemory) -> mmap.mmap:
+    """The parent's own mapping of a block, for its numpy arrays. numpy keeps the mmap as the arrays' base but
+    no buffer export, so SharedMemory.close() would unmap its mapping under live arrays; this one is
+    unmapped only when the last array viewing it is gone (copy=False observations stay readable after
+    close()). POSIX shared memory is /dev/shm/<name> on Linux."""
+    with open(os.path.join("/dev/shm", block.name), "r+b") as f:
+        return mmap.mmap(f.fileno(), block.size)
 
 
 def _worker(index: int, conn: multiprocessing.connection.Connection, scenario: Any,
@@ -109,10 +108,7 @@ def _worker(index: int, conn: multiprocessing.connection.Connection, scenario: A
         slots = {}
         env.close()
         for block in blocks:
-            try:
-                block.close()
-            except BufferError:
-                pass
+            block.close()
 
 
 def _nbytes(space: Box) -> int:
@@ -154,11 +150,14 @@ class _Workers:
     the VectorEnv)."""
 
     def __init__(self) -> None:
+        self.owner = os.getpid()  # a forked copy of the parent (vsgrasp.run's jobs) leaves the workers alone
         self.processes: list[Any] = []
         self.pipes: list[multiprocessing.connection.Connection] = []
-        self.blocks: list[_Block] = []
+        self.blocks: list[SharedMemory] = []  # the parent's handles, kept to unlink the blocks
 
     def free(self) -> None:
+        if os.getpid() != self.owner:
+            return
         for process, pipe in zip(self.processes, self.pipes):
             if process.is_alive():
                 try:
@@ -177,7 +176,6 @@ class _Workers:
         for process in self.processes:
             process.close()
         for block in self.blocks:
-            block.close()
             try:
                 block.unlink()
             except FileNotFoundError:
@@ -214,7 +212,8 @@ class VectorEnv:
 
     Observations: one shared-memory block per key, (N, *shape); each worker writes its row in place. With
     copy=True, reset() and step() return copies; with copy=False they return read-only views of the blocks
-    that the next reset() or step() overwrites (copy what you keep).
+    that the next reset() or step() overwrites (copy what you keep; a view kept stays readable after
+    close()).
 
     infos (Gymnasium's vector style): key -> an array of N values (numbers in a numeric array, arrays stacked
     with a leading N, anything else in an object array; nested dicts such as ground_truth and result
@@ -258,11 +257,16 @@ class VectorEnv:
             parent, child = context.Pipe()
             process = context.Process(target=_worker, args=(index, child, scenario, env_kwargs),
                                       name=f"vsgrasp.VectorEnv worker {index}", daemon=True)
-            process.start()
-            child.close()
+            try:
+                process.start()  # pickles the arguments: an unpicklable keyword fails here
+            except BaseException:
+                parent.close()
+                raise
+            finally:
+                child.close()
             w.processes.append(process)
             w.pipes.append(parent)
-        ready = self._collect(range(self.num_envs))
+        ready = self._exchange(None)
         first_obs, first_action, metadata = ready[0][1:]
         signature = [(k, s.shape, s.dtype) for k, s in first_obs.spaces.items()]
         for index, reply in enumerate(ready):
@@ -274,20 +278,20 @@ class VectorEnv:
         self.observation_space = Dict({k: _batched(s, self.num_envs) for k, s in first_obs.spaces.items()})
         self.action_space = _batched(first_action, self.num_envs)
         self.metadata: dict[str, Any] = {"autoreset_mode": "NextStep", "render_fps": metadata.get("render_fps")}
+        self._batch: dict[str, np.ndarray] = {}
         for key, space in first_obs.spaces.items():
-            w.blocks.append(_Block(create=True, size=max(1, self.num_envs * _nbytes(space))))
-        self._batch: dict[str, np.ndarray] = {
-            key: np.ndarray((self.num_envs,) + space.shape, space.dtype, buffer=block.buf)
-            for (key, space), block in zip(first_obs.spaces.items(), w.blocks)}
+            block = SharedMemory(create=True, size=max(1, self.num_envs * _nbytes(space)))
+            w.blocks.append(block)
+            mapping = _mapping(block)
+            block.close()  # its own mapping and descriptor; the name stays until free() unlinks it
+            self._batch[key] = np.ndarray((self.num_envs,) + space.shape, space.dtype, buffer=mapping)
         self._views: dict[str, np.ndarray] = {}
         for key, array in self._batch.items():
             view = array.view()
             view.flags.writeable = False
             self._views[key] = view
         names = [block.name for block in w.blocks]
-        for pipe in w.pipes:
-            pipe.send(("attach", names, self.num_envs))
-        self._collect(range(self.num_envs))
+        self._exchange([("attach", names, self.num_envs)] * self.num_envs)
 
     @property
     def worker_pids(self) -> list[int]:
@@ -312,9 +316,7 @@ class VectorEnv:
         else:
             self._seed = None
         seeds = self._seeds(seed)
-        for pipe, s in zip(self._workers.pipes, seeds):
-            self._send(pipe, ("reset", s, options))
-        replies = self._collect(range(self.num_envs))
+        replies = self._exchange([("reset", s, options) for s in seeds])
         self._started = True
         self._autoreset[:] = False
         return self._observation(), _stack_infos([r[4] for r in replies], self.num_envs)
@@ -332,13 +334,11 @@ class VectorEnv:
             raise ValueError(f"VectorEnv.step: actions of shape {a.shape}; expected {expected} "
                              f"(num_envs = {self.num_envs} rows of the single action space's "
                              f"{self.single_action_space.shape})")
-        for k, pipe in enumerate(self._workers.pipes):
-            self._send(pipe, ("reset", None, None) if self._autoreset[k] else ("step", a[k]))
-        replies = self._collect(range(self.num_envs), stepped=True)
+        replies = self._exchange([("reset", None, None) if self._autoreset[k] else ("step", a[k])
+                                  for k in range(self.num_envs)], stepped=True)
         rewards = np.array([r[1] for r in replies], dtype=np.float64)
         terminations = np.array([r[2] for r in replies], dtype=bool)
         truncations = np.array([r[3] for r in replies], dtype=bool)
-        self._autoreset = terminations | truncations
         return self._observation(), rewards, terminations, truncations, _stack_infos([r[4] for r in replies],
                                                                                        self.num_envs)
 
@@ -375,18 +375,42 @@ class VectorEnv:
             return [None] * self.num_envs
         if isinstance(seed, (int, np.integer)) and not isinstance(seed, bool):
             return [int(seed) + k for k in range(self.num_envs)]
-        if isinstance(seed, bool):
-            raise ValueError(f"VectorEnv.reset: seed = {seed!r}; expected an int, a list of {self.num_envs} or None")
-        seeds = list(seed)
+        try:
+            seeds = list(seed) if not isinstance(seed, (bool, str)) else None
+        except TypeError:
+            seeds = None
+        if seeds is None:
+            raise ValueError(f"VectorEnv.reset: seed = {seed!r}; expected an int, {self.num_envs} seeds or None")
         if len(seeds) != self.num_envs:
             raise ValueError(f"VectorEnv.reset: {len(seeds)} seeds for num_envs = {self.num_envs}")
+        if not all(s is None or (isinstance(s, (int, np.integer)) and not isinstance(s, bool)) for s in seeds):
+            raise ValueError(f"VectorEnv.reset: seeds {seeds!r}: each an int or None")
         return [None if s is None else int(s) for s in seeds]
 
-    def _send(self, pipe: multiprocessing.connection.Connection, message: Any) -> None:
+    def _exchange(self, messages: Optional[list[Any]], stepped: bool = False) -> list[Any]:
+        """Sends worker k messages[k] (None: nothing, only the replies) and returns the replies, in worker
+        order. A worker's error is raised once all have replied, so the pipes stay in step; anything that
+        stops the exchange half-way (a dead worker, Ctrl-C) leaves them out of step: then only close()
+        works."""
         try:
-            pipe.send(message)
-        except OSError:  # the worker is gone; _collect names it
-            pass
+            for pipe, message in zip(self._workers.pipes, messages or []):
+                try:
+                    pipe.send(message)
+                except OSError:  # the worker is gone; _collect names it
+                    pass
+            replies = self._collect()
+        except BaseException as error:
+            if not self._broken:
+                self._broken = f"VectorEnv: {type(error).__name__} while waiting for the workers"
+            raise
+        if stepped:  # the sub-envs that did step: their next step follows the autoreset rule
+            for k, r in enumerate(replies):
+                if r[0] == "ok":
+                    self._autoreset[k] = r[2] or r[3]
+        for k, r in enumerate(replies):
+            if r[0] == "error":
+                raise _remote_error(k, *r[1:])
+        return replies
 
     def _dead(self, index: int) -> str:
         process = self._workers.processes[index]
@@ -403,12 +427,11 @@ class VectorEnv:
             how = f"exited with code {code}"
         return f"VectorEnv: worker {index} (pid {process.pid}) {how}"
 
-    def _collect(self, indices: Iterable[int], stepped: bool = False) -> list[Any]:
-        """Every listed worker's reply, waiting on the pipes and the process sentinels together so that a
-        dead worker raises RuntimeError instead of hanging. A worker's error is raised once all have
-        replied (the pipes stay in step)."""
+    def _collect(self) -> list[Any]:
+        """Every worker's reply, waiting on the pipes and the process sentinels together so that a dead
+        worker raises RuntimeError instead of hanging."""
         w = self._workers
-        pending = {k: w.pipes[k] for k in indices}
+        pending = dict(enumerate(w.pipes))
         replies: dict[int, Any] = {}
         while pending:
             by_pipe = {id(pipe): k for k, pipe in pending.items()}
@@ -425,15 +448,7 @@ class VectorEnv:
                 except (EOFError, OSError):
                     self._broken = self._dead(k)
                     raise RuntimeError(self._broken) from None
-        errors = [(k, r) for k, r in sorted(replies.items()) if r[0] == "error"]
-        if stepped:  # the sub-envs that did step: their next step follows the autoreset rule
-            for k, r in replies.items():
-                if r[0] == "ok":
-                    self._autoreset[k] = r[2] or r[3]
-        if errors:
-            k, (_, kind, message, text) = errors[0]
-            raise _remote_error(k, kind, message, text)
-        return [replies[k] for k in sorted(replies)]
+        return [replies[k] for k in range(len(w.pipes))]
 
     def _observation(self) -> Observation:
         if self.copy:
