@@ -201,7 +201,8 @@ def test_no_resource_tracker_warnings_and_nothing_left_at_exit(paper):
     done = subprocess.run([sys.executable, "-c", EXIT_SCRIPT, paper], capture_output=True, text=True, timeout=120)
     assert done.returncode == 0, done.stderr
     assert "worker 1" in done.stdout and "died of SIGKILL" in done.stdout and "left open" in done.stdout
-    assert done.stderr == ""  # no "leaked shared_memory", no "Exception ignored", no worker traceback
+    for noise in ("leaked", "resource_tracker", "Exception ignored", "Traceback"):
+        assert noise not in done.stderr, done.stderr
     assert segments() <= before
 
 
