@@ -16,9 +16,9 @@ namespace {
 using runs::Env;
 
 std::unique_ptr<Env> make_env(const std::string& scenario, const std::vector<std::string>& sets,
-                              const std::string& urdf, bool camera_image) {
+                              const std::string& urdf, bool camera_image, bool servo_actions) {
   try {
-    return std::make_unique<Env>(runs::EnvConfig{scenario, sets, urdf, camera_image});
+    return std::make_unique<Env>(runs::EnvConfig{scenario, sets, urdf, camera_image, servo_actions});
   } catch (const UserInputError& e) {
     throw py::value_error(e.message());
   }
@@ -60,7 +60,7 @@ py::object result_or_none(const std::optional<runs::EpisodeResult>& r) {
 void bind_env(py::module_& m) {
   py::class_<Env>(m, "EnvCore", "the C++ stepping environment under vsgrasp.Env (use vsgrasp.Env)")
       .def(py::init(&make_env), py::arg("scenario"), py::arg("sets"), py::arg("urdf"),
-           py::arg("camera_image") = true)
+           py::arg("camera_image") = true, py::arg("servo_actions") = false)
       .def(
           "reset", [](Env& e, std::optional<std::uint64_t> seed) { return result_or_none(e.reset(seed)); },
           py::arg("seed") = py::none())
@@ -78,6 +78,19 @@ void bind_env(py::module_& m) {
              }
              return py::make_tuple(s.reward, s.terminated, s.truncated, result_or_none(s.result));
            })
+      .def("step_servo",
+           [](Env& e, const Eigen::VectorXd& qdot) {
+             if (qdot.size() != 5) throw py::value_error("action: 5 joint speeds expected");
+             runs::EnvStep s;
+             try {
+               s = e.step_servo(qdot.head<5>());
+             } catch (const std::invalid_argument& x) {
+               throw py::value_error(x.what());
+             }
+             return py::make_tuple(s.reward, s.terminated, s.truncated, result_or_none(s.result));
+           })
+      .def("servo_input", [](const Env& e) { return servo_frame(e.servo_input(), e.servo_time_s()); })
+      .def_property_readonly("servo_actions", [](const Env& e) { return e.servo_actions(); })
       .def("close", &Env::close)
       .def_property_readonly("closed", &Env::closed)
       .def_property_readonly("camera_image", [](const Env& e) { return e.camera_image(); })

@@ -99,3 +99,62 @@ def test_bad_modes_and_weights_are_refused(paper):
         vsgrasp.Env(paper, reward_mode="dense", reward_weights={"speed": 1.0})
     with pytest.raises(ValueError, match="only with reward_mode 'dense'"):
         vsgrasp.Env(paper, reward_weights={"lift": 1.0})
+
+
+class KeysOfServoFrames(vsgrasp.ServoLaw):
+    """The shipped image-Jacobian step as a ServoLaw, noting the keys of the frames it gets."""
+    name = "keys_of_servo_frames"
+    version = "1"
+    keys = set()
+
+    def command(self, s):
+        KeysOfServoFrames.keys |= set(s)
+        return s["ibvs_qdot_radps"]
+
+
+def test_servo_actions_of_ibvs_itself_give_the_ibvs_episode(paper, tmp_path):
+    with vsgrasp.Env(paper, action_mode="servo", obs_mode="corners") as env:
+        obs, info = env.reset(seed=11)
+        assert info["action_mode"] == "servo" and env.action_space.shape == (5,)
+        steps = 0
+        while True:
+            assert env.observation_space.contains(obs)
+            obs, reward, terminated, truncated, info = env.step(obs["ibvs_qdot_radps"])
+            steps += 1
+            if terminated or truncated:
+                break
+    ran = vsgrasp.run(paper, KeysOfServoFrames(), episodes=1, seed=11, out=tmp_path / "run", quiet=True)
+    episode = vsgrasp.load_results(tmp_path / "run")[0]
+    assert info["outcome"] == episode["outcome"] == "success" and reward == 1.0 and ran.successes == 1
+    for key in ("sim_time_s", "time_to_grasp_s", "max_slip_m", "camera_frames", "median_tracking_err_px",
+                "frames_per_stage"):
+        assert info["result"][key] == episode[key], key
+    assert steps == episode["servo_frames"]
+    assert set(obs) == KeysOfServoFrames.keys, "the observation is what a ServoLaw gets"
+    assert steps > 20
+
+
+def test_servo_actions_stay_in_their_spaces_under_random_actions(paper):
+    with vsgrasp.Env(paper, action_mode="servo", obs_mode="rgb") as env:
+        env.action_space.seed(4)
+        obs, _ = env.reset(seed=4)
+        for i in range(200):
+            assert env.observation_space.contains(obs), (i, [k for k, v in obs.items()
+                                                             if not env.observation_space[k].contains(v)])
+            obs, _, terminated, truncated, _ = env.step(env.action_space.sample())
+            if terminated or truncated:
+                obs, _ = env.reset()
+        assert obs["image"].shape == env.observation_space["image"].shape
+
+
+def test_servo_mode_refuses_what_it_cannot_do(paper):
+    with pytest.raises(ValueError, match="action_mode 'servo' servoes on the camera"):
+        vsgrasp.Env(paper, action_mode="servo", obs_mode="state")
+    with pytest.raises(ValueError, match="action_mode 'joints'"):
+        vsgrasp.Env(paper, action_mode="joints")
+    with vsgrasp.Env(paper, action_mode="servo") as env:
+        env.reset(seed=1)
+        with pytest.raises(ValueError, match="expected 5 real numbers"):
+            env.step(np.zeros(6))
+        with pytest.raises(ValueError, match="joint1"):
+            env.step(np.array([50.0, 0, 0, 0, 0]))

@@ -17,6 +17,7 @@ JOINTS = ("joint1_waist", "joint2_shoulder", "joint3_elbow", "joint4_wrist_pitch
 OBS_MODES = ("rgb", "corners", "state")
 PRIVILEGED_OBS_MODES = ("state",)  # observations of the simulator's truth: never a perception result
 REWARD_MODES = ("sparse", "dense")
+ACTION_MODES = ("full", "servo")
 
 
 Observation = dict[str, Any]
@@ -28,11 +29,21 @@ def _override(key: str, value: Any) -> str:
     return f"{key}={value if isinstance(value, str) else json.dumps(value)}"
 
 
+def servo_spaces(core: Any, q_rad: Box) -> dict[str, Box]:
+    """The spaces of a servo frame (what a ServoLaw's command(s) gets; docs/api.md lists the keys)."""
+    free = lambda *shape: Box(-np.inf, np.inf, shape, np.float64)  # noqa: E731
+    return {"t_s": Box(0.0, core.timeout_s + core.frame_period_s, (), np.float64), "features_px": free(4, 2),
+            "reference_px": free(4, 2), "feature_velocity_pxps": free(4, 2),
+            "reference_velocity_pxps": free(4, 2), "used": Box(False, True, (4,), np.bool_),
+            "corner_depth_m": free(4), "err_px": Box(0.0, np.inf, (), np.float64), "q_rad": q_rad,
+            "camera_jacobian": free(6, 5), "image_jacobian_px": free(8, 5), "ibvs_qdot_radps": free(5)}
+
+
 class Env:
     """The arm, camera, perception and judge of a scenario, stepped by the caller.
 
     Env(scenario=None, seed=None, render_mode=None, urdf=None, obs_mode="rgb", reward_mode="sparse",
-    reward_weights=None, **overrides): scenario is a YAML file
+    reward_weights=None, action_mode="full", **overrides): scenario is a YAML file
     (None: the built-in set-up); overrides are scenario keys, dotted keys through ** or with "__" for the
     dots: Env("paper.yaml", **{"motion.speed_mps": 0.02}) or Env("paper.yaml", motion__speed_mps=0.02).
     reset(seed=S) starts episode 0 of base seed S, each reset() without a seed the next episode: episode k
@@ -48,8 +59,12 @@ class Env:
       cube_position_m (3,), cube_quaternion_wxyz (4,), cube_velocity_mps (3,), true_corners_px (4, 2) (-1
       where outside the image), true_corners_visible (4,) int8, q_rad, qdot_radps, time_s. A result of a
       policy trained on it is not a perception result; info["privileged"] says so on every step.
-    action: an array of 6, five joint speed targets [rad/s] within Table 1 and the gripper (0 open, >= 0.5
-    closes, for good). reward, by reward_mode: "sparse" (the default) 1 on the step whose judge declares
+    action, by action_mode: "full" (the default) an array of 6, five joint speed targets [rad/s] within
+    Table 1 and the gripper (0 open, >= 0.5 closes, for good); "servo": ibvs's grasp stage runs search,
+    approach, descent, close and lift, a step is one frame on which it servoes, the action is the servo
+    law's five joint speeds and the observation the servo frame a ServoLaw's command(s) gets (with "image"
+    under obs_mode "rgb"), so a policy trained so runs unchanged as a ServoLaw in vsgrasp.run. reward, by
+    reward_mode: "sparse" (the default) 1 on the step whose judge declares
     success, else 0; "dense" the weighted sum of the terms of vsgrasp.rewards (image error, hand-to-cube
     distance, grasp, lift, success; reward_weights={"lift": 5.0, ...} changes weights), each term in
     info["reward_terms"]. terminated: the episode ended with an outcome other than timeout; truncated: the
@@ -63,7 +78,8 @@ class Env:
     def __init__(self, scenario: Union[str, "os.PathLike[str]", None] = None, seed: Optional[int] = None,
                  render_mode: Optional[str] = None, urdf: Union[str, "os.PathLike[str]", None] = None,
                  obs_mode: str = "rgb", reward_mode: str = "sparse",
-                 reward_weights: Optional[dict[str, float]] = None, **overrides: Any) -> None:
+                 reward_weights: Optional[dict[str, float]] = None, action_mode: str = "full",
+                 **overrides: Any) -> None:
         if render_mode not in (None, "rgb_array"):
             raise ValueError(f"render_mode {render_mode!r}: one of None, 'rgb_array'")
         if obs_mode not in OBS_MODES:
@@ -74,12 +90,17 @@ class Env:
             raise ValueError("render_mode 'rgb_array' needs the camera: obs_mode 'rgb' or 'corners'")
         if reward_weights is not None and reward_mode != "dense":
             raise ValueError("reward_weights: only with reward_mode 'dense'")
-        self.obs_mode, self.reward_mode = obs_mode, reward_mode
+        if action_mode not in ACTION_MODES:
+            raise ValueError(f"action_mode {action_mode!r}: one of {', '.join(map(repr, ACTION_MODES))}")
+        if action_mode == "servo" and obs_mode == "state":
+            raise ValueError("action_mode 'servo' servoes on the camera: obs_mode 'rgb' or 'corners'")
+        self.obs_mode, self.reward_mode, self.action_mode = obs_mode, reward_mode, action_mode
         self.privileged = obs_mode in PRIVILEGED_OBS_MODES
         self.reward_weights = DenseRewardWeights.from_mapping(reward_weights)
         sets = [_override(k, v) for k, v in overrides.items()]
         self._core = _vsgrasp.EnvCore("" if scenario is None else os.fspath(scenario), sets,
-                                      os.fspath(urdf) if urdf else "", obs_mode != "state")
+                                      os.fspath(urdf) if urdf else "", obs_mode != "state",
+                                      action_mode == "servo")
         self.render_mode = render_mode
         self._seed = seed
         self.metadata = dict(self.metadata, render_fps=round(1.0 / self._core.frame_period_s))
@@ -96,7 +117,10 @@ class Env:
             "time_s": Box(0.0, c.timeout_s + c.frame_period_s, (), np.float64),
         }
         camera = {"image": Box(0, 255, (h, w, 3), np.uint8)} if obs_mode == "rgb" else {}
-        if obs_mode == "state":
+        if action_mode == "servo":
+            spaces = dict(camera, **servo_spaces(c, joints["q_rad"]))
+            joints = {}
+        elif obs_mode == "state":
             spaces = {"cube_position_m": Box(-np.inf, np.inf, (3,), np.float64),
                       "cube_quaternion_wxyz": Box(-1.0, 1.0, (4,), np.float64),
                       "cube_velocity_mps": Box(-np.inf, np.inf, (3,), np.float64),
@@ -105,8 +129,11 @@ class Env:
             spaces = dict(camera, corners_px=corners, corners_visible=Box(0, 1, (4,), np.int8),
                           face_found=Box(0, 1, (), np.int8))
         self.observation_space = Dict(dict(spaces, **joints))
-        self.action_space = Box(np.append(-c.max_speed_radps, 0.0), np.append(c.max_speed_radps, 1.0), (6,),
-                                np.float64)
+        if action_mode == "servo":
+            self.action_space = Box(-c.max_speed_radps, c.max_speed_radps, (5,), np.float64)
+        else:
+            self.action_space = Box(np.append(-c.max_speed_radps, 0.0), np.append(c.max_speed_radps, 1.0),
+                                    (6,), np.float64)
         self._ended = False
         self._start_cube_z_m = 0.0
         self._np_random: Optional[np.random.Generator] = None
@@ -144,13 +171,21 @@ class Env:
         if self._ended:
             raise RuntimeError("Env.step: the episode has ended; call reset()")
         a = np.asarray(action)
+        if self.action_mode == "servo":
+            if a.dtype.kind not in "fiu" or a.shape != (5,):
+                raise ValueError(f"action: shape {a.shape} dtype {a.dtype}; expected 5 real numbers (the servo "
+                                 "law's joint speeds in rad/s)")
+            return self._stepped(*self._core.step_servo(a.astype(np.float64)))
         if a.dtype.kind not in "fiu" or a.shape != (6,):
             raise ValueError(f"action: shape {a.shape} dtype {a.dtype}; expected 6 real numbers (5 joint "
                              "speeds in rad/s, the gripper in [0, 1])")
         a = a.astype(np.float64)
         if not (0.0 <= a[5] <= 1.0):
             raise ValueError(f"action[5] (gripper) = {a[5]}: allowed [0, 1], >= 0.5 closes")
-        reward, terminated, truncated, result = self._core.step(a[:5], bool(a[5] >= 0.5))
+        return self._stepped(*self._core.step(a[:5], bool(a[5] >= 0.5)))
+
+    def _stepped(self, reward: float, terminated: bool, truncated: bool, result: Optional[dict[str, Any]]
+                 ) -> Tuple[Observation, float, bool, bool, Info]:
         self._ended = result is not None
         observation = self._observation()
         terms = None
@@ -184,6 +219,9 @@ class Env:
         self.close()
 
     def _observation(self) -> Observation:
+        if self.action_mode == "servo":
+            camera = {"image": self._core.image()} if self.obs_mode == "rgb" else {}
+            return dict(camera, **self._core.servo_input())
         o = self._core.observation()
         joints = {"q_rad": o["q_rad"], "qdot_radps": o["qdot_radps"], "time_s": np.float64(o["time_s"])}
         if self.obs_mode == "state":
@@ -208,14 +246,16 @@ class Env:
         truth = self._core.truth()
         if self.obs_mode == "state":
             px, visible = observation["true_corners_px"], observation["true_corners_visible"]
-        else:
-            px, visible = observation["corners_px"], observation["corners_visible"]
+        else:  # the camera frame's detected corners (also in the servo mode, whose observation is the servo's)
+            o = self._core.observation()
+            px, visible = o["corners_px"], o["corners_visible"]
         return dense_terms(truth, px, visible, self._core.width, self._core.height, self._start_cube_z_m,
                            self._core.lift_m, success)
 
     def _info(self, result: Optional[dict[str, Any]], reward_terms: Optional[dict[str, float]]) -> Info:
         o = self._core.observation()
-        info = {"obs_mode": self.obs_mode, "privileged": self.privileged, "phase": self._core.phase(),
+        info = {"obs_mode": self.obs_mode, "action_mode": self.action_mode, "privileged": self.privileged,
+                "phase": self._core.phase(),
                 "face_status": o["face_status"], "episode": self._core.episode, "seed": self._core.base_seed,
                 "ground_truth": self._core.truth()}
         if reward_terms is not None:

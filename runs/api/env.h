@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "control/ibvs_controller.h"
 #include "runs/api/action_controller.h"
 #include "runs/episode/episode_result.h"
 #include "runs/episode/episode_truth.h"
@@ -24,6 +25,9 @@ class Renderer;
 
 namespace vsgrasp::runs {
 
+class Episode;
+class ServoStepper;
+
 struct EnvConfig {
   std::string scenario_file;      // "" = the built-in set-up
   std::vector<std::string> sets;  // KEY=VALUE scenario overrides, as --set
@@ -31,6 +35,9 @@ struct EnvConfig {
   /// false: no EGL context, no render and no perception: only the joint readings and the ground truth
   /// (the privileged state observation); image_rgb() is then refused and face_status() "not_rendered".
   bool camera_image = true;
+  /// true: the servo action mode (runs/api/servo_stepper.h): ibvs's grasp stage runs every phase, and a
+  /// step (step_servo) gives the five joint speeds of one frame on which it servoes. Needs camera_image.
+  bool servo_actions = false;
 };
 
 /// What one step gives beside the observation.
@@ -54,8 +61,15 @@ class Env {
   /// base seed (1 before any). Returns the result when the episode ended before its first camera frame.
   std::optional<EpisodeResult> reset(std::optional<std::uint64_t> seed = std::nullopt);
   /// Throws std::invalid_argument naming the joint and the range for an action beyond Table 1 (the
-  /// episode goes on), std::logic_error without a running episode.
+  /// episode goes on), std::logic_error without a running episode or in the servo action mode.
   EnvStep step(const Action& action);
+  /// The servo action mode's step: the servo law's joint speeds for the current servo frame; runs to the
+  /// next servo frame (the stage's other phases in between) or the episode's end. Throws as step().
+  EnvStep step_servo(const control::Vector5d& qdot_radps);
+  /// The current servo frame's figures (what a ServoLaw's command() gets) and time; servo mode only.
+  const control::IbvsOutput& servo_input() const;
+  double servo_time_s() const;
+  bool servo_actions() const { return servo_actions_; }
   /// Frees the episode and the EGL context; afterwards only close() and closed() may be called.
   void close();
   bool closed() const { return closed_; }
@@ -79,7 +93,7 @@ class Env {
   std::uint64_t base_seed() const { return base_seed_; }
   /// The image buffers of frame() stay valid (and unchanged) for as long as a copy of this pointer
   /// lives, also after reset() and close(); step() overwrites them in place.
-  std::shared_ptr<const void> frame_owner() const { return session_; }
+  std::shared_ptr<const void> frame_owner() const;
 
   const Scenario& scenario() const { return scenario_; }
   const control::ArmKinematics& arm() const { return arm_; }
@@ -87,16 +101,19 @@ class Env {
 
  private:
   struct Session;
-  const Session& session() const;
+  const Episode& current() const;
+  void check_step(const char* what) const;
 
   Scenario scenario_;
   RunOptions options_;
   std::string urdf_path_;
   control::ArmKinematics arm_;
   bool camera_image_ = true;
-  std::unique_ptr<render::Renderer> renderer_;  // null without camera_image
+  bool servo_actions_ = false;
+  std::unique_ptr<render::Renderer> renderer_;  // the full action mode's; null without camera_image
+  std::unique_ptr<ServoStepper> stepper_;       // the servo action mode's episodes (their own renderer)
   std::shared_ptr<Session> session_;
-  bool closed_ = false;
+  bool started_ = false, ended_ = false, closed_ = false;
   std::uint64_t base_seed_ = 1;
   int episode_ = -1;
 };

@@ -236,7 +236,7 @@ class EpisodeLoop {
     const ControllerContext context{
         scenario, options, arm_, camera_.intrinsics(), seed, resources.controller_batch};
     if (resources.controller_override) {
-      closed_loop_ = resources.controller_override();
+      closed_loop_ = resources.controller_override(context);
     } else if (kind.make_ground_truth) {
       ground_truth_ = kind.make_ground_truth(context);
     } else {

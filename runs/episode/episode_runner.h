@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "runs/controllers/controller_registry.h"
 #include "runs/controllers/episode_controller.h"
 #include "runs/episode/camera_rig.h"
 #include "runs/episode/episode_result.h"
@@ -29,8 +30,9 @@ struct EpisodeResources {
   /// What the controller kind's prepare_batch() made for the run (firl: the weights its episodes start
   /// from; train: the learner that persists across episodes); empty for kinds without one.
   std::any controller_batch;
-  /// Tests only: builds the closed-loop controller instead of the factory (e.g. a fake that misbehaves).
-  std::function<std::unique_ptr<EpisodeController>()> controller_override;
+  /// Builds the closed-loop controller instead of the factory: the stepping environment's (whose caller
+  /// acts), or a test's fake that misbehaves.
+  std::function<std::unique_ptr<EpisodeController>(const ControllerContext&)> controller_override;
 };
 
 class EpisodeLoop;

@@ -55,7 +55,9 @@ EpisodeResult run_towards_box(double final_height_m) {
   EpisodeResources res;
   res.renderer = renderer.get();
   const double yaw = box.yaw_rad + std::numbers::pi / 4;  // fingers over the box's corners
-  res.controller_override = [=] { return std::make_unique<IntoTheBox>(top, final_height_m, yaw); };
+  res.controller_override = [=](const ControllerContext&) {
+    return std::make_unique<IntoTheBox>(top, final_height_m, yaw);
+  };
   RunOptions options;
   options.controller = "ibvs";
   options.write_trajectory = false;

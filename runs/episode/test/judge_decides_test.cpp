@@ -33,7 +33,9 @@ class FakeController : public EpisodeController {
 EpisodeResult run_with(std::unique_ptr<render::Renderer>& renderer, GraspPhase first, int frames) {
   EpisodeResources res;
   res.renderer = renderer.get();
-  res.controller_override = [=] { return std::make_unique<FakeController>(first, frames); };
+  res.controller_override = [=](const ControllerContext&) {
+    return std::make_unique<FakeController>(first, frames);
+  };
   RunOptions options;
   options.controller = "ibvs";
   options.write_trajectory = false;
