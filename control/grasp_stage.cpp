@@ -163,9 +163,13 @@ Eigen::Vector2d GraspStage::intercept_aim(const CameraTick& tick, const Eigen::V
 }
 
 ServoCommand GraspStage::servo_command(const GraspStageOutput& out, double t) {
-  if (servo_law_) return servo_law_->command(out.ibvs, t);
   ServoCommand c;
-  c.qdot_radps = out.ibvs.qdot_radps;
+  if (servo_law_) {
+    c = servo_law_->command(out.ibvs, t);
+  } else {
+    c.qdot_radps = out.ibvs.qdot_radps;
+  }
+  if (servo_observer_) servo_observer_(out.ibvs, t, c);
   return c;
 }
 

@@ -161,6 +161,8 @@ class GraspStage {
 
   /// Replaces the IBVS command in track and visual descent by `law` (not owned; nullptr: IBVS).
   void set_servo_law(ServoLaw* law) { servo_law_ = law; }
+  /// Called on every servo frame with its figures and command (empty: none).
+  void set_servo_observer(ServoObserver observer) { servo_observer_ = std::move(observer); }
 
   /// One camera frame (perception output + joint readings only).
   GraspStageOutput update(const ControllerInput& input);
@@ -221,6 +223,7 @@ class GraspStage {
   ServoCommand servo_command(const GraspStageOutput& out, double t);
 
   ServoLaw* servo_law_ = nullptr;
+  ServoObserver servo_observer_;
   ArmKinematics arm_;
   TopDownIk ik_;
   PinholeIntrinsics k_;

@@ -4,6 +4,7 @@
 // ServoLaw reads that IbvsOutput (perception-derived only) and returns the joint-speed command.
 #pragma once
 
+#include <functional>
 #include <string>
 
 #include "control/arm_types.h"
@@ -21,6 +22,9 @@ struct ServoCommand {
   Vector5d qdot_radps = Vector5d::Zero();
   std::string reason;
 };
+
+/// Sees every servo frame's figures and the command chosen on it (the law's or IBVS's): `vsgrasp record`.
+using ServoObserver = std::function<void(const IbvsOutput& ibvs, double t_s, const ServoCommand& command)>;
 
 class ServoLaw {
  public:

@@ -15,6 +15,7 @@ packages=(
   python3 python3-dev pybind11-dev python3-numpy python3-pytest mypy  # the Python module, its tests and type check
   ffmpeg  # `vsgrasp run --video` (libx264) and ffprobe for its tests
   python3-jinja2 libjs-vega  # `vsgrasp report` (the page and its charts)
+  python3-h5py  # `vsgrasp record` (demonstrations in HDF5)
   chromium chromium-driver python3-selenium  # the report's test in a headless browser
 )
 bash scripts/install_missing.sh "${packages[@]}"

@@ -8,6 +8,7 @@
 #include "common/user_input_error.h"
 #include "python/bindings/convert.h"
 #include "runs/api/env.h"
+#include "runs/scenario/scenario_yaml.h"
 #include "sim/world_config.h"
 
 namespace vsgrasp::python {
@@ -62,8 +63,15 @@ void bind_env(py::module_& m) {
       .def(py::init(&make_env), py::arg("scenario"), py::arg("sets"), py::arg("urdf"),
            py::arg("camera_image") = true, py::arg("servo_actions") = false)
       .def(
-          "reset", [](Env& e, std::optional<std::uint64_t> seed) { return result_or_none(e.reset(seed)); },
-          py::arg("seed") = py::none())
+          "reset",
+          [](Env& e, std::optional<std::uint64_t> seed, int episode) {
+            try {
+              return result_or_none(e.reset(seed, episode));
+            } catch (const std::invalid_argument& x) {
+              throw py::value_error(x.what());
+            }
+          },
+          py::arg("seed") = py::none(), py::arg("episode") = 0)
       .def("step",
            [](Env& e, const Eigen::VectorXd& qdot, bool close) {
              if (qdot.size() != 5) throw py::value_error("action: 5 joint speeds expected");
@@ -110,6 +118,7 @@ void bind_env(py::module_& m) {
       .def_property_readonly("height", &Env::image_height)
       .def_property_readonly("frame_period_s", &Env::frame_period_s)
       .def_property_readonly("timeout_s", [](const Env& e) { return e.scenario().episode_timeout_s; })
+      .def_property_readonly("scenario_hash", [](const Env& e) { return runs::scenario_hash(e.scenario()); })
       .def_property_readonly("lift_m", [](const Env& e) { return e.scenario().grasp.lift_m; })
       .def_property_readonly("scenario_name", [](const Env& e) { return e.scenario().name; })
       .def_property_readonly("max_speed_radps",

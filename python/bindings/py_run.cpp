@@ -60,6 +60,7 @@ const Setters<runs::RunRequest>& run_setters() {
       option("rule", &runs::RunOptions::rule),
       option("weights", &runs::RunOptions::weights),
       option("freeze", &runs::RunOptions::freeze),
+      option("record_servo", &runs::RunOptions::record_servo),
   };
   return setters;
 }

@@ -9,6 +9,8 @@ OpenCV), from Python. See docs/api.md.
                                                    folder as `vsgrasp run`; a RunResult
     vsgrasp.train(scenario, rule=..., ...)         a FIRL training, as `vsgrasp train`; a TrainResult
     vsgrasp.bench(suite, controllers, ...)         a benchmark suite, as `vsgrasp bench`; a BenchResult
+    vsgrasp.record(scenario, controller, out=...)  demonstrations into out/demos.hdf5 (robomimic's layout);
+                                                   vsgrasp.load_demos, vsgrasp.replay_demo read and replay them
     vsgrasp.load_results(folder)                   a run folder's episodes
     vsgrasp.report(folder)                         a bench folder's report.html, as `vsgrasp report`
     vsgrasp.ServoLaw, vsgrasp.Controller           the two controller interfaces
@@ -17,6 +19,7 @@ OpenCV), from Python. See docs/api.md.
 from . import _vsgrasp
 from .batches import BenchResult, RunResult, TrainResult, bench, run, train
 from .controllers import Controller, ControllerError, ServoLaw
+from .demos import Demo, Demos, load_demos, record, replay_demo
 from .env import Env
 from .rewards import DenseRewardWeights
 from .reports import report
@@ -33,6 +36,6 @@ def version() -> str:
     return _vsgrasp.version_line()
 
 
-__all__ = ["Env", "VectorEnv", "DenseRewardWeights", "run", "train", "bench", "report", "RunResult", "TrainResult",
+__all__ = ["Env", "VectorEnv", "DenseRewardWeights", "record", "load_demos", "replay_demo", "Demo", "Demos", "run", "train", "bench", "report", "RunResult", "TrainResult",
            "BenchResult", "load_results", "load_summary", "load_trajectory", "ServoLaw", "Controller",
            "ControllerError", "spaces", "version", "__version__"]

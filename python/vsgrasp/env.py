@@ -149,15 +149,20 @@ class Env:
     def reset(self, seed: Optional[int] = None, options: Optional[dict[str, Any]] = None
               ) -> Tuple[Observation, Info]:
         """Starts an episode; returns (observation, info). With seed=S: episode 0 of base seed S (and the
-        spaces and np_random seeded with S); without: the next episode of the current base seed. options
-        is accepted for Gymnasium's signature and unused."""
+        spaces and np_random seeded with S), options={"episode": K} episode K of it (a recorded demo's, to
+        replay it); without: the next episode of the current base seed."""
         seed = self._seed if seed is None else seed
         self._seed = None  # the constructor's seed applies to the first reset only
         if seed is not None:
             self.action_space.seed(seed)
             self.observation_space.seed(seed)
             self._np_random = np.random.default_rng(seed)
-        result = self._core.reset(seed)
+        episode = (options or {}).get("episode", 0)
+        if episode and seed is None:
+            raise ValueError("reset(options={'episode': K}) needs seed=S: episode K of base seed S")
+        if not isinstance(episode, int) or isinstance(episode, bool) or episode < 0:
+            raise ValueError(f"reset: options['episode'] = {episode!r}: a whole number >= 0")
+        result = self._core.reset(seed, episode)
         self._ended = result is not None
         self._start_cube_z_m = float(self._core.truth()["cube_position_m"][2])
         return self._observation(), self._info(result, None)
@@ -197,6 +202,11 @@ class Env:
     def render(self) -> Optional[np.ndarray]:
         """The current eye-in-hand frame, (H, W, 3) uint8 (render_mode 'rgb_array'); None otherwise."""
         return self._core.image() if self.render_mode == "rgb_array" else None
+
+    @property
+    def scenario_hash(self) -> str:
+        """The resolved scenario's hash (a run folder's identity.scenario_hash for the same scenario)."""
+        return self._core.scenario_hash
 
     @property
     def lift_m(self) -> float:

@@ -59,11 +59,12 @@ Env::Env(const EnvConfig& config)
 
 Env::~Env() = default;
 
-std::optional<EpisodeResult> Env::reset(std::optional<std::uint64_t> seed) {
+std::optional<EpisodeResult> Env::reset(std::optional<std::uint64_t> seed, int episode) {
   if (closed()) throw std::logic_error("Env.reset: the environment is closed");
+  if (episode < 0) throw std::invalid_argument("Env.reset: episode " + std::to_string(episode) + " < 0");
   if (seed) {
     base_seed_ = *seed;
-    episode_ = 0;
+    episode_ = episode;
   } else {
     ++episode_;
   }

@@ -57,9 +57,10 @@ class Env {
   Env(const Env&) = delete;
   Env& operator=(const Env&) = delete;
 
-  /// Starts an episode: with a seed, episode 0 of that base seed; without, the next episode of the last
-  /// base seed (1 before any). Returns the result when the episode ended before its first camera frame.
-  std::optional<EpisodeResult> reset(std::optional<std::uint64_t> seed = std::nullopt);
+  /// Starts an episode: with a seed, episode `episode` (default 0) of that base seed; without, the next
+  /// episode of the last base seed (1 before any). Returns the result when the episode ended before its
+  /// first camera frame (servo mode: before its first servo frame).
+  std::optional<EpisodeResult> reset(std::optional<std::uint64_t> seed = std::nullopt, int episode = 0);
   /// Throws std::invalid_argument naming the joint and the range for an action beyond Table 1 (the
   /// episode goes on), std::logic_error without a running episode or in the servo action mode.
   EnvStep step(const Action& action);

@@ -63,6 +63,7 @@ void register_servo_law(const ControllerInfo& info, ServoLawFactory make) {
     return std::make_unique<ServoLawController>(c, make(c));
   };
   k.add_summary = add_servo_summary;
+  k.servo_stage = true;
   register_controller_kind(std::move(k));
 }
 

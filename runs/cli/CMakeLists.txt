@@ -2,7 +2,7 @@
 # runs/study and prints. The top room: nothing but main.cpp and the command-line tests include it.
 vsgrasp_room(cli
   SOURCES bench_command.cpp cli_main.cpp config_command.cpp critic_command.cpp fig6_command.cpp fig6_episode_command.cpp
-          merge_command.cpp report_command.cpp run_command.cpp sweep_command.cpp train_command.cpp
+          merge_command.cpp python_script.cpp record_command.cpp report_command.cpp run_command.cpp sweep_command.cpp train_command.cpp
   ROOMS api bench study batch episode controllers report scenario
   LIBS CLI11::CLI11)
 add_executable(vsgrasp_program main.cpp)

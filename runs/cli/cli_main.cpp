@@ -16,6 +16,7 @@
 #include "runs/cli/fig6_command.h"
 #include "runs/cli/fig6_episode_command.h"
 #include "runs/cli/merge_command.h"
+#include "runs/cli/record_command.h"
 #include "runs/cli/report_command.h"
 #include "runs/cli/run_command.h"
 #include "runs/cli/sweep_command.h"
@@ -44,6 +45,7 @@ int run_cli(int argc, char** argv, const std::string& program_name) {
   add_sweep_command(app);
   add_bench_command(app);
   add_report_command(app);
+  add_record_command(app);
   // CLI11 answers an unknown first word with "A subcommand is required"; name it and the choices instead
   bool known = false;
   std::string names;

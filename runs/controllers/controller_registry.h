@@ -46,6 +46,7 @@ struct ControllerKind {
   std::function<std::unique_ptr<GroundTruthController>(const ControllerContext&)> make_ground_truth;
 
   bool uses_predictor = true;        // --predictor applies (the summary names it)
+  bool servo_stage = false;          // servoes through the grasp stage: `vsgrasp record` records its frames
   bool takes_learner_flags = false;  // --weights, --freeze and --rule apply
   /// Registered by a program at run time (register_controller_kind), not shipped: its commands are checked
   /// (finite, within Table 1) and its exceptions end the episode as controller_error.

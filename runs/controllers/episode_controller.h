@@ -16,6 +16,7 @@
 #include "control/arm_types.h"
 #include "control/controller_input.h"
 #include "control/grasp_phase.h"
+#include "control/servo_law.h"
 #include "runs/controllers/outcome.h"
 
 namespace vsgrasp::runs {
@@ -67,6 +68,9 @@ class EpisodeController {
   virtual double grasp_time_s() const = 0;
   /// Per-episode figures for results.jsonl (image errors, frames per stage, ...); reproducible values only.
   virtual nlohmann::ordered_json metrics() const { return nlohmann::ordered_json::object(); }
+  /// Controllers that servo through the grasp stage (ControllerKind::servo_stage) pass every servo frame to
+  /// `observer`; the others ignore it.
+  virtual void set_servo_observer(control::ServoObserver observer) { (void)observer; }
 };
 
 /// What the ground-truth baseline reads each camera frame: the simulator's TRUE cube pose and velocity

@@ -33,6 +33,9 @@ class FirlEpisodeController : public EpisodeController {
 
   ControlCommand update(const control::ControllerInput& input) override;
   GraspPhase phase() const override { return inner_.phase(); }
+  void set_servo_observer(control::ServoObserver observer) override {
+    inner_.set_servo_observer(std::move(observer));
+  }
   double grasp_time_s() const override { return inner_.grasp_time_s(); }
   /// ibvs's figures plus the net's: net_frames / servo_frames / net_share, learning steps, mean r, rule.
   nlohmann::ordered_json metrics() const override;

@@ -38,6 +38,9 @@ class IbvsEpisodeController : public EpisodeController {
   }
 
   ControlCommand update(const control::ControllerInput& input) override;
+  void set_servo_observer(control::ServoObserver observer) override {
+    stage_.set_servo_observer(std::move(observer));
+  }
   GraspPhase phase() const override { return stage_.phase(); }
   double grasp_time_s() const override { return stage_.grasp_time_s(); }
 

@@ -14,6 +14,7 @@
 #include "runs/controllers/command_check.h"
 #include "runs/controllers/controller_registry.h"
 #include "runs/episode/camera_rig.h"
+#include "runs/episode/servo_record.h"
 #include "runs/episode/fig7.h"
 #include "runs/episode/frame_export.h"
 #include "runs/episode/judge.h"
@@ -251,6 +252,13 @@ class EpisodeLoop {
     }
     if (options.write_trajectory)
       log_.emplace(episode_dir / "trajectory.csv", trajectory::trajectory_columns());
+    if (options.record_servo && closed_loop_ && !episode_dir.empty()) {
+      auto writer = std::make_shared<ServoFrameWriter>(episode_dir / "servo_frames.jsonl");
+      closed_loop_->set_servo_observer(
+          [writer](const control::IbvsOutput& ibvs, double t_s, const control::ServoCommand& command) {
+            (*writer)(ibvs, t_s, command);
+          });
+    }
   }
 
   // Physics steps up to the next camera frame, which it captures; the result when the episode ended first.

@@ -13,6 +13,7 @@ struct RunOptions {
   bool log_steps = false;            // trajectory.csv at every physics step instead of every frame
   bool write_trajectory = true;      // trajectory.csv (and plot.png); `vsgrasp train` turns it off
   bool fig7 = false;                 // episode_NNNN/fig7.png: first and last servoing frame (paper Fig. 7)
+  bool record_servo = false;         // episode_NNNN/servo_frames.jsonl: every servo frame and its command
   // --controller firl
   std::string rule;     // paper | srv; empty: the scenario's controller.firl.rule
   std::string weights;  // weights file; empty: assets/firl/<rule>.weights; "untrained": fresh random net

@@ -49,6 +49,7 @@ ControllerKind controller_kind_firl() {
   k.description = "the paper's FIRL-DRNN learner (shipped weights, learning on-line; --freeze: frozen)";
   k.listing_order = 2;
   k.takes_learner_flags = true;
+  k.servo_stage = true;
   k.prepare_batch = [](const Scenario& scenario, const RunOptions& options, std::uint64_t seed) {
     FirlResources firl;
     firl.initial = initial_firl_weights(scenario, options, seed);  // exit 2 on a bad file

@@ -16,6 +16,7 @@ ControllerKind controller_kind_ibvs() {
     return std::make_unique<IbvsEpisodeController>(c.scenario, c.options, c.arm, c.intrinsics);
   };
   k.add_summary = add_servo_summary;
+  k.servo_stage = true;
   return k;
 }
 
