@@ -16,6 +16,7 @@ packages=(
   ffmpeg  # `vsgrasp run --video` (libx264) and ffprobe for its tests
   python3-jinja2 libjs-vega  # `vsgrasp report` (the page and its charts)
   python3-h5py  # `vsgrasp record` (demonstrations in HDF5)
+  python3-torch python3-matplotlib  # examples/learning (behaviour cloning) and its test
   chromium chromium-driver python3-selenium  # the report's test in a headless browser
 )
 bash scripts/install_missing.sh "${packages[@]}"
