@@ -5,7 +5,8 @@ difference with its interval and the cells where McNemar's p < 0.05; under it th
 hash), the split and the vsgrasp version, read from bench.json. --splice FILE writes the table into FILE
 between the lines `<!-- bench table: ... -->` and `<!-- end bench table -->` instead of printing it.
 --order A,B,... lists the controllers in that order (the others after them); --pair A B (repeatable) shows
-only those pairs (every pair otherwise), in the order given.
+only those pairs (every pair otherwise), in the order given. --cells prints instead the episodes grasped per
+cell x controller, with the most frequent failure where there is one.
 
     python3 scripts/bench_table.py out/bench-v1 [--splice README.md] [--order oracle,ibvs] [--pair ibvs firl]
 """
@@ -96,6 +97,20 @@ def table(bench, order=(), pairs=()):
     return lines
 
 
+def cells_table(bench, order=()):
+    labels = ordered(bench, list(order))
+    lines = ["| cell | " + " | ".join(labels) + " |", "|---" * (len(labels) + 1) + "|"]
+    for cell in bench["cells"]:
+        row = []
+        for label in labels:
+            c = bench["controllers"][label]["cells"][cell["name"]]
+            failures = {k: v for k, v in c["outcomes"].items() if k != "success"}
+            worst = max(failures, key=failures.get) if failures else ""
+            row.append(f"{c['successes']}/{c['episodes']}" + (f" ({failures[worst]} {worst})" if worst else ""))
+        lines.append(f"| {cell['name']} | " + " | ".join(row) + " |")
+    return lines
+
+
 def splice(path, block, generator):
     with open(path) as f:
         text = f.read().split("\n")
@@ -117,9 +132,10 @@ def main():
     p.add_argument("--order", default="", help="controllers to list first, comma-separated")
     p.add_argument("--pair", nargs=2, action="append", default=[], metavar=("A", "B"),
                    help="show the pair A - B (repeatable; default: every pair)")
+    p.add_argument("--cells", action="store_true", help="the episodes grasped per cell x controller instead")
     a = p.parse_args()
     order = [x for x in a.order.split(",") if x]
-    lines = table(load(a.folder), order, a.pair)
+    lines = cells_table(load(a.folder), order) if a.cells else table(load(a.folder), order, a.pair)
     if a.splice:
         options = (f" --order {a.order}" if order else "") + "".join(f" --pair {x} {y}" for x, y in a.pair)
         splice(a.splice, lines, f"{a.generator} {a.folder}{options}")

@@ -175,6 +175,12 @@ def test_bench_table_is_bench_json_in_markdown(bench_dir, tmp_path):
     d = pair["difference"]
     assert f"| {b} − {a} | {-d['mean']:+.3f} [{-d['ci95'][1]:+.3f}, {-d['ci95'][0]:+.3f}]" in shown.stdout
     assert f"| {a} − {b} |" not in shown.stdout
+    cells = subprocess.run([sys.executable, script, str(bench_dir), "--cells"], capture_output=True, text=True)
+    assert cells.returncode == 0, cells.stderr
+    for cell in bench["cells"]:
+        row = next(line for line in cells.stdout.splitlines() if line.startswith(f"| {cell['name']} |"))
+        for label, c in bench["controllers"].items():
+            assert f"{c['cells'][cell['name']]['successes']}/{c['cells'][cell['name']]['episodes']}" in row, row
     wrong = subprocess.run([sys.executable, script, str(bench_dir), "--pair", a, "telepathy"],
                            capture_output=True, text=True)
     assert wrong.returncode == 2 and "no such pair" in wrong.stderr
