@@ -56,12 +56,35 @@ py::object result_or_none(const std::optional<runs::EpisodeResult>& r) {
   return r ? json_to_python(runs::to_json(*r)) : py::none();
 }
 
+// the environment's fixed figures (sizes, rates, bounds, the scenario's hash)
+void add_env_properties(py::class_<Env>& env) {
+  env.def_property_readonly("episode", &Env::episode)
+      .def_property_readonly("base_seed", &Env::base_seed)
+      .def_property_readonly("width", &Env::image_width)
+      .def_property_readonly("height", &Env::image_height)
+      .def_property_readonly("frame_period_s", &Env::frame_period_s)
+      .def_property_readonly("timeout_s", [](const Env& e) { return e.scenario().episode_timeout_s; })
+      .def_property_readonly("scenario_hash", [](const Env& e) { return runs::scenario_hash(e.scenario()); })
+      .def_property_readonly("lift_m", [](const Env& e) { return e.scenario().grasp.lift_m; })
+      .def_property_readonly("scenario_name", [](const Env& e) { return e.scenario().name; })
+      .def_property_readonly("max_speed_radps",
+                             [](const Env& e) { return to_array(e.arm().max_speed_radps(), true); })
+      .def_property_readonly("joint_speed_bound_radps",
+                             [](const Env& e) {
+                               return to_array((1 + sim::kSpeedStopMargin) * e.arm().max_speed_radps(), true);
+                             })
+      .def_property_readonly("joint_lower_rad",
+                             [](const Env& e) { return to_array(e.arm().lower_rad(), true); })
+      .def_property_readonly("joint_upper_rad",
+                             [](const Env& e) { return to_array(e.arm().upper_rad(), true); });
+}
+
 }  // namespace
 
 void bind_env(py::module_& m) {
-  py::class_<Env>(m, "EnvCore", "the C++ stepping environment under vsgrasp.Env (use vsgrasp.Env)")
-      .def(py::init(&make_env), py::arg("scenario"), py::arg("sets"), py::arg("urdf"),
-           py::arg("camera_image") = true, py::arg("servo_actions") = false)
+  py::class_<Env> env(m, "EnvCore", "the C++ stepping environment under vsgrasp.Env (use vsgrasp.Env)");
+  env.def(py::init(&make_env), py::arg("scenario"), py::arg("sets"), py::arg("urdf"),
+          py::arg("camera_image") = true, py::arg("servo_actions") = false)
       .def(
           "reset",
           [](Env& e, std::optional<std::uint64_t> seed, int episode) {
@@ -111,26 +134,8 @@ void bind_env(py::module_& m) {
              return d;
            })
       .def("truth", [](const Env& e) { return truth_dict(e.truth()); })
-      .def("phase", [](const Env& e) { return control::to_string(e.phase()); })
-      .def_property_readonly("episode", &Env::episode)
-      .def_property_readonly("base_seed", &Env::base_seed)
-      .def_property_readonly("width", &Env::image_width)
-      .def_property_readonly("height", &Env::image_height)
-      .def_property_readonly("frame_period_s", &Env::frame_period_s)
-      .def_property_readonly("timeout_s", [](const Env& e) { return e.scenario().episode_timeout_s; })
-      .def_property_readonly("scenario_hash", [](const Env& e) { return runs::scenario_hash(e.scenario()); })
-      .def_property_readonly("lift_m", [](const Env& e) { return e.scenario().grasp.lift_m; })
-      .def_property_readonly("scenario_name", [](const Env& e) { return e.scenario().name; })
-      .def_property_readonly("max_speed_radps",
-                             [](const Env& e) { return to_array(e.arm().max_speed_radps(), true); })
-      .def_property_readonly("joint_speed_bound_radps",
-                             [](const Env& e) {
-                               return to_array((1 + sim::kSpeedStopMargin) * e.arm().max_speed_radps(), true);
-                             })
-      .def_property_readonly("joint_lower_rad",
-                             [](const Env& e) { return to_array(e.arm().lower_rad(), true); })
-      .def_property_readonly("joint_upper_rad",
-                             [](const Env& e) { return to_array(e.arm().upper_rad(), true); });
+      .def("phase", [](const Env& e) { return control::to_string(e.phase()); });
+  add_env_properties(env);
 }
 
 }  // namespace vsgrasp::python

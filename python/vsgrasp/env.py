@@ -39,6 +39,38 @@ def servo_spaces(core: Any, q_rad: Box) -> dict[str, Box]:
             "camera_jacobian": free(6, 5), "image_jacobian_px": free(8, 5), "ibvs_qdot_radps": free(5)}
 
 
+def _spaces(c: Any, obs_mode: str, action_mode: str) -> Tuple[Dict, Box]:
+    """The observation and action spaces of a mode (docs/api.md)."""
+    w, h = c.width, c.height
+    # a joint reading may pass its range by the solver's tolerance; its speed is held by the simulator's
+    # speed stops, Table 1 plus the motors' overshoot, to the solver's rounding (a reading was seen one ulp
+    # above the stop) (docs/api.md: measured bounds)
+    q_margin, speed_bound = np.deg2rad(1.0), c.joint_speed_bound_radps * (1 + 1e-12)
+    corners = Box(-1.0, np.tile([w - 1.0, h - 1.0], (4, 1)), (4, 2), np.float64)
+    joints = {
+        "q_rad": Box(c.joint_lower_rad - q_margin, c.joint_upper_rad + q_margin, (5,), np.float64),
+        "qdot_radps": Box(-speed_bound, speed_bound, (5,), np.float64),
+        "time_s": Box(0.0, c.timeout_s + c.frame_period_s, (), np.float64),
+    }
+    camera = {"image": Box(0, 255, (h, w, 3), np.uint8)} if obs_mode == "rgb" else {}
+    if action_mode == "servo":
+        spaces = dict(camera, **servo_spaces(c, joints["q_rad"]))
+        joints = {}
+    elif obs_mode == "state":
+        spaces = {"cube_position_m": Box(-np.inf, np.inf, (3,), np.float64),
+                  "cube_quaternion_wxyz": Box(-1.0, 1.0, (4,), np.float64),
+                  "cube_velocity_mps": Box(-np.inf, np.inf, (3,), np.float64),
+                  "true_corners_px": corners, "true_corners_visible": Box(0, 1, (4,), np.int8)}
+    else:
+        spaces = dict(camera, corners_px=corners, corners_visible=Box(0, 1, (4,), np.int8),
+                      face_found=Box(0, 1, (), np.int8))
+    if action_mode == "servo":
+        action = Box(-c.max_speed_radps, c.max_speed_radps, (5,), np.float64)
+    else:
+        action = Box(np.append(-c.max_speed_radps, 0.0), np.append(c.max_speed_radps, 1.0), (6,), np.float64)
+    return Dict(dict(spaces, **joints)), action
+
+
 class Env:
     """The arm, camera, perception and judge of a scenario, stepped by the caller.
 
@@ -104,36 +136,7 @@ class Env:
         self.render_mode = render_mode
         self._seed = seed
         self.metadata = dict(self.metadata, render_fps=round(1.0 / self._core.frame_period_s))
-        c = self._core
-        w, h = c.width, c.height
-        # a joint reading may pass its range by the solver's tolerance; its speed is held by the
-        # simulator's speed stops, Table 1 plus the motors' overshoot, to the solver's rounding (a reading
-        # was seen one ulp above the stop) (docs/api.md: measured bounds)
-        q_margin, speed_bound = np.deg2rad(1.0), c.joint_speed_bound_radps * (1 + 1e-12)
-        corners = Box(-1.0, np.tile([w - 1.0, h - 1.0], (4, 1)), (4, 2), np.float64)
-        joints = {
-            "q_rad": Box(c.joint_lower_rad - q_margin, c.joint_upper_rad + q_margin, (5,), np.float64),
-            "qdot_radps": Box(-speed_bound, speed_bound, (5,), np.float64),
-            "time_s": Box(0.0, c.timeout_s + c.frame_period_s, (), np.float64),
-        }
-        camera = {"image": Box(0, 255, (h, w, 3), np.uint8)} if obs_mode == "rgb" else {}
-        if action_mode == "servo":
-            spaces = dict(camera, **servo_spaces(c, joints["q_rad"]))
-            joints = {}
-        elif obs_mode == "state":
-            spaces = {"cube_position_m": Box(-np.inf, np.inf, (3,), np.float64),
-                      "cube_quaternion_wxyz": Box(-1.0, 1.0, (4,), np.float64),
-                      "cube_velocity_mps": Box(-np.inf, np.inf, (3,), np.float64),
-                      "true_corners_px": corners, "true_corners_visible": Box(0, 1, (4,), np.int8)}
-        else:
-            spaces = dict(camera, corners_px=corners, corners_visible=Box(0, 1, (4,), np.int8),
-                          face_found=Box(0, 1, (), np.int8))
-        self.observation_space = Dict(dict(spaces, **joints))
-        if action_mode == "servo":
-            self.action_space = Box(-c.max_speed_radps, c.max_speed_radps, (5,), np.float64)
-        else:
-            self.action_space = Box(np.append(-c.max_speed_radps, 0.0), np.append(c.max_speed_radps, 1.0),
-                                    (6,), np.float64)
+        self.observation_space, self.action_space = _spaces(self._core, obs_mode, action_mode)
         self._ended = False
         self._start_cube_z_m = 0.0
         self._np_random: Optional[np.random.Generator] = None

@@ -13,7 +13,7 @@ import time
 import traceback
 import weakref
 from multiprocessing.shared_memory import SharedMemory
-from typing import Any, Optional, Sequence, Tuple, Union
+from typing import Any, Callable, Optional, Sequence, Tuple, Union
 
 import numpy as np
 
@@ -75,40 +75,43 @@ def _worker(index: int, conn: multiprocessing.connection.Connection, scenario: A
             np.copyto(slot, value, casting="same_kind")
 
     try:
-        while True:
-            try:
-                message = conn.recv()
-            except (EOFError, OSError):  # the parent is gone
-                break
-            try:
-                if message[0] == "step":
-                    start = time.perf_counter()
-                    obs, reward, terminated, truncated, info = env.step(message[1])
-                    elapsed = time.perf_counter() - start
-                    write(obs)
-                    info["worker_step_s"] = elapsed
-                    conn.send(("ok", float(reward), bool(terminated), bool(truncated), info))
-                elif message[0] == "reset":
-                    start = time.perf_counter()
-                    obs, info = env.reset(seed=message[1], options=message[2])
-                    elapsed = time.perf_counter() - start
-                    write(obs)
-                    info["worker_step_s"] = elapsed
-                    conn.send(("ok", 0.0, False, False, info))
-                elif message[0] == "close":
-                    conn.send(("ok",))
-                    break
-                else:
-                    raise ValueError(f"VectorEnv worker: unknown command {message[0]!r}")
-            except ConnectionError:  # the parent is gone
-                break
-            except Exception as error:
-                _send_error(conn, error)
+        _serve(conn, env, write)
     finally:
         slots = {}
         env.close()
         for block in blocks:
             block.close()
+
+
+def _serve(conn: multiprocessing.connection.Connection, env: Any, write: Callable[[dict[str, Any]], None]) -> None:
+    """A worker's commands until "close" or the parent's end: each step or reset writes its observation into
+    the worker's rows and answers with the rest (the Env's time in worker_step_s)."""
+    while True:
+        try:
+            message = conn.recv()
+        except (EOFError, OSError):  # the parent is gone
+            break
+        try:
+            if message[0] in ("step", "reset"):
+                start = time.perf_counter()
+                if message[0] == "step":
+                    obs, reward, terminated, truncated, info = env.step(message[1])
+                else:
+                    obs, info = env.reset(seed=message[1], options=message[2])
+                    reward, terminated, truncated = 0.0, False, False
+                elapsed = time.perf_counter() - start
+                write(obs)
+                info["worker_step_s"] = elapsed
+                conn.send(("ok", float(reward), bool(terminated), bool(truncated), info))
+            elif message[0] == "close":
+                conn.send(("ok",))
+                break
+            else:
+                raise ValueError(f"VectorEnv worker: unknown command {message[0]!r}")
+        except ConnectionError:  # the parent is gone
+            break
+        except Exception as error:
+            _send_error(conn, error)
 
 
 def _nbytes(space: Box) -> int:
