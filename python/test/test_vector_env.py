@@ -101,10 +101,10 @@ def test_sub_env_k_is_the_same_alone_and_in_a_batch(paper, leftovers):
     # reset(seed=S) gives sub-env k the seed S + k and each autoreset the next episode of it: what sub-env k
     # sees depends on (S, k) and its own actions, not on N
     seed, steps = 11, 55  # past the first autoreset (48 frames)
-    with vsgrasp.VectorEnv(paper, num_envs=3, **SHORT) as envs:
-        batch = rollout(envs, seed, steps, [100, 101, 102])
+    with vsgrasp.VectorEnv(paper, num_envs=4, **SHORT) as envs:
+        batch = rollout(envs, seed, steps, [100, 101, 102, 103])
     assert any(frame["time_s"][2] == 0.0 for frame in batch[1:])  # an autoreset happened
-    for k in (1, 2):
+    for k in (1, 3):
         with vsgrasp.VectorEnv(paper, num_envs=1, **SHORT) as one:
             alone = rollout(one, seed + k, steps, [100 + k])
         for t, (b, a) in enumerate(zip(batch, alone)):
