@@ -65,6 +65,8 @@ void add_env_properties(py::class_<Env>& env) {
       .def_property_readonly("frame_period_s", &Env::frame_period_s)
       .def_property_readonly("timeout_s", [](const Env& e) { return e.scenario().episode_timeout_s; })
       .def_property_readonly("scenario_hash", [](const Env& e) { return runs::scenario_hash(e.scenario()); })
+      .def_property_readonly("reference_corners_px",
+                             [](const Env& e) { return corners_array(e.reference_corners_px()); })
       .def_property_readonly("lift_m", [](const Env& e) { return e.scenario().grasp.lift_m; })
       .def_property_readonly("scenario_name", [](const Env& e) { return e.scenario().name; })
       .def_property_readonly("max_speed_radps",

@@ -28,6 +28,7 @@ class EnvCore:
     timeout_s: float
     lift_m: float
     scenario_hash: str
+    reference_corners_px: npt.NDArray[np.float64]
     scenario_name: str
     max_speed_radps: npt.NDArray[np.float64]
     joint_speed_bound_radps: npt.NDArray[np.float64]

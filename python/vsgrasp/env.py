@@ -139,6 +139,7 @@ class Env:
         self.observation_space, self.action_space = _spaces(self._core, obs_mode, action_mode)
         self._ended = False
         self._start_cube_z_m = 0.0
+        self._reference_px = self._core.reference_corners_px
         self._np_random: Optional[np.random.Generator] = None
 
     @property
@@ -262,8 +263,8 @@ class Env:
         else:  # the camera frame's detected corners (also in the servo mode, whose observation is the servo's)
             o = self._core.observation()
             px, visible = o["corners_px"], o["corners_visible"]
-        return dense_terms(truth, px, visible, self._core.width, self._core.height, self._start_cube_z_m,
-                           self._core.lift_m, success)
+        return dense_terms(truth, px, visible, self._reference_px, self._start_cube_z_m, self._core.lift_m,
+                           success)
 
     def _info(self, result: Optional[dict[str, Any]], reward_terms: Optional[dict[str, float]]) -> Info:
         o = self._core.observation()

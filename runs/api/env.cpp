@@ -2,10 +2,12 @@
 
 #include <stdexcept>
 
+#include "control/pregrasp.h"
 #include "runs/api/servo_stepper.h"
 #include "runs/api/user_controllers.h"
 #include "runs/batch/episode_pool.h"
 #include "runs/controllers/arm_checks.h"
+#include "runs/controllers/ibvs_episode_controller.h"
 #include "runs/episode/episode_runner.h"
 #include "runs/scenario/scenario_error.h"
 #include "runs/scenario/scenario_overrides.h"
@@ -169,5 +171,11 @@ const control::ControllerInput& Env::input() const { return current().input(); }
 EpisodeTruth Env::truth() const { return current().truth(); }
 GraspPhase Env::phase() const { return current().phase(); }
 double Env::frame_period_s() const { return camera_frame_period_s(scenario_.camera); }
+
+control::Corners2d Env::reference_corners_px() const {
+  return control::reference_features(arm_, camera_intrinsics(scenario_.camera), cube_model(scenario_),
+                                     grasp_stage_config(scenario_).approach_height_m)
+      .px;
+}
 
 }  // namespace vsgrasp::runs

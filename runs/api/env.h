@@ -97,6 +97,9 @@ class Env {
   std::shared_ptr<const void> frame_owner() const;
 
   const Scenario& scenario() const { return scenario_; }
+  /// s*: the top-face corners as the camera sees them at the grasp stage's approach pose (its reference in
+  /// track), px, clockwise from the top left.
+  control::Corners2d reference_corners_px() const;
   const control::ArmKinematics& arm() const { return arm_; }
   double frame_period_s() const;
 
