@@ -14,11 +14,12 @@ def features(s):
     """The servo frame as the net reads it: the errors (per corner the image error and the feed-forward
     velocity, px and px/s, scaled; zero for unused corners) and the geometry (the image Jacobian of the used
     corners, px/rad, scaled, and which corners are used)."""
-    used = np.asarray(s["used"], dtype=np.float64)
-    e = (np.asarray(s["features_px"]) - np.asarray(s["reference_px"])) * used[:, None] / 20.0
-    v = (np.asarray(s["feature_velocity_pxps"]) - np.asarray(s["reference_velocity_pxps"])) * used[:, None] / 100.0
-    jac = np.asarray(s["image_jacobian_px"]).reshape(4, 2, 5) * used[:, None, None] / 500.0
-    return np.concatenate([e.ravel(), v.ravel()]), np.concatenate([jac.ravel(), used])
+    used = np.asarray(s["used"], dtype=bool)
+    keep = lambda x, mask: np.where(mask, np.nan_to_num(x), 0.0)  # noqa: E731  (an unused corner may be NaN)
+    e = keep(np.asarray(s["features_px"]) - np.asarray(s["reference_px"]), used[:, None]) / 20.0
+    v = keep(np.asarray(s["feature_velocity_pxps"]) - np.asarray(s["reference_velocity_pxps"]), used[:, None]) / 100.0
+    jac = keep(np.asarray(s["image_jacobian_px"]).reshape(4, 2, 5), used[:, None, None]) / 500.0
+    return np.concatenate([e.ravel(), v.ravel()]), np.concatenate([jac.ravel(), used.astype(np.float64)])
 
 
 def batch_features(obs):
