@@ -64,8 +64,8 @@ def chosen_pairs(bench, wanted):
 
 def flipped(pair):
     """The pair as b - a: differences negated, a's and b's episodes swapped, intervals reversed."""
-    neg = lambda e: {"mean": -e["mean"], "ci95": [-e["ci95"][1], -e["ci95"][0]]}
-    cells = {n: dict(c, difference=-c["difference"], a_only=c["b_only"], b_only=c["a_only"])
+    neg = lambda e: {"mean": 0.0 - e["mean"], "ci95": [0.0 - e["ci95"][1], 0.0 - e["ci95"][0]]}  # no -0.0
+    cells = {n: dict(c, difference=0.0 - c["difference"], a_only=c["b_only"], b_only=c["a_only"])
              for n, c in pair["cells"].items()}
     poi = pair["probability_of_improvement"]
     return dict(pair, a=pair["b"], b=pair["a"], cells=cells, difference=neg(pair["difference"]),
@@ -84,9 +84,14 @@ def table(bench, order=(), pairs=()):
     for p in chosen_pairs(bench, pairs):
         better_a = [n for n in cells if p["cells"][n]["mcnemar_p"] < 0.05 and p["cells"][n]["difference"] > 0]
         better_b = [n for n in cells if p["cells"][n]["mcnemar_p"] < 0.05 and p["cells"][n]["difference"] < 0]
-        lowest = min(cells, key=lambda n: p["cells"][n]["mcnemar_p"])
-        p_low = p["cells"][lowest]["mcnemar_p"]
-        lowest_text = "1 (no discordant episode)" if p_low >= 1 else f"{p_low:.3g} ({lowest})"
+        split = [n for n in cells if p["cells"][n]["a_only"] + p["cells"][n]["b_only"] > 0]
+        discordant = sum(p["cells"][n]["a_only"] + p["cells"][n]["b_only"] for n in cells)
+        if split:
+            lowest = min(split, key=lambda n: p["cells"][n]["mcnemar_p"])
+            lowest_text = (f"{p['cells'][lowest]['mcnemar_p']:.3g} ({lowest}; {discordant} discordant episodes "
+                           f"in {len(split)} cells)")
+        else:
+            lowest_text = "– (no discordant episode)"
         lines.append(f"| {p['a']} − {p['b']} | {interval(p['difference'], True)} | "
                      f"{', '.join(better_a) or '–'} | {', '.join(better_b) or '–'} | {lowest_text} |")
     episodes = sorted({c["episodes"] for c in bench["cells"]})

@@ -36,10 +36,13 @@ def _mapping(block: SharedMemory) -> mmap.mmap:
 
 
 def _worker(index: int, conn: multiprocessing.connection.Connection, scenario: Any,
-            env_kwargs: dict[str, Any]) -> None:
+            env_kwargs: dict[str, Any], num_envs: int) -> None:
     """One worker: makes the Env, reports its spaces, attaches the observation blocks, then serves
     ("reset", seed, options), ("step", action) and ("close",) until told to close or the parent goes."""
     signal.signal(signal.SIGINT, signal.SIG_IGN)  # Ctrl-C is the parent's to handle; it closes the workers
+    # llvmpipe renders on LP_NUM_THREADS threads (default: one per core): the workers share the cores, as
+    # `vsgrasp run --jobs` shares them, unless the caller set it
+    os.environ.setdefault("LP_NUM_THREADS", str(max(1, len(os.sched_getaffinity(0)) // num_envs)))
     from .env import Env  # imported here: a spawned worker imports vsgrasp afresh
 
     try:
@@ -258,7 +261,7 @@ class VectorEnv:
         w = self._workers
         for index in range(self.num_envs):
             parent, child = context.Pipe()
-            process = context.Process(target=_worker, args=(index, child, scenario, env_kwargs),
+            process = context.Process(target=_worker, args=(index, child, scenario, env_kwargs, self.num_envs),
                                       name=f"vsgrasp.VectorEnv worker {index}", daemon=True)
             try:
                 process.start()  # pickles the arguments: an unpicklable keyword fails here
