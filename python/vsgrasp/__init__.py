@@ -36,6 +36,7 @@ def version() -> str:
     return _vsgrasp.version_line()
 
 
-__all__ = ["Env", "VectorEnv", "DenseRewardWeights", "record", "load_demos", "replay_demo", "Demo", "Demos", "run", "train", "bench", "report", "RunResult", "TrainResult",
-           "BenchResult", "load_results", "load_summary", "load_trajectory", "ServoLaw", "Controller",
-           "ControllerError", "spaces", "version", "__version__"]
+__all__ = ["Env", "VectorEnv", "DenseRewardWeights", "record", "load_demos", "replay_demo", "Demo", "Demos",
+           "run", "train", "bench", "report", "RunResult", "TrainResult", "BenchResult", "load_results",
+           "load_summary", "load_trajectory", "ServoLaw", "Controller", "ControllerError", "spaces", "version",
+           "__version__"]

@@ -67,7 +67,8 @@ Json run_identity(const Scenario& scenario, const RunOptions& options, std::uint
   j["log_steps"] = options.log_steps;
   j["fig7"] = options.fig7;
   j["video"] = options.video;
-  if (options.record_servo) j["record_servo"] = true;  // absent otherwise: older run folders keep their identity
+  // absent when false, so that the run folders from before the key keep their identity
+  if (options.record_servo) j["record_servo"] = true;
   const std::string urdf = urdf_path.empty() ? default_urdf() : urdf_path;
   j["urdf"] = urdf;
   j["urdf_hash"] = file_hash(urdf);

@@ -60,9 +60,10 @@ void check_request_fields(const RunRequest& r) {
   check_field_choice("controller", r.options.controller, controller_names());
   check_field_choice("predictor", r.options.predictor, predictor_choices());
   if (r.options.record_servo && !controller_kind(r.options.controller).servo_stage)
-    throw ScenarioError("controller = '" + r.options.controller +
-                        "': records no servo frames (it does not servo through the grasp stage); record ibvs, "
-                        "firl or a servo law (a ServoLaw, register_servo_law)");
+    throw ScenarioError(
+        "controller = '" + r.options.controller +
+        "': records no servo frames (it does not servo through the grasp stage); record ibvs, "
+        "firl or a servo law (a ServoLaw, register_servo_law)");
   if (!r.options.rule.empty()) check_field_choice("rule", r.options.rule, learning_rule_choices());
   check_field_file("scenario", r.scenario_file);
   check_field_file("urdf", r.urdf_path);
