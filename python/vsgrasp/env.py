@@ -139,6 +139,7 @@ class Env:
         self.observation_space, self.action_space = _spaces(self._core, obs_mode, action_mode)
         self._ended = False
         self._start_cube_z_m = 0.0
+        self._read: dict[str, Any] = {}  # what the core gave at this step (_truth, _camera)
         self._reference_px = self._core.reference_corners_px
         self._np_random: Optional[np.random.Generator] = None
 
@@ -168,7 +169,8 @@ class Env:
             raise ValueError(f"reset: options['episode'] = {episode!r}: a whole number >= 0")
         result = self._core.reset(seed, episode)
         self._ended = result is not None
-        self._start_cube_z_m = float(self._core.truth()["cube_position_m"][2])
+        self._read = {}
+        self._start_cube_z_m = float(self._truth()["cube_position_m"][2])
         return self._observation(), self._info(result, None)
 
     def step(self, action: Any) -> Tuple[Observation, float, bool, bool, Info]:
@@ -195,6 +197,7 @@ class Env:
 
     def _stepped(self, reward: float, terminated: bool, truncated: bool, result: Optional[dict[str, Any]]
                  ) -> Tuple[Observation, float, bool, bool, Info]:
+        self._read = {}
         self._ended = result is not None
         observation = self._observation()
         terms = None
@@ -236,17 +239,28 @@ class Env:
         if self.action_mode == "servo":
             camera = {"image": self._core.image()} if self.obs_mode == "rgb" else {}
             return dict(camera, **self._core.servo_input())
-        o = self._core.observation()
+        o = self._camera()
         joints = {"q_rad": o["q_rad"], "qdot_radps": o["qdot_radps"], "time_s": np.float64(o["time_s"])}
         if self.obs_mode == "state":
-            t = self._core.truth()
+            t = self._truth()
             px, visible = self._true_corners(t["true_corners_px"])
-            return dict({"cube_position_m": t["cube_position_m"], "cube_quaternion_wxyz": t["cube_quaternion_wxyz"],
-                         "cube_velocity_mps": t["cube_velocity_mps"], "true_corners_px": px,
-                         "true_corners_visible": visible}, **joints)
+            truth = {k: t[k].copy() for k in ("cube_position_m", "cube_quaternion_wxyz", "cube_velocity_mps")}
+            return dict(truth, true_corners_px=px, true_corners_visible=visible, **joints)
         camera = {"image": self._core.image()} if self.obs_mode == "rgb" else {}
         return dict(camera, corners_px=o["corners_px"], corners_visible=o["corners_visible"].astype(np.int8),
                     face_found=np.int8(o["face_status"] == "found"), **joints)
+
+    def _truth(self) -> dict[str, Any]:
+        """The simulator's truth at this step, read from the core once a step."""
+        if "truth" not in self._read:
+            self._read["truth"] = self._core.truth()
+        return self._read["truth"]
+
+    def _camera(self) -> dict[str, Any]:
+        """The camera frame's detection and the joint readings, read from the core once a step."""
+        if "camera" not in self._read:
+            self._read["camera"] = self._core.observation()
+        return self._read["camera"]
 
     def _true_corners(self, true_px: np.ndarray) -> Tuple[np.ndarray, np.ndarray]:
         """The true corners inside the image, -1 elsewhere (behind the camera or off the image)."""
@@ -257,21 +271,21 @@ class Env:
         return np.where(inside[:, None], true_px, -1.0), inside.astype(np.int8)
 
     def _dense_terms(self, observation: Observation, success: bool) -> dict[str, float]:
-        truth = self._core.truth()
+        truth = self._truth()
         if self.obs_mode == "state":
             px, visible = observation["true_corners_px"], observation["true_corners_visible"]
         else:  # the camera frame's detected corners (also in the servo mode, whose observation is the servo's)
-            o = self._core.observation()
+            o = self._camera()
             px, visible = o["corners_px"], o["corners_visible"]
         return dense_terms(truth, px, visible, self._reference_px, self._start_cube_z_m, self._core.lift_m,
                            success)
 
     def _info(self, result: Optional[dict[str, Any]], reward_terms: Optional[dict[str, float]]) -> Info:
-        o = self._core.observation()
+        o = self._camera()
         info = {"obs_mode": self.obs_mode, "action_mode": self.action_mode, "privileged": self.privileged,
                 "phase": self._core.phase(),
                 "face_status": o["face_status"], "episode": self._core.episode, "seed": self._core.base_seed,
-                "ground_truth": self._core.truth()}
+                "ground_truth": self._truth()}
         if reward_terms is not None:
             info["reward_terms"] = reward_terms
         if result is not None:
